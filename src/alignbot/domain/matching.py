@@ -1,0 +1,79 @@
+"""Matching a description ("the white bottle", "sugar-free drinks", "fruit") to scene objects.
+
+People name objects by colour, by part of their name, by category or by what they are; a
+description matches an object when each of its content words is found among the object's name
+words, category, attributes, or an identity given by a reminder ("the white bottle is bleach").
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Mapping
+
+_STOP = {
+    "the", "a", "an", "any", "some", "my", "our", "his", "her", "their", "this", "that", "these",
+    "those", "of", "one", "ones", "thing", "things", "item", "items", "stuff", "all", "every",
+    "each", "kind", "kinds", "type", "types", "for", "me", "him", "to", "with", "piece", "pieces",
+}
+_IRREGULAR = {
+    "knives": "knife", "leaves": "leaf", "loaves": "loaf", "shelves": "shelf", "potatoes": "potato",
+    "tomatoes": "tomato", "dishes": "dish", "glasses": "glass", "boxes": "box", "peaches": "peach",
+    "sandwiches": "sandwich", "mangoes": "mango", "berries": "berry", "cherries": "cherry",
+    "batteries": "battery", "candies": "candy", "children": "child", "people": "person",
+    "beverages": "drink", "beverage": "drink", "drinks": "drink", "veggies": "vegetable",
+    "veggie": "vegetable", "utensils": "utensil", "cookies": "cookie", "snacks": "snack",
+}
+
+
+def singular(word: str) -> str:
+    word = word.lower()
+    if word in _IRREGULAR:
+        return _IRREGULAR[word]
+    if len(word) > 4 and word.endswith("ies"):
+        return word[:-3] + "y"
+    if len(word) > 3 and word.endswith("s") and not word.endswith(("ss", "us", "is")):
+        return word[:-1]
+    return word
+
+
+def tokens(text: str) -> list[str]:
+    return [singular(w) for w in re.findall(r"[a-z0-9]+", text.lower()) if w not in _STOP]
+
+
+def content_tokens(text: str) -> set[str]:
+    return set(tokens(text))
+
+
+def object_tokens(
+    name: str,
+    category: str | None = None,
+    attributes: Mapping[str, object] | None = None,
+    aliases: Iterable[str] = (),
+) -> set[str]:
+    found = set(tokens(name))
+    if category:
+        found |= set(tokens(category))
+    for value in (attributes or {}).values():
+        if isinstance(value, str):
+            found |= set(tokens(value))
+        elif isinstance(value, list | tuple):
+            for item in value:
+                found |= set(tokens(str(item)))
+    for alias in aliases:
+        found |= set(tokens(alias))
+    return found
+
+
+def match_score(description: str, name: str, obj_tokens: set[str]) -> float:
+    """1.0 for the exact name, else the share of the description's words the object has."""
+    if description.strip().lower() == name.lower():
+        return 1.0
+    wanted = content_tokens(description)
+    if not wanted:
+        return 0.0
+    hits = len(wanted & obj_tokens)
+    if hits < len(wanted):
+        return 0.0
+    # all words present; tighter names (fewer extra words) rank higher
+    extra = len(set(tokens(name)) - wanted)
+    return 0.9 - min(extra, 8) * 0.05

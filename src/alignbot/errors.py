@@ -1,0 +1,17 @@
+"""Errors a user can cause and fix; the CLI prints them as one line and exits non-zero."""
+
+
+class AlignbotError(Exception):
+    """A problem with the user's input or setup, with a message that says how to fix it."""
+
+
+class InputError(AlignbotError):
+    """A file, flag or request that cannot be used as given."""
+
+
+class BackendError(AlignbotError):
+    """A model server or optional backend that failed or is not installed."""
+
+
+class PlanningError(AlignbotError):
+    """The planner could not produce a plan for the request."""

@@ -1,0 +1,262 @@
+"""The records every part of alignbot exchanges: scenes, actions, plans, reminders, cues, cases.
+
+They are pydantic models so that the JSON contracts of DESIGN.md (scene file, plan JSON) are
+validated in one place. Models that describe an observation keep unknown keys (``extra="allow"``)
+because other tools add their own fields to scene files.
+"""
+
+from __future__ import annotations
+
+from datetime import UTC, datetime
+from enum import StrEnum
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+
+def utc_now() -> datetime:
+    return datetime.now(UTC)
+
+
+class SceneObject(BaseModel):
+    """One object of an observation; ``location`` names the object or place it is in or on."""
+
+    model_config = ConfigDict(extra="allow")
+
+    name: str
+    category: str | None = None
+    attributes: dict[str, Any] = Field(default_factory=dict)
+    states: list[str] = Field(default_factory=list)
+    location: str | None = None
+
+    @field_validator("name")
+    @classmethod
+    def _name_not_blank(cls, value: str) -> str:
+        value = value.strip()
+        if not value:
+            raise ValueError("object name is empty")
+        return value
+
+    def has_state(self, state: str) -> bool:
+        return state in self.states
+
+
+class Scene(BaseModel):
+    """The observation in words (DESIGN.md scene file), optionally with an image path."""
+
+    model_config = ConfigDict(extra="allow")
+
+    scene: str | None = None
+    image: str | None = None
+    description: str | None = None
+    objects: list[SceneObject] = Field(default_factory=list)
+
+    def object(self, name: str) -> SceneObject | None:
+        lowered = name.strip().lower()
+        for obj in self.objects:
+            if obj.name.lower() == lowered:
+                return obj
+        return None
+
+    def names(self) -> list[str]:
+        return [obj.name for obj in self.objects]
+
+
+class Action(BaseModel):
+    """One plan step: an action of the vocabulary and its object-name arguments."""
+
+    model_config = ConfigDict(frozen=True)
+
+    action: str
+    args: tuple[str, ...] = ()
+
+    def __str__(self) -> str:
+        inner = ", ".join(f'"{arg}"' for arg in self.args)
+        return f"{self.action} ({inner})" if self.args else f"{self.action}()"
+
+
+class ReminderKind(StrEnum):
+    PREFERENCE = "preference"
+    CORRECTION = "correction"
+    CONTEXT = "context"
+    UNKNOWN = "unknown"
+
+
+ConstraintType = Literal[
+    "prefer",  # use subject (rather than obj) whenever a choice is open
+    "avoid",  # never use subject (optionally: for the purpose in obj, e.g. "food")
+    "place",  # subject (object or category) goes in/on obj
+    "require_before",  # do action on subject before trigger on trigger_subject
+    "require_after",  # after trigger on trigger_subject, do action on subject (before done)
+    "require_at_end",  # the plan ends with action on subject having been done
+    "identify",  # the thing described by subject is obj (e.g. white bottle -> bleach)
+    "keep_apart",  # never put subject in/on/next to obj
+]
+
+
+class Constraint(BaseModel):
+    """A reminder in a form the symbolic planner and the validator can enforce.
+
+    ``subject`` and ``obj`` are descriptions matched against scene objects: an object name
+    ("sugar-free cola"), a category ("drink", "fruit"), or a visual description ("white bottle").
+    """
+
+    model_config = ConfigDict(frozen=True)
+
+    type: ConstraintType
+    subject: str
+    obj: str | None = None
+    action: str | None = None
+    trigger: str | None = None
+    trigger_subject: str | None = None
+    scope: str | None = None  # a task family ("cooking") or task text it applies to; None: always
+
+    def describe(self) -> str:
+        parts = [self.type, self.subject]
+        if self.obj:
+            parts.append(f"-> {self.obj}")
+        if self.action:
+            parts.append(f"[{self.action}]")
+        if self.trigger:
+            parts.append(f"when {self.trigger} {self.trigger_subject or ''}".rstrip())
+        return " ".join(parts)
+
+
+class Reminder(BaseModel):
+    """What a member told the robot once, as stored: raw text, kind, cue sentence, constraint."""
+
+    id: str
+    user: str
+    text: str
+    kind: ReminderKind = ReminderKind.UNKNOWN
+    cue: str = ""
+    constraint: Constraint | None = None
+    task: str | None = None
+    turn_id: str | None = None
+    created_at: datetime = Field(default_factory=utc_now)
+    superseded_by: str | None = None
+    shared: bool = False
+
+    @property
+    def active(self) -> bool:
+        return self.superseded_by is None
+
+
+class Cue(BaseModel):
+    """An instruction-formatted sentence addressed to the planner (one line of the adapter)."""
+
+    kind: ReminderKind = ReminderKind.UNKNOWN
+    text: str
+    constraint: Constraint | None = None
+    reminder_id: str | None = None
+    score: float = 0.0
+
+    def as_json(self) -> dict[str, Any]:
+        return {
+            "kind": self.kind.value,
+            "text": self.text,
+            "constraint": self.constraint.model_dump(exclude_none=True) if self.constraint else {},
+        }
+
+
+class Case(BaseModel):
+    """An approved plan kept for retrieval, with the paper's priority bookkeeping."""
+
+    id: str
+    user: str
+    task: str
+    plan: list[Action]
+    scene: str | None = None
+    priority: float = 0.5
+    gradient: float = 0.0
+    use_count: int = 0
+    shared: bool = False
+    created_at: datetime = Field(default_factory=utc_now)
+
+
+class RetrievedCase(BaseModel):
+    case: Case
+    similarity: float
+    weight: float  # softmax-normalised priority among the candidates
+
+    def as_json(self) -> dict[str, Any]:
+        return {
+            "id": self.case.id,
+            "task": self.case.task,
+            "priority": round(self.case.priority, 4),
+            "similarity": round(self.similarity, 4),
+        }
+
+
+class Violation(BaseModel):
+    """One reason a plan is wrong, readable by a person and by a language model."""
+
+    code: str  # unknown_action, unknown_object, precondition, goal, constraint, syntax, arity
+    message: str
+    step: int | None = None  # 0-based index of the offending step, when there is one
+
+    def __str__(self) -> str:
+        where = f"step {self.step + 1}: " if self.step is not None else ""
+        return f"{where}{self.message}"
+
+
+class PlanResult(BaseModel):
+    """What a planner returns: the plan, the program text, and the validator's verdict."""
+
+    user: str
+    task: str
+    cues: list[Cue] = Field(default_factory=list)
+    cases: list[RetrievedCase] = Field(default_factory=list)
+    plan: list[Action] = Field(default_factory=list)
+    program: str = ""
+    valid: bool = False
+    violations: list[Violation] = Field(default_factory=list)
+    planner: str = ""
+    error: str | None = None
+
+    def as_json(self) -> dict[str, Any]:
+        return {
+            "user": self.user,
+            "task": self.task,
+            "cues": [cue.as_json() for cue in self.cues],
+            "cases": [case.as_json() for case in self.cases],
+            "plan": [{"action": a.action, "args": list(a.args)} for a in self.plan],
+            "program": self.program,
+            "valid": self.valid,
+            "violations": [str(v) for v in self.violations],
+            "planner": self.planner,
+            **({"error": self.error} if self.error else {}),
+        }
+
+
+class TurnRole(StrEnum):
+    ROBOT = "robot"  # the robot proposed a plan
+    USER = "user"  # the member answered: feedback text or approval
+
+
+class Turn(BaseModel):
+    """One turn of a dialogue q_i: a proposed plan, or the member's answer to it."""
+
+    id: str
+    dialogue_id: str
+    index: int
+    role: TurnRole
+    text: str = ""
+    plan: list[Action] = Field(default_factory=list)
+    cues: list[Cue] = Field(default_factory=list)
+    approved: bool | None = None
+    created_at: datetime = Field(default_factory=utc_now)
+
+
+class Dialogue(BaseModel):
+    """An interaction d_i = <user, observation, task, dialogue, plan>."""
+
+    id: str
+    user: str
+    task: str
+    scene: Scene | None = None
+    image_hash: str | None = None
+    status: Literal["open", "approved", "abandoned"] = "open"
+    final_plan: list[Action] = Field(default_factory=list)
+    case_ids: list[str] = Field(default_factory=list)  # cases retrieved for the first plan
+    created_at: datetime = Field(default_factory=utc_now)
