@@ -83,8 +83,8 @@ class ReminderKind(StrEnum):
 
 
 ConstraintType = Literal[
-    "prefer",  # use subject (rather than obj) whenever a choice is open
-    "avoid",  # never use subject (optionally: for the purpose in obj, e.g. "food")
+    "prefer",  # whenever a choice among obj (e.g. "drink") is open, take one matching subject
+    "avoid",  # never use or hand over subject
     "place",  # subject (object or category) goes in/on obj
     "require_before",  # do action on subject before trigger on trigger_subject
     "require_after",  # after trigger on trigger_subject, do action on subject (before done)
@@ -109,6 +109,7 @@ class Constraint(BaseModel):
     action: str | None = None
     trigger: str | None = None
     trigger_subject: str | None = None
+    instead_of: str | None = None  # "X is Y, not Z": Z; "X instead of Z" for prefer/place
     scope: str | None = None  # a task family ("cooking") or task text it applies to; None: always
 
     def describe(self) -> str:

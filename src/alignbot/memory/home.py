@@ -1,0 +1,29 @@
+"""The data home: the folder that holds the store (``alignbot.db``) and its image files."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from alignbot.errors import InputError
+
+HOME_ENV = "ALIGNBOT_HOME"
+DEFAULT_HOME = "~/.alignbot"
+
+
+def resolve_home(value: str | Path | None = None) -> Path:
+    """The data home: ``value``, else ``$ALIGNBOT_HOME``, else ``~/.alignbot``; created if missing."""
+    raw = value if value is not None and str(value).strip() else None
+    if raw is None:
+        raw = os.environ.get(HOME_ENV, "").strip() or DEFAULT_HOME
+    home = Path(raw).expanduser()
+    if home.exists() and not home.is_dir():
+        raise InputError(f"data home {home} is a file, not a folder: pass --home DIR or set {HOME_ENV}")
+    try:
+        home.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        reason = exc.strerror or str(exc)
+        raise InputError(
+            f"cannot create the data home {home} ({reason}): pass --home DIR or set {HOME_ENV}"
+        ) from exc
+    return home.resolve()
