@@ -59,7 +59,7 @@ def effect_holds(state: WorldState, action: str, name: str, initial: WorldState)
     if action == "open":
         return state.is_open(name)
     if action == "putback":
-        return state.location.get(name) == initial.location.get(name)
+        return state.location.get(name) == (initial.origin or initial.location).get(name)
     return None
 
 

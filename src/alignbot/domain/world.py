@@ -42,9 +42,15 @@ class WorldState:
     found: set[str] = field(default_factory=set)
     facts: set[tuple[str, str]] = field(default_factory=set)  # (heated|boiled|cut|brewed|filled, obj)
     minutes: float = 0.0
+    # where each object started (putback returns it there); set once, shared by copies
+    origin: dict[str, tuple[str, str]] = field(default_factory=dict)
     # identities told by reminders ("the white bottle is bleach, not water"); set once, shared
     added_tokens: dict[str, frozenset[str]] = field(default_factory=dict)
     removed_tokens: dict[str, frozenset[str]] = field(default_factory=dict)
+
+    def __deepcopy__(self, memo: dict[int, object]) -> WorldState:
+        # planners copy states per step: share the immutable catalogue, copy what changes
+        return self.copy()
 
     def copy(self) -> WorldState:
         return replace(
@@ -168,6 +174,7 @@ def world_from_scene(scene: Scene) -> WorldState:
         if "held" in obj.states:
             state.held = obj.name
             state.location.pop(obj.name, None)
+    state.origin = dict(state.location)
     return state
 
 

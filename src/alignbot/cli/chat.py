@@ -1,0 +1,56 @@
+"""``alignbot chat``: the multi-round dialogue at a terminal, until the member approves."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from alignbot.cli.common import make_assistant, open_store, read_scene
+
+_APPROVE = {"y", "yes", "ok", "okay", "approve", "good", "fine", "looks good", "lgtm", ""}
+_QUIT = {"q", "quit", "exit", "stop", "abandon"}
+
+
+def chat(
+    ctx: typer.Context,
+    user: Annotated[str, typer.Option("--user", "-u", help="The household member.")],
+    task: Annotated[str | None, typer.Option("--task", "-t", help="What to do.")] = None,
+    scene: Annotated[Path | None, typer.Option("--scene", help="Scene JSON file.")] = None,
+    cues: Annotated[str, typer.Option("--cues")] = "memory",
+    planner: Annotated[str, typer.Option("--planner")] = "symbolic",
+    max_rounds: Annotated[int, typer.Option("--max-rounds")] = 10,
+) -> None:
+    """Plan, then take feedback round after round until the plan is approved."""
+    from rich.console import Console
+    from rich.prompt import Prompt
+
+    from alignbot.cli.display import show_result
+
+    console = Console()
+    observed = read_scene(scene)
+    with open_store(ctx.obj.home) as store:
+        assistant = make_assistant(store, cues=cues, planner=planner)
+        task = task or Prompt.ask(f"[bold]{user}[/], what should the robot do")
+        turnout = assistant.plan(user, task, observed)
+        for _ in range(max_rounds):
+            show_result(console, turnout.result)
+            answer = Prompt.ask("Approve this plan? [y] or tell me what to change (q to stop)",
+                                default="y").strip()
+            if answer.lower() in _QUIT:
+                assistant.abandon(turnout.dialogue.id)
+                console.print("[dim]dialogue closed without approval[/]")
+                return
+            if answer.lower() in _APPROVE:
+                if not turnout.result.plan:
+                    console.print("[red]there is no plan to approve; tell me what to change[/]")
+                    continue
+                case = assistant.approve(turnout.dialogue.id)
+                console.print(f"[green]approved[/]: saved as case {case.id}")
+                return
+            turnout = assistant.feedback(turnout.dialogue.id, answer)
+            if turnout.reminder is not None:
+                console.print(f"[magenta]remembered[/] ({turnout.reminder.kind.value}): "
+                              f"{turnout.reminder.cue}")
+        console.print("[yellow]stopping after the maximum number of rounds[/]")

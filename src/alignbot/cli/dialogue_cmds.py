@@ -1,0 +1,182 @@
+"""``plan``, ``feedback``, ``approve`` and ``chat``: one dialogue with a household member."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+
+from alignbot.cli.common import (
+    Globals,
+    backend_options,
+    make_assistant,
+    open_store,
+    print_json,
+    read_scene,
+)
+from alignbot.errors import AlignbotError, InputError
+
+UserOpt = Annotated[str, typer.Option("--user", "-u", help="The household member.")]
+JsonOpt = Annotated[bool, typer.Option("--json", help="Machine output (one JSON object).")]
+CuesOpt = Annotated[str, typer.Option("--cues", help="Cue generator: memory, openai, llava, none.")]
+PlannerOpt = Annotated[str, typer.Option("--planner", help="Planner: symbolic, openai, pddl.")]
+BaseUrlOpt = Annotated[str | None, typer.Option("--base-url", help="OpenAI-compatible server URL.")]
+ModelOpt = Annotated[str | None, typer.Option("--model", help="Model name for the model backend.")]
+AdapterOpt = Annotated[str | None, typer.Option("--adapter", help="LoRA adapter dir (--cues llava).")]
+SeedOpt = Annotated[int | None, typer.Option("--seed", help="Seed for case selection.")]
+ScopeOpt = Annotated[str, typer.Option("--scope", help="Cases: user (own) or household (shared).")]
+DialogueOpt = Annotated[str | None, typer.Option("--dialogue", help="Dialogue id (default: latest open).")]
+
+
+def _assistant(store: Any, cues: str, planner: str, base_url: str | None, model: str | None,
+               adapter: str | None, seed: int | None, scope: str) -> Any:
+    return make_assistant(store, cues=cues, planner=planner, seed=seed, scope=scope,
+                          options=backend_options(base_url, model, adapter, cues, planner))
+
+
+def _answer(turnout: Any) -> dict[str, Any]:
+    return {**turnout.result.as_json(), "dialogue": turnout.dialogue.id}
+
+
+def _show(as_json: bool, turnout: Any) -> None:
+    if as_json:
+        print_json(_answer(turnout))
+        return
+    from rich.console import Console
+
+    from alignbot.cli.display import show_result
+
+    show_result(Console(), turnout.result, turnout.dialogue.id)
+
+
+def _request_scene(value: Any, base: Path) -> Any:
+    from alignbot.observation import load_scene, scene_from_data
+
+    if value is None:
+        return None
+    if isinstance(value, dict):
+        return scene_from_data(value, "request scene")
+    path = Path(str(value))
+    return load_scene(path if path.is_absolute() else base / path)
+
+
+def _batch_line(assistant: Any, line: str, base: Path) -> dict[str, Any]:
+    try:
+        request = json.loads(line)
+    except json.JSONDecodeError as error:
+        raise InputError(f"bad JSON: {error.msg}") from None
+    if not isinstance(request, dict):
+        raise InputError("a request must be a JSON object")
+    for key in ("user", "task"):
+        if not isinstance(request.get(key), str) or not request[key].strip():
+            raise InputError(f'the request has no "{key}"')
+    scene = _request_scene(request.get("scene"), base)
+    for text in request.get("remind") or []:
+        assistant.remind(request["user"], str(text), task=request["task"], scene=scene)
+    image = request.get("image")
+    turnout = assistant.plan(request["user"], request["task"], scene,
+                             Path(image) if image else None)
+    return _answer(turnout)
+
+
+def _run_batch(assistant: Any, path: Path) -> int:
+    if not path.is_file():
+        raise InputError(f"requests file {path} does not exist")
+    failures = 0
+    with path.open(encoding="utf-8") as lines:
+        for number, line in enumerate(lines, start=1):
+            if not line.strip():
+                continue
+            try:
+                print_json(_batch_line(assistant, line, path.parent))
+            except AlignbotError as error:
+                failures += 1
+                print_json({"line": number, "error": str(error)})
+    return failures
+
+
+def plan(
+    ctx: typer.Context,
+    user: Annotated[str | None, typer.Option("--user", "-u", help="The household member.")] = None,
+    task: Annotated[str | None, typer.Option("--task", "-t", help="What to do.")] = None,
+    scene: Annotated[Path | None, typer.Option("--scene", help="Scene JSON file.")] = None,
+    image: Annotated[Path | None, typer.Option("--image", help="Observation image.")] = None,
+    requests: Annotated[Path | None, typer.Option("--requests", help="JSONL of requests.")] = None,
+    as_json: JsonOpt = False,
+    cues: CuesOpt = "memory",
+    planner: PlannerOpt = "symbolic",
+    base_url: BaseUrlOpt = None,
+    model: ModelOpt = None,
+    adapter: AdapterOpt = None,
+    seed: SeedOpt = None,
+    scope: ScopeOpt = "user",
+) -> None:
+    """Plan a task for a member: cues from their reminders, retrieved cases, a checked plan."""
+    globals_: Globals = ctx.obj
+    with open_store(globals_.home) as store:
+        assistant = _assistant(store, cues, planner, base_url, model, adapter, seed, scope)
+        if requests is not None:
+            failures = _run_batch(assistant, requests)
+            raise typer.Exit(1 if failures else 0)
+        if not user or not task:
+            raise InputError("plan needs --user and --task (or --requests FILE.jsonl)")
+        observed = read_scene(scene)
+        picture = image
+        if picture is not None:
+            from alignbot.observation import check_image
+
+            picture = check_image(picture)
+        elif observed is not None and observed.image:
+            picture = Path(observed.image)
+        _show(as_json, assistant.plan(user, task, observed, picture))
+
+
+def feedback(
+    ctx: typer.Context,
+    text: Annotated[str, typer.Argument(help="What the member says about the last plan.")],
+    user: UserOpt,
+    dialogue: DialogueOpt = None,
+    as_json: JsonOpt = False,
+    cues: CuesOpt = "memory",
+    planner: PlannerOpt = "symbolic",
+    base_url: BaseUrlOpt = None,
+    model: ModelOpt = None,
+    adapter: AdapterOpt = None,
+) -> None:
+    """Correct the last plan: the feedback is remembered and the task is planned again."""
+    from alignbot.dialogue.session import latest_dialogue
+
+    with open_store(ctx.obj.home) as store:
+        assistant = _assistant(store, cues, planner, base_url, model, adapter, None, "user")
+        dialogue_id = dialogue or latest_dialogue(store, user).id
+        turnout = assistant.feedback(dialogue_id, text)
+        if not as_json and turnout.reminder is not None:
+            typer.echo(f"remembered ({turnout.reminder.kind.value}): {turnout.reminder.cue}")
+        _show(as_json, turnout)
+
+
+def approve(ctx: typer.Context, user: UserOpt, dialogue: DialogueOpt = None,
+            as_json: JsonOpt = False) -> None:
+    """Accept the last plan: it becomes a case for future retrieval."""
+    from alignbot.dialogue.session import latest_dialogue
+
+    with open_store(ctx.obj.home) as store:
+        assistant = make_assistant(store)
+        dialogue_id = dialogue or latest_dialogue(store, user).id
+        case = assistant.approve(dialogue_id)
+        if as_json:
+            print_json({"dialogue": dialogue_id, "case": case.id, "task": case.task,
+                        "priority": case.priority})
+        else:
+            typer.echo(f"approved: case {case.id} ({case.task})")
+
+
+def register(app: typer.Typer) -> None:
+    app.command()(plan)
+    app.command()(feedback)
+    app.command()(approve)
+    from alignbot.cli.chat import chat
+
+    app.command()(chat)

@@ -1,0 +1,118 @@
+"""``remind``, ``reminders``, ``history`` and ``import``: what the household told the robot."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from alignbot.cli.common import make_assistant, open_store, print_json, read_scene
+from alignbot.errors import InputError
+
+UserOpt = Annotated[str, typer.Option("--user", "-u", help="The household member.")]
+JsonOpt = Annotated[bool, typer.Option("--json", help="Machine output.")]
+
+
+def remind(
+    ctx: typer.Context,
+    text: Annotated[str, typer.Argument(help="What the member said.")],
+    user: UserOpt,
+    task: Annotated[str | None, typer.Option("--task", "-t", help="The task it was about.")] = None,
+    scene: Annotated[Path | None, typer.Option("--scene", help="Scene it was said in.")] = None,
+    kind: Annotated[str | None, typer.Option(
+        "--kind", help="preference, correction or context (default: inferred).")] = None,
+    shared: Annotated[bool, typer.Option("--shared", help="Share with the household.")] = False,
+    interpreter: Annotated[str, typer.Option("--interpreter", help="offline or openai.")] = "offline",
+    as_json: JsonOpt = False,
+) -> None:
+    """Store a reminder a member gave; it shapes their later plans (and only theirs)."""
+    from alignbot.types import ReminderKind
+
+    chosen = None
+    if kind is not None:
+        try:
+            chosen = ReminderKind(kind.lower())
+        except ValueError:
+            raise InputError(f"--kind must be preference, correction or context, not {kind!r}") from None
+    observed = read_scene(scene)
+    with open_store(ctx.obj.home) as store:
+        assistant = make_assistant(store, interpreter=interpreter)
+        reminder = assistant.remind(user, text, task=task, scene=observed, kind=chosen,
+                                    shared=shared)
+        superseded = [r.id for r in store.reminders(user, active_only=False)
+                      if r.superseded_by == reminder.id]
+    if as_json:
+        print_json({**reminder.model_dump(mode="json"), "supersedes": superseded})
+        return
+    typer.echo(f"remembered for {user} ({reminder.kind.value}): {reminder.cue}")
+    if reminder.constraint is not None:
+        typer.echo(f"  constraint: {reminder.constraint.describe()}")
+    for old in superseded:
+        typer.echo(f"  replaces earlier reminder {old}")
+
+
+def reminders(ctx: typer.Context, user: UserOpt,
+              all_: Annotated[bool, typer.Option("--all", help="Include superseded.")] = False,
+              as_json: JsonOpt = False) -> None:
+    """List a member's reminders."""
+    with open_store(ctx.obj.home) as store:
+        found = store.reminders(user, include_shared=True, active_only=not all_)
+    if as_json:
+        print_json([r.model_dump(mode="json") for r in found])
+        return
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(title=f"reminders of {user}")
+    for column in ("id", "kind", "cue", "constraint", "status"):
+        table.add_column(column)
+    for r in found:
+        status = f"superseded by {r.superseded_by}" if r.superseded_by else "active"
+        table.add_row(r.id, r.kind.value, r.cue, r.constraint.describe() if r.constraint else "",
+                      status)
+    Console().print(table)
+
+
+def history(ctx: typer.Context, user: UserOpt,
+            limit: Annotated[int, typer.Option("--limit")] = 20, as_json: JsonOpt = False) -> None:
+    """A member's dialogues, newest first."""
+    with open_store(ctx.obj.home) as store:
+        found = store.dialogues(user=user, limit=limit)
+        rows = [(d, len(store.turns(d.id))) for d in found]
+    if as_json:
+        print_json([{**d.model_dump(mode="json", exclude={"scene"}), "turns": n} for d, n in rows])
+        return
+    for d, turns in rows:
+        typer.echo(f"{d.id}  {d.status:<9}  {turns:>2} turns  {d.task}")
+
+
+def import_records(
+    ctx: typer.Context,
+    files: Annotated[list[Path], typer.Argument(help="Record files of the authors' release.")],
+    interpret: Annotated[bool, typer.Option(help="Structure reminders offline.")] = True,
+    as_json: JsonOpt = False,
+) -> None:
+    """Import correction and final records (the authors' JSON format) into the store."""
+    from alignbot.memory.records import import_records as run_import
+
+    with open_store(ctx.obj.home) as store:
+        assistant = make_assistant(store)
+
+        def reader(text: str, user: str, task: str | None):  # type: ignore[no-untyped-def]
+            return assistant.interpreter.interpret(text, user=user, task=task)
+
+        reports = [run_import(store, path, reader if interpret else None) for path in files]
+    summary = [r.model_dump(mode="json") if hasattr(r, "model_dump") else vars(r) for r in reports]
+    if as_json:
+        print_json(summary)
+        return
+    for path, item in zip(files, summary, strict=True):
+        typer.echo(f"{path}: {item}")
+
+
+def register(app: typer.Typer) -> None:
+    app.command()(remind)
+    app.command()(reminders)
+    app.command()(history)
+    app.command("import")(import_records)

@@ -1,0 +1,118 @@
+"""The memory adapter: the member's reminders, ranked for this task and grounded in this scene.
+
+It plays the fine-tuned adapter's role offline. A reminder becomes a cue when it applies to the
+task (its scope) and to the observation (the objects it talks about are in the scene); the cue
+sentence then names the scene's objects and the state they are in now ("The stove is on now:
+switch it off when you finish."). A rule about a category ("fruit", "drink") reaches every object
+of that category; a placement shown for some objects reaches their unseen look-alikes through
+the objects' categories and the similarity of their names.
+Reminders nobody could structure still reach language-model planners as raw text cues.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import ClassVar
+
+from alignbot.cues.base import CueRequest
+from alignbot.domain.constraints import apply_identities, matching
+from alignbot.domain.world import WorldState, world_from_scene
+from alignbot.reminders.scope import applies
+from alignbot.types import Constraint, Cue, Reminder, ReminderKind
+
+_STATE_WORDS = {"switchoff": "on", "close": "open"}
+
+
+def _described(world: WorldState, names: set[str]) -> str:
+    listed = sorted(names)[:4]
+    text = ", ".join(f'"{n}"' for n in listed)
+    return text + (" ..." if len(names) > 4 else "")
+
+
+def _relevance(c: Constraint, world: WorldState, task: str) -> tuple[float, str]:
+    """How much this constraint bears on the scene, and a grounding note for the cue."""
+    subjects = matching(world, c.subject)
+    others = matching(world, c.obj) if c.obj else set()
+    task_words = set(task.lower().split())
+    if c.type in ("prefer", "avoid", "identify", "keep_apart"):
+        if not subjects and not (c.type == "prefer" and others):
+            return 0.0, ""
+        note = f"here: {_described(world, subjects)}" if subjects else ""
+        if c.type == "prefer" and not subjects:
+            note = f"none of {_described(world, others)} qualifies"
+        return 1.0 + 0.5 * bool(task_words & set(c.subject.split())), note
+    if c.type == "place":
+        if not others:
+            return 0.0, ""
+        score = 1.0 if subjects else 0.4
+        return score, f"here: {_described(world, subjects)}" if subjects else ""
+    # ordering / end-state rules: the appliance or container must be in the scene
+    if not subjects:
+        return 0.0, ""
+    live = {n for n in subjects if (c.action == "switchoff" and n in world.switched_on)
+            or (c.action == "close" and world.is_open(n))}
+    if live:
+        state = _STATE_WORDS.get(c.action or "", "")
+        return 1.5, f"{_described(world, live)} {'is' if len(live) == 1 else 'are'} {state} now"
+    return 1.0, ""
+
+
+def _grounded_text(reminder: Reminder, note: str) -> str:
+    text = (reminder.cue or reminder.text).strip()
+    if note:
+        text = text.rstrip(".") + f" ({note})."
+    return text
+
+
+class MemoryCueGenerator:
+    name: ClassVar[str] = "memory"
+
+    def __init__(self, max_cues: int = 12, include_unstructured: bool = True, **_: object) -> None:
+        self.max_cues = max_cues
+        self.include_unstructured = include_unstructured
+
+    def generate(self, request: CueRequest) -> list[Cue]:
+        reminders = [r for r in request.reminders if r.active]
+        world = world_from_scene(request.scene) if request.scene and request.scene.objects else None
+        if world is not None:
+            identities = [r.constraint for r in reminders if r.constraint and r.constraint.type == "identify"]
+            world = apply_identities(world, identities)
+        cues: list[Cue] = []
+        for order, reminder in enumerate(reminders):
+            cue = self._cue(reminder, request.task, world, order, len(reminders))
+            if cue is not None:
+                cues.append(cue)
+        cues.sort(key=lambda cue: -cue.score)
+        return _dedupe(cues)[: self.max_cues]
+
+    def _cue(self, reminder: Reminder, task: str, world: WorldState | None, order: int,
+             total: int) -> Cue | None:
+        recency = 0.1 * (order + 1) / max(total, 1)  # later reminders rank a little higher
+        c = reminder.constraint
+        if c is None:
+            if not self.include_unstructured or (reminder.task and not applies(reminder.task, task)):
+                return None
+            return Cue(kind=reminder.kind, text=reminder.cue or reminder.text,
+                       reminder_id=reminder.id, score=0.2 + recency)
+        if not applies(c.scope, task):
+            return None
+        if world is None:
+            return Cue(kind=reminder.kind, text=reminder.cue or reminder.text, constraint=c,
+                       reminder_id=reminder.id, score=0.5 + recency)
+        relevance, note = _relevance(c, world, task)
+        if relevance <= 0:
+            return None
+        return Cue(kind=reminder.kind, text=_grounded_text(reminder, note), constraint=c,
+                   reminder_id=reminder.id, score=relevance + recency)
+
+
+def _dedupe(cues: Sequence[Cue]) -> list[Cue]:
+    seen: set[object] = set()
+    kept = []
+    for cue in cues:
+        key = cue.constraint or cue.text.lower()
+        if key in seen:
+            continue
+        seen.add(key)
+        kept.append(cue)
+    return kept

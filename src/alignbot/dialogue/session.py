@@ -1,0 +1,204 @@
+"""The AlignBot loop over the store: plan -> feedback -> reminder -> re-plan -> approve.
+
+``Assistant`` is the one service the CLI, the demo, the benchmark and the web app share. Each
+call records its turn in the store; an approved plan becomes a case, and the priorities of the
+cases a plan was built from go up when it is approved and down when it is corrected.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from alignbot.cues.base import CUE_GENERATORS, CueGenerator, CueRequest
+from alignbot.errors import InputError
+from alignbot.memory.store import Store, new_id
+from alignbot.planning.base import PLANNERS, Attempt, Planner, PlanRequest
+from alignbot.reminders.base import INTERPRETERS, ReminderInterpreter
+from alignbot.reminders.supersede import superseded_by
+from alignbot.retrieval.config import RetrievalConfig
+from alignbot.retrieval.retriever import CaseRetriever
+from alignbot.types import (
+    Case,
+    Dialogue,
+    PlanResult,
+    Reminder,
+    ReminderKind,
+    RetrievedCase,
+    Scene,
+    TurnRole,
+)
+
+logger = logging.getLogger(__name__)
+
+
+@dataclass
+class AssistantConfig:
+    cues: str = "memory"
+    planner: str = "symbolic"
+    interpreter: str = "offline"
+    retrieval: RetrievalConfig = field(default_factory=RetrievalConfig)
+    use_cases: bool = True
+    use_cues: bool = True
+    backend_options: dict[str, dict[str, object]] = field(default_factory=dict)
+
+
+@dataclass
+class Turnout:
+    """What one planning turn produced."""
+
+    dialogue: Dialogue
+    result: PlanResult
+    reminder: Reminder | None = None
+
+
+class Assistant:
+    def __init__(self, store: Store, config: AssistantConfig | None = None) -> None:
+        self.store = store
+        self.config = config or AssistantConfig()
+        opts = self.config.backend_options
+        self.cue_generator: CueGenerator = CUE_GENERATORS.create(
+            self.config.cues if self.config.use_cues else "none", **opts.get("cues", {}))
+        self.planner: Planner = PLANNERS.create(self.config.planner, **opts.get("planner", {}))
+        self.interpreter: ReminderInterpreter = INTERPRETERS.create(
+            self.config.interpreter, **opts.get("interpreter", {}))
+        self.retriever = CaseRetriever(self.config.retrieval)
+        self._index = None
+        self._index_revision: int | None = None
+
+    # --- reminders -------------------------------------------------------------------------
+    def remind(self, user: str, text: str, *, task: str | None = None, scene: Scene | None = None,
+               kind: ReminderKind | None = None, turn_id: str | None = None,
+               shared: bool = False) -> Reminder:
+        """Interpret and store a reminder; contradicted earlier ones are marked superseded."""
+        user, text = _required(user, "user"), _required(text, "reminder text")
+        reading = self.interpreter.interpret(text, user=user, task=task, scene=scene)
+        reminder = Reminder(
+            id=new_id("r"), user=user, text=text, kind=kind or reading.kind,
+            cue=reading.cue or text, constraint=reading.constraint, task=task,
+            turn_id=turn_id, shared=shared,
+        )
+        existing = self.store.reminders(user, include_shared=False)
+        self.store.add_reminder(reminder)
+        for old_id in superseded_by(reminder, existing):
+            self.store.supersede(old_id, reminder.id)
+        return reminder
+
+    # --- planning --------------------------------------------------------------------------
+    def plan(self, user: str, task: str, scene: Scene | None, image: Path | None = None) -> Turnout:
+        user, task = _required(user, "user"), _required(task, "task")
+        dialogue = self.store.start_dialogue(user, task, scene, image)
+        cases = self._retrieve(user, task)
+        self.store.set_dialogue_cases(dialogue.id, [c.case.id for c in cases])
+        result = self._plan(user, task, scene, image, cases, previous=[])
+        self._record_plan(dialogue.id, result)
+        return Turnout(dialogue=self.store.dialogue(dialogue.id) or dialogue, result=result)
+
+    def feedback(self, dialogue_id: str, text: str) -> Turnout:
+        """The member corrects the last plan: store the reminder, lower the cases, re-plan."""
+        dialogue = self._open_dialogue(dialogue_id)
+        turn = self.store.add_turn(dialogue.id, TurnRole.USER, text=text, approved=False)
+        reminder = self.remind(dialogue.user, text, task=dialogue.task, scene=dialogue.scene,
+                               turn_id=turn.id)
+        self._update_cases(dialogue, success=False)
+        image = self.store.image_path(dialogue.image_hash) if dialogue.image_hash else None
+        cases = self._retrieve(dialogue.user, dialogue.task)
+        result = self._plan(dialogue.user, dialogue.task, dialogue.scene, image, cases,
+                            previous=self._attempts(dialogue.id))
+        self.store.set_dialogue_cases(dialogue.id, [c.case.id for c in cases])
+        self._record_plan(dialogue.id, result)
+        return Turnout(dialogue=self.store.dialogue(dialogue.id) or dialogue, result=result,
+                       reminder=reminder)
+
+    def approve(self, dialogue_id: str) -> Case:
+        """The member accepts the last plan: it becomes a case; the cases used go up."""
+        dialogue = self._open_dialogue(dialogue_id)
+        plan = self._last_plan(dialogue.id)
+        if not plan:
+            raise InputError(f"dialogue {dialogue_id} has no plan to approve; plan again first")
+        self.store.add_turn(dialogue.id, TurnRole.USER, text="approved", approved=True)
+        self._update_cases(dialogue, success=True)
+        case = self.retriever.new_case(new_id("c"), dialogue.user, dialogue.task, plan,
+                                       scene=dialogue.scene.scene if dialogue.scene else None)
+        self.store.add_case(case)
+        self.store.close_dialogue(dialogue.id, "approved", plan)
+        return case
+
+    def abandon(self, dialogue_id: str) -> None:
+        dialogue = self._open_dialogue(dialogue_id)
+        self.store.close_dialogue(dialogue.id, "abandoned", self._last_plan(dialogue.id))
+
+    # --- internals -------------------------------------------------------------------------
+    def cues_for(self, user: str, task: str, scene: Scene | None, image: Path | None = None):  # type: ignore[no-untyped-def]
+        reminders = self.store.reminders(user, include_shared=True)
+        request = CueRequest(user=user, task=task, scene=scene, image=image, reminders=reminders)
+        return self.cue_generator.generate(request), reminders
+
+    def _plan(self, user: str, task: str, scene: Scene | None, image: Path | None,
+              cases: list[RetrievedCase], previous: list[Attempt]) -> PlanResult:
+        cues, reminders = self.cues_for(user, task, scene, image)
+        notes = [r.text for r in reminders if r.constraint is None] if self.config.use_cues else []
+        request = PlanRequest(user=user, task=task, scene=scene, image=image, cues=cues,
+                              cases=cases, previous=previous, notes=notes)
+        return self.planner.plan(request)
+
+    def _retrieve(self, user: str, task: str) -> list[RetrievedCase]:
+        if not self.config.use_cases:
+            return []
+        revision = self.store.case_revision()
+        if self._index is None or revision != self._index_revision:
+            household = self.config.retrieval.scope == "household"
+            cases = self.store.cases(None if household else user, include_shared=household)
+            self._index = self.retriever.build_index(cases)
+            self._index_revision = revision
+        return self.retriever.retrieve(task, user, self._index)
+
+    def _update_cases(self, dialogue: Dialogue, success: bool) -> None:
+        used = [case for cid in dialogue.case_ids if (case := self.store.case(cid)) is not None]
+        if used:
+            self.store.update_case_stats(self.retriever.updates_for(used, success))
+
+    def _record_plan(self, dialogue_id: str, result: PlanResult) -> None:
+        text = result.error or ("" if result.valid else "; ".join(map(str, result.violations)))
+        self.store.add_turn(dialogue_id, TurnRole.ROBOT, text=text, plan=result.plan,
+                            cues=result.cues)
+
+    def _attempts(self, dialogue_id: str) -> list[Attempt]:
+        attempts: list[Attempt] = []
+        last_plan = None
+        for turn in self.store.turns(dialogue_id):
+            if turn.role == TurnRole.ROBOT:
+                last_plan = turn.plan
+            elif last_plan is not None and turn.text:
+                attempts.append(Attempt(plan=last_plan, feedback=turn.text))
+        return attempts
+
+    def _last_plan(self, dialogue_id: str) -> list:  # type: ignore[type-arg]
+        plans = [t.plan for t in self.store.turns(dialogue_id) if t.role == TurnRole.ROBOT]
+        return plans[-1] if plans else []
+
+    def _open_dialogue(self, dialogue_id: str) -> Dialogue:
+        dialogue = self.store.dialogue(dialogue_id)
+        if dialogue is None:
+            raise InputError(f"no dialogue {dialogue_id!r}; see `alignbot history`")
+        if dialogue.status != "open":
+            raise InputError(f"dialogue {dialogue_id} is already {dialogue.status}")
+        return dialogue
+
+
+def _required(value: str, name: str) -> str:
+    if not value or not value.strip():
+        raise InputError(f"{name} is empty")
+    return value.strip()
+
+
+def latest_dialogue(store: Store, user: str) -> Dialogue:
+    dialogue = store.latest_open_dialogue(user)
+    if dialogue is None:
+        raise InputError(f"{user} has no open dialogue; run `alignbot plan --user {user} ...` first")
+    return dialogue
+
+
+__all__: Sequence[str] = ("Assistant", "AssistantConfig", "Turnout", "latest_dialogue")

@@ -1,0 +1,99 @@
+"""The PDDL form of the household domain: the domain file and problems built from a world.
+
+``household.pddl`` states the same physics as ``world.py`` for PDDL planners (Fast Downward
+through unified-planning). Object names become PDDL identifiers (``red apple`` ->
+``o_red_apple``) and map back. Differences are kept small and documented: PDDL's ``cut`` names the
+knife, and containment is checked one level deep.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from importlib import resources
+
+from alignbot.domain.world import WorldState
+from alignbot.types import Action
+
+_FLAGS = ("movable", "container", "surface", "openable", "switchable", "heater", "brewer",
+          "faucet", "knife", "cuttable", "fillable")
+_FACT = {"heated": "heated", "boiled": "boiled", "cut": "sliced", "brewed": "brewed",
+         "filled": "filled"}
+
+
+def domain_text() -> str:
+    return resources.files("alignbot.domain").joinpath("household.pddl").read_text("utf-8")
+
+
+def identifiers(world: WorldState) -> dict[str, str]:
+    """Scene name -> PDDL identifier, unique and valid."""
+    result: dict[str, str] = {}
+    used: set[str] = set()
+    for name in sorted(world.objects):
+        # a prefix keeps objects apart from predicate and type names ("faucet", "knife")
+        ident = "o_" + (re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_") or "obj")
+        base, n = ident, 2
+        while ident in used:
+            ident, n = f"{base}_{n}", n + 1
+        used.add(ident)
+        result[name] = ident
+    return result
+
+
+def _goal(fact: tuple[str, str, str | None], world: WorldState, ids: dict[str, str]) -> str:
+    predicate, target, place = fact
+    x = ids[target]
+    p = ids[place] if place else ""
+    if predicate == "at":
+        return f"(or (inside {x} {p}) (ontop {x} {p}))"
+    if predicate == "returned":
+        home = world.origin.get(target)
+        if home is None:
+            return "(and)"
+        relation = "inside" if home[0] == "in" else "ontop"
+        return f"({relation} {x} {ids[home[1]]})"
+    simple = {"in": f"(inside {x} {p})", "on": f"(ontop {x} {p})", "open": f"(opened {x})",
+              "closed": f"(not (opened {x}))", "switched_on": f"(switchedon {x})",
+              "switched_off": f"(not (switchedon {x}))", "held": f"(holding {x})"}
+    if predicate in simple:
+        return simple[predicate]
+    return f"({_FACT[predicate]} {x})"
+
+
+def problem_text(world: WorldState, facts: Sequence[tuple[str, str, str | None]],
+                 banned: frozenset[str] = frozenset()) -> str:
+    ids = identifiers(world)
+    init: list[str] = []
+    for name, obj in world.objects.items():
+        for flag in _FLAGS:
+            if flag in obj.affordances and not (flag == "movable" and name in banned):
+                init.append(f"({flag} {ids[name]})")
+        if "sink" in name.lower():
+            init.append(f"(basin {ids[name]})")
+    for name, (relation, place) in world.location.items():
+        init.append(f"({'inside' if relation == 'in' else 'ontop'} {ids[name]} {ids[place]})")
+    init += [f"(opened {ids[n]})" for n in world.opened]
+    init += [f"(switchedon {ids[n]})" for n in world.switched_on]
+    init += [f"(found {ids[n]})" for n in world.found]
+    init += [f"({_FACT[f]} {ids[n]})" for f, n in world.facts if f in _FACT]
+    init.append(f"(holding {ids[world.held]})" if world.held else "(handempty)")
+    goals = " ".join(_goal(fact, world, ids) for fact in facts)
+    objects = " ".join(sorted(ids.values()))
+    return (f"(define (problem alignbot-task) (:domain alignbot-household)\n"
+            f"  (:objects {objects} - item)\n  (:init {' '.join(sorted(init))})\n"
+            f"  (:goal (and {goals})))\n")
+
+
+def actions_from_pddl(steps: Sequence[tuple[str, Sequence[str]]], world: WorldState,
+                      wait_minutes: str = "5") -> list[Action]:
+    """Map PDDL plan steps back to vocabulary actions with scene names."""
+    names = {ident: name for name, ident in identifiers(world).items()}
+    actions = []
+    for verb, args in steps:
+        scene_args = [names.get(a, a) for a in args]
+        if verb == "wait":
+            scene_args = [wait_minutes]
+        elif verb == "cut":
+            scene_args = scene_args[:1]
+        actions.append(Action(action=verb, args=tuple(scene_args)))
+    return actions

@@ -1,0 +1,83 @@
+"""Reading an observation: the scene file of DESIGN.md and an optional image, checked.
+
+Every problem is one line naming the file and what is wrong with it: a missing file, bad
+JSON, an object without a name, two objects with the same name, an unreadable image.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from pydantic import ValidationError
+
+from alignbot.errors import InputError
+from alignbot.types import Scene
+
+
+def _first_error(error: ValidationError) -> str:
+    item = error.errors()[0]
+    where = ".".join(str(p) for p in item.get("loc", ()))
+    message = str(item.get("msg", "invalid value")).removeprefix("Value error, ")
+    return f"{where}: {message}" if where else message
+
+
+def scene_from_data(data: Any, source: str = "scene") -> Scene:
+    if not isinstance(data, dict):
+        raise InputError(f"{source}: a scene must be a JSON object with an \"objects\" list")
+    objects = data.get("objects", [])
+    if not isinstance(objects, list):
+        raise InputError(f'{source}: "objects" must be a list')
+    for index, obj in enumerate(objects):
+        if not isinstance(obj, dict):
+            raise InputError(f"{source}: object {index + 1} must be a JSON object")
+        name = obj.get("name")
+        if not isinstance(name, str) or not name.strip():
+            raise InputError(f'{source}: object {index + 1} has no "name"')
+    try:
+        scene = Scene.model_validate(data)
+    except ValidationError as error:
+        raise InputError(f"{source}: {_first_error(error)}") from None
+    seen: dict[str, str] = {}
+    for obj in scene.objects:
+        key = obj.name.lower()
+        if key in seen:
+            raise InputError(f'{source}: two objects are named "{obj.name}"; names must be unique')
+        seen[key] = obj.name
+    return scene
+
+
+def load_scene(path: str | Path) -> Scene:
+    """Read and check a scene file; a relative ``image`` is resolved against the file."""
+    file = Path(path).expanduser()
+    if not file.is_file():
+        raise InputError(f"scene file {file} does not exist")
+    try:
+        data = json.loads(file.read_text(encoding="utf-8"))
+    except json.JSONDecodeError as error:
+        raise InputError(f"{file}: bad JSON at line {error.lineno} column {error.colno}: {error.msg}") from None
+    except UnicodeDecodeError:
+        raise InputError(f"{file}: not a UTF-8 text file") from None
+    scene = scene_from_data(data, str(file))
+    if scene.image:
+        image = Path(scene.image).expanduser()
+        if not image.is_absolute():
+            image = file.parent / image
+        scene.image = str(check_image(image))
+    return scene
+
+
+def check_image(path: str | Path) -> Path:
+    """The image path, after checking the file exists and is a readable image."""
+    file = Path(path).expanduser()
+    if not file.is_file():
+        raise InputError(f"image {file} does not exist")
+    from PIL import Image, UnidentifiedImageError
+
+    try:
+        with Image.open(file) as image:
+            image.verify()
+    except (UnidentifiedImageError, OSError, SyntaxError):
+        raise InputError(f"image {file} is not a readable image") from None
+    return file

@@ -1,0 +1,294 @@
+"""Task methods for the household domain, planned by GTPyhop (hierarchical task networks).
+
+Goal facts such as ``("at", "milk", "fridge")`` or ``("heated", "pot")`` become GTPyhop tasks;
+each method decomposes one fact into the steps the world model needs (reach into a closed
+container, free the single hand, find, grab, put), with alternatives GTPyhop backtracks over
+(heat on the stove, else in the microwave). The actions are the world model's own transitions,
+so a plan GTPyhop returns executes in the validator as it is.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import threading
+from collections.abc import Callable, Sequence
+from functools import lru_cache
+from typing import Any
+
+from alignbot.domain.vocabulary import ACTIONS
+from alignbot.domain.world import WorldState, apply
+from alignbot.types import Action
+
+Task = tuple[Any, ...]
+_LOCK = threading.Lock()
+WAIT_MINUTES = "5"
+
+
+def _gtpyhop() -> Any:
+    # GTPyhop prints a banner on import; keep library output off the user's terminal
+    with contextlib.redirect_stdout(io.StringIO()):
+        import gtpyhop
+    return gtpyhop
+
+
+# --- actions ---------------------------------------------------------------------------------
+def _make_action(verb: str) -> Callable[..., Any]:
+    def action(state: Any, *args: str) -> Any:
+        following, problem = apply(state.w, Action(action=verb, args=tuple(args)))
+        if problem is not None:
+            return False
+        state.w = following
+        return state
+
+    action.__name__ = verb
+    return action
+
+
+# --- helpers ---------------------------------------------------------------------------------
+def _w(state: Any) -> WorldState:
+    return state.w  # type: ignore[no-any-return]
+
+
+def _usable(state: Any, name: str) -> bool:
+    return name not in state.banned
+
+
+def _first(state: Any, flag: str, exclude: Sequence[str] = ()) -> list[str]:
+    w = _w(state)
+    names = [n for n, o in w.objects.items() if flag in o.affordances and n not in exclude]
+    return sorted(names, key=lambda n: (not _usable(state, n), n))
+
+
+def _put_verb(w: WorldState, place: str, relation: str) -> str:
+    if relation == "in":
+        return "putin"
+    if relation == "on":
+        return "puton"
+    if w.has("container", place) and (w.has("openable", place) or not w.has("surface", place)):
+        return "putin"
+    return "puton"
+
+
+# --- helper tasks ----------------------------------------------------------------------------
+def t_goto(state: Any, x: str) -> list[Task]:
+    return [] if x in _w(state).found else [("find", x)]
+
+
+def t_reach(state: Any, x: str) -> list[Task]:
+    closed = _w(state).enclosing_closed(x)
+    return [] if closed is None else [("t_goto", closed), ("open", closed), ("t_reach", x)]
+
+
+def t_free_hand(state: Any) -> list[Task]:
+    w = _w(state)
+    if w.held is None:
+        return []
+    held = w.held
+    home = w.origin.get(held)
+    if home is not None:
+        return [("t_place", held, home[1], home[0])]
+    surfaces = _first(state, "surface")
+    return [("t_place", held, surfaces[0], "on")] if surfaces else []
+
+
+def t_fetch(state: Any, x: str) -> list[Task]:
+    if _w(state).held == x:
+        return []
+    return [("t_free_hand",), ("t_reach", x), ("t_goto", x), ("grab", x)]
+
+
+def t_place(state: Any, x: str, place: str, relation: str) -> list[Task]:
+    w = _w(state)
+    verb = _put_verb(w, place, relation)
+    steps: list[Task] = [("t_fetch", x), ("t_reach", place), ("t_goto", place)]
+    if verb == "putin" and w.has("openable", place):
+        steps.append(("g_open", place))
+    return [*steps, (verb, x, place)]
+
+
+# --- goal tasks ------------------------------------------------------------------------------
+def g_at(state: Any, x: str, place: str) -> list[Task]:
+    return [] if _w(state).is_at(x, place) else [("t_place", x, place, "at")]
+
+
+def g_in(state: Any, x: str, place: str) -> list[Task]:
+    done = _w(state).location.get(x) == ("in", place)
+    return [] if done else [("t_place", x, place, "in")]
+
+
+def g_on(state: Any, x: str, place: str) -> list[Task]:
+    done = _w(state).location.get(x) == ("on", place)
+    return [] if done else [("t_place", x, place, "on")]
+
+
+def g_open(state: Any, x: str) -> list[Task]:
+    return [] if _w(state).is_open(x) else [("t_reach", x), ("t_goto", x), ("open", x)]
+
+
+def g_closed(state: Any, x: str) -> list[Task]:
+    return [("t_goto", x), ("close", x)] if _w(state).is_open(x) else []
+
+
+def g_switched_on(state: Any, x: str) -> list[Task]:
+    w = _w(state)
+    if x in w.switched_on:
+        return []
+    steps: list[Task] = [("t_goto", x)]
+    if w.has("openable", x) and w.is_open(x):
+        steps.append(("close", x))
+    return [*steps, ("switchon", x)]
+
+
+def g_switched_off(state: Any, x: str) -> list[Task]:
+    return [("t_goto", x), ("switchoff", x)] if x in _w(state).switched_on else []
+
+
+def g_held(state: Any, x: str) -> list[Task]:
+    return [("t_fetch", x)]
+
+
+def g_returned(state: Any, x: str) -> list[Task]:
+    w = _w(state)
+    home = w.origin.get(x)
+    if home is None or w.location.get(x) == home:
+        return []
+    return [("t_fetch", x), ("t_reach", home[1]), ("t_goto", home[1]),
+            *([("g_open", home[1])] if w.has("openable", home[1]) else []),
+            ("putback", x, home[1])]
+
+
+def g_cut(state: Any, x: str) -> list[Task] | bool:
+    w = _w(state)
+    if w.has_fact("cut", x):
+        return []
+    knives = [k for k in _first(state, "knife") if _usable(state, k)]
+    if not knives:
+        return False
+    knife = w.held if w.held in knives else knives[0]
+    return [("t_fetch", knife), ("t_reach", x), ("t_goto", x), ("cut", x)]
+
+
+def _heat_on_stove(state: Any, x: str) -> list[Task] | bool:
+    w = _w(state)
+    stoves = [s for s in _first(state, "heater") if w.has("surface", s) and _usable(state, s)]
+    if not stoves:
+        return False
+    stove = stoves[0]
+    vessel = x
+    if not w.has("fillable", x) and not w.has("container", x):
+        where = w.location.get(x)
+        inside = where[1] if where and where[0] == "in" else None
+        if inside and w.has("fillable", inside):
+            vessel = inside
+        else:
+            pots = [p for p in _first(state, "fillable") if w.has("container", p)
+                    and w.has("movable", p) and _usable(state, p)
+                    and any(k in p for k in ("pan", "pot"))]
+            if not pots:
+                return False
+            vessel = pots[0]
+    steps: list[Task] = []
+    if vessel != x:
+        steps.append(("g_in", x, vessel))
+    return [*steps, ("g_at", vessel, stove), ("g_switched_on", stove), ("wait", WAIT_MINUTES)]
+
+
+def _heat_self(state: Any, x: str) -> list[Task] | bool:
+    w = _w(state)
+    if not (w.has("heater", x) and w.has("fillable", x)):
+        return False
+    return [("g_switched_on", x), ("wait", WAIT_MINUTES)]
+
+
+def _heat_in_appliance(state: Any, x: str) -> list[Task] | bool:
+    w = _w(state)
+    ovens = [o for o in _first(state, "heater") if w.has("container", o) and _usable(state, o)]
+    if not ovens or w.has("heater", x):
+        return False
+    oven = ovens[0]
+    steps: list[Task] = [("g_in", x, oven)]
+    if w.has("openable", oven):
+        steps.append(("t_close_now", oven))
+    return [*steps, ("g_switched_on", oven), ("wait", WAIT_MINUTES)]
+
+
+def t_close_now(state: Any, x: str) -> list[Task]:
+    return g_closed(state, x)
+
+
+def g_heated(state: Any, x: str) -> list[Task] | bool:
+    return [] if _w(state).has_fact("heated", x) else [("t_heat", x)]
+
+
+def g_filled(state: Any, x: str) -> list[Task] | bool:
+    w = _w(state)
+    if w.has_fact("filled", x):
+        return []
+    faucets = _first(state, "faucet")
+    sinks = [n for n in w.objects if "sink" in n.lower()]
+    if not faucets or not sinks:
+        return False
+    return [("g_in", x, sinks[0]), ("g_switched_on", faucets[0]), ("g_switched_off", faucets[0])]
+
+
+def g_boiled(state: Any, x: str) -> list[Task] | bool:
+    if _w(state).has_fact("boiled", x):
+        return []
+    return [("g_filled", x), ("t_heat", x)]
+
+
+def g_brewed(state: Any, x: str) -> list[Task] | bool:
+    w = _w(state)
+    if w.has_fact("brewed", x):
+        return []
+    machines = [m for m in _first(state, "brewer") if _usable(state, m)]
+    if not machines:
+        return False
+    return [("g_at", x, machines[0]), ("g_switched_on", machines[0]), ("wait", "2")]
+
+
+_GOAL_METHODS: dict[str, Sequence[Callable[..., Any]]] = {
+    "t_goto": [t_goto], "t_reach": [t_reach], "t_free_hand": [t_free_hand],
+    "t_fetch": [t_fetch], "t_place": [t_place], "t_close_now": [t_close_now],
+    "t_heat": [_heat_self, _heat_on_stove, _heat_in_appliance],
+    "g_at": [g_at], "g_in": [g_in], "g_on": [g_on], "g_open": [g_open], "g_closed": [g_closed],
+    "g_switched_on": [g_switched_on], "g_switched_off": [g_switched_off], "g_held": [g_held],
+    "g_returned": [g_returned], "g_cut": [g_cut], "g_heated": [g_heated],
+    "g_filled": [g_filled], "g_boiled": [g_boiled], "g_brewed": [g_brewed],
+}
+
+
+@lru_cache(maxsize=1)
+def household_domain() -> Any:
+    """The GTPyhop domain, built once per process (it is immutable after this)."""
+    gtpyhop = _gtpyhop()
+    with _LOCK, contextlib.redirect_stdout(io.StringIO()):
+        domain = gtpyhop.Domain("alignbot_household")
+        gtpyhop.declare_actions(*(_make_action(verb) for verb in ACTIONS if verb != "done"))
+        for task, methods in _GOAL_METHODS.items():
+            gtpyhop.declare_task_methods(task, *methods)
+    return domain
+
+
+def goal_task(fact: tuple[str, str, str | None]) -> Task:
+    predicate, target, place = fact
+    return (f"g_{predicate}", target, place) if place is not None else (f"g_{predicate}", target)
+
+
+def find_plan(
+    world: WorldState, facts: Sequence[tuple[str, str, str | None]], banned: frozenset[str],
+    timeout_ms: int = 2000,
+) -> list[Action] | None:
+    """Steps reaching ``facts`` in order from ``world``, or None when no decomposition works."""
+    gtpyhop = _gtpyhop()
+    domain = household_domain()
+    state = gtpyhop.State("s", w=world, banned=banned)
+    todo = [goal_task(fact) for fact in facts]
+    with contextlib.redirect_stdout(io.StringIO()):
+        session = gtpyhop.PlannerSession(domain=domain, verbose=0, structured_logging=False)
+        result = session.find_plan(state, todo, timeout_ms=timeout_ms)
+    plan = getattr(result, "plan", None)
+    if not getattr(result, "success", False) or plan is None or plan is False:
+        return None
+    return [Action(action=step[0], args=tuple(str(a) for a in step[1:])) for step in plan]

@@ -1,0 +1,194 @@
+"""The offline planner: task library goals, honoured cue constraints, HTN planning, validation.
+
+1. The goal comes from the task library; a request it cannot read falls back on the end state
+   of the best retrieved case; otherwise the answer is a clear "cannot plan this".
+2. Choices the goal leaves open ("a drink", "the bowl" among two bowls) are made by the cue
+   constraints: prefer, avoid, identify, place, keep-apart.
+3. Constraints that ask for an end state (switch the stove off, close the fridge after opening
+   it, put the knife back) become extra goals.
+4. GTPyhop decomposes the goal facts into actions; the validator checks the result.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+from typing import ClassVar
+
+from alignbot.domain.constraints import apply_identities, effect_holds, matching
+from alignbot.domain.goals import Binding, Goal, ObjectQuery, bindings, candidates, ground
+from alignbot.domain.program import format_program
+from alignbot.domain.validator import ValidationReport, simulate, validate
+from alignbot.domain.world import WorldState, resolve_args, world_from_scene
+from alignbot.planning.base import PlanRequest
+from alignbot.planning.htn import find_plan
+from alignbot.planning.tasks import Placement, read_task
+from alignbot.types import Action, Constraint, PlanResult, RetrievedCase
+
+logger = logging.getLogger(__name__)
+
+Fact = tuple[str, str, str | None]
+_EFFECT_FACT = {"switchoff": "switched_off", "close": "closed", "switchon": "switched_on",
+                "open": "open", "putback": "returned"}
+_MAX_BINDINGS = 12
+
+
+def placement_for(world: WorldState, constraints: Sequence[Constraint]) -> Placement:
+    """Where this member wants each object: a rule naming it, else one for its category."""
+    rules = [c for c in constraints if c.type == "place" and c.obj]
+
+    def place(name: str) -> str | None:
+        category = world.objects[name].category
+        fallback = None
+        for rule in reversed(rules):  # later reminders win
+            homes = [h for h in candidates(world, ObjectQuery(text=rule.obj or "")) if h != name]
+            if not homes:
+                continue
+            subjects = matching(world, rule.subject)
+            if name in subjects:
+                return homes[0]
+            if fallback is None and category and any(
+                world.objects[s].category == category for s in subjects if s != name
+            ):
+                fallback = homes[0]
+        return fallback
+
+    return place
+
+
+def _binding_cost(binding: Binding, world: WorldState, constraints: Sequence[Constraint]) -> float:
+    cost = 0.0
+    chosen = set(binding.values())
+    for c in constraints:
+        if c.type == "avoid":
+            cost += 100 * len(chosen & matching(world, c.subject))
+        elif c.type == "prefer":
+            pool = matching(world, c.obj) if c.obj else set()
+            wanted = matching(world, c.subject)
+            cost += 10 * len((chosen & pool) - wanted)
+            cost -= len(chosen & wanted)
+        elif c.type == "place":
+            homes = matching(world, c.obj)
+            cost -= 2 * len(chosen & homes)
+            cost += 5 * len(chosen & matching(world, c.instead_of))
+        elif c.type == "keep_apart":
+            cost += 20 * len(chosen & matching(world, c.obj)) * bool(chosen & matching(world, c.subject))
+    return cost
+
+
+def _end_facts(world: WorldState, constraints: Sequence[Constraint]) -> list[Fact]:
+    facts: list[Fact] = []
+    for c in constraints:
+        if c.type == "require_at_end" and c.action in _EFFECT_FACT:
+            for name in sorted(matching(world, c.subject)):
+                if c.action == "putback" or effect_holds(world, c.action, name, world) is not None:
+                    facts.append((_EFFECT_FACT[c.action], name, None))
+    return facts
+
+
+def _after_facts(world: WorldState, steps: Sequence[Action], constraints: Sequence[Constraint],
+                 final: WorldState) -> list[Fact]:
+    """require_after: the plan did the trigger, so the follow-up's effect must hold at the end."""
+    facts: list[Fact] = []
+    for c in constraints:
+        if c.type != "require_after" or c.action not in _EFFECT_FACT:
+            continue
+        triggers = matching(world, c.trigger_subject or c.subject)
+        if not any(s.action == c.trigger and set(s.args) & triggers for s in steps):
+            continue
+        for name in sorted(matching(world, c.subject)):
+            if effect_holds(final, c.action, name, world) is False:
+                facts.append((_EFFECT_FACT[c.action], name, None))
+    return facts
+
+
+def _goal_from_case(cases: Sequence[RetrievedCase], world: WorldState) -> list[Fact]:
+    """The end state the best retrieved case reached, replayed in this scene."""
+    for retrieved in sorted(cases, key=lambda r: (-r.weight, -r.similarity)):
+        steps = []
+        for step in retrieved.case.plan:
+            if step.action == "done":
+                continue
+            resolved, _ = resolve_args(world, step)
+            if resolved is None:
+                break
+            steps.append(resolved)
+        else:
+            _, final, failure = simulate(world, steps)
+            if failure is None and steps:
+                facts: list[Fact] = [("at", x, p) for x, (_, p) in final.location.items()
+                                     if world.location.get(x, (None, None))[1] != p]
+                facts += [(f, x, None) for f, x in sorted(final.facts - world.facts)]
+                facts += [("open", x, None) for x in sorted(final.opened - world.opened)]
+                facts += [("closed", x, None) for x in sorted(world.opened - final.opened)]
+                facts += [("switched_on", x, None) for x in sorted(final.switched_on - world.switched_on)]
+                facts += [("switched_off", x, None) for x in sorted(world.switched_on - final.switched_on)]
+                if facts:
+                    return facts
+    return []
+
+
+class SymbolicPlanner:
+    """Plans offline with the task library and GTPyhop; honours every structured cue."""
+
+    name: ClassVar[str] = "symbolic"
+
+    def __init__(self, timeout_ms: int = 2000, **_: object) -> None:
+        self.timeout_ms = timeout_ms
+
+    def plan(self, request: PlanRequest) -> PlanResult:
+        result = PlanResult(user=request.user, task=request.task, cues=request.cues,
+                            cases=request.cases, planner=self.name)
+        if request.scene is None or not request.scene.objects:
+            result.error = "the symbolic planner needs a scene: pass --scene FILE with the objects"
+            return result
+        constraints = [cue.constraint for cue in request.cues if cue.constraint]
+        world = apply_identities(world_from_scene(request.scene), constraints)
+        reading = read_task(request.task, world, placement_for(world, constraints))
+        goal: Goal | None = reading.goal if reading.ok else None
+        if goal is None:
+            facts = _goal_from_case(request.cases, world)
+            if not facts:
+                reason = "; ".join(reading.problems) or "the task names nothing to do"
+                result.error = f"cannot plan this: {reason}"
+                return result
+            return self._finish(result, world, [facts], None, constraints)
+        options = sorted(bindings(world, goal), key=lambda b: _binding_cost(b, world, constraints))
+        groundings = [ground(world, goal, b) for b in options[:_MAX_BINDINGS]] or [ground(world, goal, {})]
+        return self._finish(result, world, groundings, goal, constraints)
+
+    def _finish(self, result: PlanResult, world: WorldState, groundings: list[list[Fact]],
+                goal: Goal | None, constraints: Sequence[Constraint]) -> PlanResult:
+        best: tuple[list[Action], ValidationReport] | None = None
+        banned = frozenset().union(*(matching(world, c.subject) for c in constraints
+                                     if c.type == "avoid"))
+        for facts in groundings:
+            steps = self._plan_facts(world, facts + _end_facts(world, constraints), banned,
+                                     constraints)
+            if steps is None:
+                continue
+            plan = [*steps, Action(action="done")]
+            report = validate(plan, world, goal=goal, constraints=constraints, task=result.task)
+            if best is None or len(report.violations) < len(best[1].violations):
+                best = (plan, report)
+            if report.valid:
+                break
+        if best is None:
+            result.error = "cannot plan this: no sequence of actions reaches the goal in this scene"
+            return result
+        result.plan, report = best
+        result.program = format_program(result.task, result.plan)
+        result.valid = report.valid
+        result.violations = report.violations
+        return result
+
+    def _plan_facts(self, world: WorldState, facts: list[Fact], banned: frozenset[str],
+                    constraints: Sequence[Constraint]) -> list[Action] | None:
+        steps = find_plan(world, facts, banned, self.timeout_ms)
+        if steps is None:
+            return None
+        _, final, failure = simulate(world, steps)
+        extra = _after_facts(world, steps, constraints, final) if failure is None else []
+        if extra:
+            steps = find_plan(world, facts + extra, banned, self.timeout_ms) or steps
+        return steps
