@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from alignbot.cli import dialogue_cmds, memory_cmds, run_cmds
+from alignbot.cli import dialogue_cmds, memory_cmds, run_cmds, train_cmds, web_cmds
 from alignbot.cli.common import Globals
 from alignbot.errors import AlignbotError
 
@@ -36,6 +36,8 @@ def main(
 dialogue_cmds.register(app)
 memory_cmds.register(app)
 run_cmds.register(app)
+train_cmds.register(app)
+web_cmds.register(app)
 
 
 def run() -> None:

@@ -19,6 +19,7 @@ from alignbot.planning.base import PLANNERS, Attempt, Planner, PlanRequest
 from alignbot.reminders.base import INTERPRETERS, ReminderInterpreter
 from alignbot.reminders.supersede import superseded_by
 from alignbot.retrieval.config import RetrievalConfig
+from alignbot.retrieval.index import CaseIndex
 from alignbot.retrieval.retriever import CaseRetriever
 from alignbot.types import (
     Case,
@@ -65,7 +66,7 @@ class Assistant:
         self.interpreter: ReminderInterpreter = INTERPRETERS.create(
             self.config.interpreter, **opts.get("interpreter", {}))
         self.retriever = CaseRetriever(self.config.retrieval)
-        self._index = None
+        self._index: CaseIndex | None = None
         self._index_revision: int | None = None
 
     # --- reminders -------------------------------------------------------------------------
@@ -90,11 +91,16 @@ class Assistant:
     def plan(self, user: str, task: str, scene: Scene | None, image: Path | None = None) -> Turnout:
         user, task = _required(user, "user"), _required(task, "task")
         dialogue = self.store.start_dialogue(user, task, scene, image)
-        cases = self._retrieve(user, task)
+        cases = self.retrieve(user, task)
         self.store.set_dialogue_cases(dialogue.id, [c.case.id for c in cases])
         result = self._plan(user, task, scene, image, cases, previous=[])
         self._record_plan(dialogue.id, result)
         return Turnout(dialogue=self.store.dialogue(dialogue.id) or dialogue, result=result)
+
+    def propose(self, user: str, task: str, scene: Scene | None,
+                image: Path | None = None) -> PlanResult:
+        """A first plan without recording anything (what evaluations judge)."""
+        return self._plan(user, task, scene, image, self.retrieve(user, task), previous=[])
 
     def feedback(self, dialogue_id: str, text: str) -> Turnout:
         """The member corrects the last plan: store the reminder, lower the cases, re-plan."""
@@ -104,7 +110,7 @@ class Assistant:
                                turn_id=turn.id)
         self._update_cases(dialogue, success=False)
         image = self.store.image_path(dialogue.image_hash) if dialogue.image_hash else None
-        cases = self._retrieve(dialogue.user, dialogue.task)
+        cases = self.retrieve(dialogue.user, dialogue.task)
         result = self._plan(dialogue.user, dialogue.task, dialogue.scene, image, cases,
                             previous=self._attempts(dialogue.id))
         self.store.set_dialogue_cases(dialogue.id, [c.case.id for c in cases])
@@ -124,6 +130,9 @@ class Assistant:
                                        scene=dialogue.scene.scene if dialogue.scene else None)
         self.store.add_case(case)
         self.store.close_dialogue(dialogue.id, "approved", plan)
+        if self._index is not None:  # keep the live index in step instead of rebuilding it
+            self._index.add(case)
+            self._index_revision = self.store.case_revision()
         return case
 
     def abandon(self, dialogue_id: str) -> None:
@@ -144,7 +153,7 @@ class Assistant:
                               cases=cases, previous=previous, notes=notes)
         return self.planner.plan(request)
 
-    def _retrieve(self, user: str, task: str) -> list[RetrievedCase]:
+    def retrieve(self, user: str, task: str) -> list[RetrievedCase]:
         if not self.config.use_cases:
             return []
         revision = self.store.case_revision()
@@ -158,7 +167,11 @@ class Assistant:
     def _update_cases(self, dialogue: Dialogue, success: bool) -> None:
         used = [case for cid in dialogue.case_ids if (case := self.store.case(cid)) is not None]
         if used:
-            self.store.update_case_stats(self.retriever.updates_for(used, success))
+            updates = self.retriever.updates_for(used, success)
+            self.store.update_case_stats(updates)
+            if self._index is not None:
+                self._index.apply_updates(updates)
+                self._index_revision = self.store.case_revision()
 
     def _record_plan(self, dialogue_id: str, result: PlanResult) -> None:
         text = result.error or ("" if result.valid else "; ".join(map(str, result.violations)))

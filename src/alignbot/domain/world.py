@@ -15,8 +15,8 @@ from alignbot.domain.matching import object_tokens
 from alignbot.domain.vocabulary import ACTIONS
 from alignbot.types import Action, Scene, SceneObject
 
-_IN_WORDS = ("in ", "inside ", "in the ", "inside the ")
-_ON_WORDS = ("on ", "on the ", "on top of ")
+_IN_WORDS = ("inside the ", "inside of ", "inside ", "in the ", "in ")  # longest first
+_ON_WORDS = ("on top of the ", "on top of ", "on the ", "on ")
 
 
 @dataclass(frozen=True)

@@ -12,13 +12,15 @@ DEFAULT_HOME = "~/.alignbot"
 
 
 def resolve_home(value: str | Path | None = None) -> Path:
-    """The data home: ``value``, else ``$ALIGNBOT_HOME``, else ``~/.alignbot``; created if missing."""
+    """``value``, else ``$ALIGNBOT_HOME``, else ``~/.alignbot``; created when missing."""
     raw = value if value is not None and str(value).strip() else None
     if raw is None:
         raw = os.environ.get(HOME_ENV, "").strip() or DEFAULT_HOME
     home = Path(raw).expanduser()
     if home.exists() and not home.is_dir():
-        raise InputError(f"data home {home} is a file, not a folder: pass --home DIR or set {HOME_ENV}")
+        raise InputError(
+            f"data home {home} is a file, not a folder: pass --home DIR or set {HOME_ENV}"
+        )
     try:
         home.mkdir(parents=True, exist_ok=True)
     except OSError as exc:

@@ -42,7 +42,7 @@ def image_suffix(data: bytes, label: str = "the data") -> str:
             image_format = image.format or ""
             image.verify()
     except Exception as exc:  # Pillow raises many types (OSError, SyntaxError, ValueError ...)
-        raise InputError(f"{label} is not a readable image ({exc}): give a PNG or JPEG file") from exc
+        raise InputError(f"{label} is not a readable image ({exc}): give a PNG or JPEG") from exc
     return _SUFFIXES.get(image_format, "." + image_format.lower() if image_format else ".img")
 
 
@@ -121,4 +121,6 @@ class ImageStore:
         return path
 
     def __contains__(self, digest: object) -> bool:
-        return isinstance(digest, str) and bool(_HASH.match(digest)) and self.find(digest) is not None
+        if not (isinstance(digest, str) and _HASH.match(digest)):
+            return False
+        return self.find(digest) is not None

@@ -113,13 +113,12 @@ INSERT INTO counters (name, value) VALUES ('case_revision', 0);
 -- one row per imported authors' record (stable content hash), written in the same transaction
 -- as what the record produced, so re-importing a file skips what is already there
 CREATE TABLE record_imports (
-    hash        TEXT PRIMARY KEY,
-    kind        TEXT NOT NULL CHECK (kind IN ('correction', 'final')),
-    source      TEXT NOT NULL,
-    dialogue_id TEXT REFERENCES dialogues (id),
-    reminder_id TEXT,
-    case_id     TEXT,
-    imported_at TEXT NOT NULL
+    hash          TEXT PRIMARY KEY,
+    kind          TEXT NOT NULL,
+    source        TEXT NOT NULL,
+    dialogue_id   TEXT REFERENCES dialogues (id),
+    produced_json TEXT NOT NULL DEFAULT '{}',
+    imported_at   TEXT NOT NULL
 );
 """
 

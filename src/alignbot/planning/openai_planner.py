@@ -66,15 +66,24 @@ class OpenAIPlanner:
         backoff_s: float = 1.0,
         goal: GoalHook | None = None,
         client: ChatClient | None = None,
+        **ignored: object,
     ) -> None:
+        if ignored:  # the CLI hands every backend of a kind the same options
+            log.debug("openai planner ignores options: %s", ", ".join(sorted(ignored)))
         if max_rounds < 1:
             raise InputError(f"max_rounds must be at least 1, got {max_rounds}")
         self.max_rounds = max_rounds
         self.goal = goal  # task -> Goal, when the caller can derive one
         self.client = client or ChatClient(
             client_config(
-                model=model, temperature=temperature, max_tokens=max_tokens, base_url=base_url,
-                api_key=api_key, timeout_s=timeout_s, max_retries=max_retries, backoff_s=backoff_s,
+                model=model,
+                temperature=temperature,
+                max_tokens=max_tokens,
+                base_url=base_url,
+                api_key=api_key,
+                timeout_s=timeout_s,
+                max_retries=max_retries,
+                backoff_s=backoff_s,
             )
         )
 
@@ -88,14 +97,19 @@ class OpenAIPlanner:
         for number in range(1, self.max_rounds + 1):
             answer = self.client.complete(messages)
             current = self._judge(answer, request)
-            log.info("openai planner round %d: %s", number,
-                     "valid" if current.valid else f"{len(current.violations)} problem(s)")
+            log.info(
+                "openai planner round %d: %s",
+                number,
+                "valid" if current.valid else f"{len(current.violations)} problem(s)",
+            )
             if current.better_than(best):
                 best = current
             if current.valid:
                 break
-            messages += [{"role": "assistant", "content": answer},
-                         {"role": "user", "content": current.follow_up}]
+            messages += [
+                {"role": "assistant", "content": answer},
+                {"role": "user", "content": current.follow_up},
+            ]
         assert best is not None  # max_rounds >= 1
         return self._result(request, best)
 
@@ -104,7 +118,8 @@ class OpenAIPlanner:
         if not parsed.actions:
             problem = "; ".join(parsed.problems) or "no plan steps found"
             return _Round(
-                answer, readable=False,
+                answer,
+                readable=False,
                 violations=[Violation(code="syntax", message=f"no readable plan: {problem}")],
                 follow_up=unreadable_text(request.task, problem),
             )
@@ -115,13 +130,18 @@ class OpenAIPlanner:
         if request.scene is not None:
             constraints = [cue.constraint for cue in request.cues if cue.constraint]
             goal = self.goal(request) if self.goal else None
-            report = validate(plan, request.scene, goal=goal, constraints=constraints,
-                              task=request.task)
+            report = validate(
+                plan, request.scene, goal=goal, constraints=constraints, task=request.task
+            )
             violations += report.violations
             if len(report.resolved_plan) == len(plan):
                 plan = report.resolved_plan  # the scene's spelling of each name
-        return _Round(answer, plan=plan, violations=violations,
-                      follow_up=repair_text(violations) if violations else "")
+        return _Round(
+            answer,
+            plan=plan,
+            violations=violations,
+            follow_up=repair_text(violations) if violations else "",
+        )
 
     def _result(self, request: PlanRequest, best: _Round) -> PlanResult:
         return PlanResult(
@@ -134,6 +154,7 @@ class OpenAIPlanner:
             valid=best.valid,
             violations=best.violations,
             planner=self.name,
-            error=None if best.readable else (
-                f"the model gave no readable plan in {self.max_rounds} round(s)"),
+            error=None
+            if best.readable
+            else (f"the model gave no readable plan in {self.max_rounds} round(s)"),
         )

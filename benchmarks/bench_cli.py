@@ -1,0 +1,62 @@
+"""Start-up time of the command line with the offline defaults (wall clock, whole process).
+
+Runs `alignbot --help` and `alignbot plan` (memory cues, symbolic planner, a fresh SQLite home
+with one reminder) several times each and reports the median and max, and checks that torch is
+not imported on the plan path.
+
+    .venv/bin/python benchmarks/bench_cli.py [--repeat 7]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+CLI = [sys.executable, "-m", "alignbot.cli.main"]
+SCENE = ROOT / "examples" / "kitchen.json"
+
+
+def timed(args: list[str], home: str) -> float:
+    start = time.perf_counter()
+    subprocess.run([*CLI, "--home", home, *args], check=True, capture_output=True)
+    return time.perf_counter() - start
+
+
+def torch_imported(home: str) -> bool:
+    probe = ("import sys, runpy; sys.argv=['alignbot','--home',%r,'plan','--user','bob','--task',"
+             "'give me something to drink','--scene',%r,'--json'];\n"
+             "try:\n    runpy.run_module('alignbot.cli.main', run_name='__main__')\n"
+             "except SystemExit:\n    pass\nprint('torch' in sys.modules, file=sys.stderr)"
+             % (home, str(SCENE)))
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
+    return out.stderr.strip().endswith("True")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--repeat", type=int, default=7)
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as home:
+        subprocess.run([*CLI, "--home", home, "remind", "--user", "bob",
+                        "I'm diabetic, only sugar-free drinks for me"], check=True,
+                       capture_output=True)
+        commands = {
+            "--help": ["--help"],
+            "plan": ["plan", "--user", "bob", "--task", "give me something to drink",
+                     "--scene", str(SCENE), "--json"],
+        }
+        print(f"{'command':>8} {'median s':>9} {'max s':>7}")
+        for label, command in commands.items():
+            times = [timed(command, home) for _ in range(args.repeat)]
+            print(f"{label:>8} {statistics.median(times):>9.3f} {max(times):>7.3f}")
+        print(f"torch imported on the plan path: {torch_imported(home)}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,308 @@
+"""The authors' record files: reading them, and finding each field whatever its spelling.
+
+Keys are compared case-insensitively with spaces, underscores and hyphens equivalent
+(``normalise_key``), and the usual variants of each field are accepted (``ALIASES``). A file holds
+one record, a list of them (optionally under ``"records"``), or JSON lines; a folder is read file
+by file. Items, colours and states become a ``Scene``.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import json
+import re
+from collections.abc import Iterator
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+from alignbot.domain.program import actions_from_json, parse_program
+from alignbot.errors import InputError
+from alignbot.types import Action, Scene, SceneObject, utc_now
+
+ALIASES: dict[str, tuple[str, ...]] = {
+    "user": ("user", "user_name", "username", "user_id", "member"),
+    "time": ("time", "timestamp", "date", "datetime", "created_at"),
+    "goal": ("goal", "task", "task_description", "instruction_goal"),
+    "image": ("image", "image_path", "image_url", "img", "img_path", "photo"),
+    "items": ("items", "objects", "item_list", "object_list"),
+    "colour": ("colour", "color", "colours", "colors", "colour_of_items", "color_of_items"),
+    "state": ("state", "states", "state_of_items", "states_of_items", "item_states"),
+    "failure": ("failure_case", "failed_plan", "failure", "failed_case", "failure_plan"),
+    "instructions": (
+        "user_instruction",
+        "user_instructions",
+        "instruction",
+        "instructions",
+        "reminder",
+        "reminders",
+    ),
+    "final": ("final_correct_case", "final_plan", "correct_case", "final_case", "success_case"),
+    "scene": ("scene", "scene_name", "room"),
+}
+_KEY_TO_FIELD = {alias: name for name, aliases in ALIASES.items() for alias in aliases}
+_TIME_FORMATS = ("%Y-%m-%d %H:%M:%S", "%Y/%m/%d %H:%M:%S", "%Y/%m/%d %H:%M", "%Y-%m-%d_%H-%M-%S")
+_RELATION = re.compile(r"^(.+?)\s*(?:\bis\b|\bare\b|:|=)\s*(.+)$", re.IGNORECASE)
+_SPLIT = re.compile(r"[;,\n]+")
+_ARTICLE = re.compile(r"^(?:the|a|an)\s+", re.IGNORECASE)
+
+
+@dataclass
+class RawRecord:
+    """One record as read from a file, before interpretation."""
+
+    index: int
+    data: Any
+    source: Path
+    line: int | None = None
+
+
+# -- reading files ---------------------------------------------------------------------------
+
+
+def normalise_key(key: str) -> str:
+    """``"User Name"``, ``"user-name"``, ``"USER_NAME"`` -> ``"user_name"``."""
+    return re.sub(r"[\s_\-]+", "_", str(key).strip().lower()).strip("_")
+
+
+def _read_json(path: Path) -> tuple[list[Any], list[int] | None]:
+    """The records of one file and, for JSON lines, their line numbers."""
+    try:
+        text = path.read_text(encoding="utf-8-sig")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read the record file {path} ({exc})") from exc
+    if not text.strip():
+        return [], None
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as whole_error:
+        return _read_json_lines(path, text, whole_error)
+    if isinstance(data, dict):
+        records = data.get("records")
+        return (records if isinstance(records, list) else [data]), None
+    if isinstance(data, list):
+        return data, None
+    raise InputError(f"{path} holds a JSON {type(data).__name__}: give records (objects) or a list")
+
+
+def _read_json_lines(
+    path: Path, text: str, whole_error: json.JSONDecodeError
+) -> tuple[list[Any], list[int]]:
+    """JSON lines; when not even the first line parses, the file was meant as one JSON text."""
+    records, lines = [], []
+    for number, line in enumerate(text.splitlines(), start=1):
+        if not line.strip():
+            continue
+        try:
+            records.append(json.loads(line))
+        except json.JSONDecodeError as exc:
+            if not records:
+                where = f"{whole_error.msg} at line {whole_error.lineno} col {whole_error.colno}"
+                raise InputError(f"{path} is not valid JSON ({where})") from exc
+            raise InputError(f"{path} line {number}: not valid JSON ({exc.msg})") from exc
+        lines.append(number)
+    return records, lines
+
+
+def _files(path: Path) -> list[Path]:
+    if path.is_dir():
+        found = sorted(p for p in path.rglob("*") if p.suffix.lower() in (".json", ".jsonl"))
+        if not found:
+            raise InputError(f"no .json or .jsonl record files in {path}")
+        return found
+    if not path.exists():
+        raise InputError(f"record file {path} does not exist: check the path")
+    return [path]
+
+
+def read_records(path: Path) -> Iterator[RawRecord]:
+    for file in _files(path):
+        records, lines = _read_json(file)
+        for index, data in enumerate(records):
+            yield RawRecord(index, data, file, lines[index] if lines else None)
+
+
+# -- fields ----------------------------------------------------------------------------------
+
+
+def find_fields(data: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """Known fields by canonical name (first non-empty spelling wins), and everything else."""
+    known: dict[str, Any] = {}
+    other: dict[str, Any] = {}
+    for key, value in data.items():
+        name = _KEY_TO_FIELD.get(normalise_key(key))
+        if name is None:
+            other[normalise_key(key)] = value
+        elif _present(value) and name not in known:
+            known[name] = value
+    return known, other
+
+
+def _present(value: Any) -> bool:
+    return value is not None and value != "" and value != [] and value != {}
+
+
+def record_hash(known: dict[str, Any], other: dict[str, Any]) -> str:
+    """A stable hash of a record's content, the same whatever spelling its keys used."""
+    canonical = json.dumps([known, other], sort_keys=True, ensure_ascii=False, default=str)
+    return hashlib.sha256(canonical.encode("utf-8")).hexdigest()
+
+
+def field_text(value: Any, what: str) -> str:
+    if isinstance(value, str | int | float):
+        return str(value).strip()
+    raise ValueError(f"{what} must be text, not {type(value).__name__}")
+
+
+def field_texts(value: Any) -> list[str]:
+    """A string or a list of strings -> the non-empty strings."""
+    items = value if isinstance(value, list) else [value]
+    return [str(item).strip() for item in items if item is not None and str(item).strip()]
+
+
+def parse_time(value: Any, warnings: list[str]) -> datetime:
+    """ISO text, a few common layouts, or epoch seconds; a time without a zone is taken as UTC."""
+    if value is None:
+        return utc_now()
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        return datetime.fromtimestamp(float(value), UTC)
+    text = str(value).strip()
+    moment: datetime | None = None
+    try:
+        moment = datetime.fromisoformat(text.replace("Z", "+00:00"))
+    except ValueError:
+        for layout in _TIME_FORMATS:
+            try:
+                moment = datetime.strptime(text, layout)
+                break
+            except ValueError:
+                continue
+    if moment is None:
+        warnings.append(f"time {text!r} not understood; the import time was used")
+        return utc_now()
+    return moment if moment.tzinfo else moment.replace(tzinfo=UTC)
+
+
+def parse_plan(value: Any) -> tuple[list[Action], list[str]]:
+    """A plan given as program text, a list of lines, or plan JSON -> actions and problems."""
+    if isinstance(value, str) and value.strip().startswith("["):
+        with contextlib.suppress(json.JSONDecodeError):
+            value = json.loads(value)
+    if isinstance(value, list) and value and all(isinstance(item, dict) for item in value):
+        try:
+            return actions_from_json(value), []
+        except (KeyError, ValueError) as exc:
+            return [], [f"plan JSON not understood ({exc})"]
+    if isinstance(value, list):
+        value = "\n".join(str(item) for item in value)
+    if not isinstance(value, str):
+        return [], [f"a plan must be program text, not {type(value).__name__}"]
+    parsed = parse_program(value)
+    return parsed.actions, parsed.problems
+
+
+# -- scene -----------------------------------------------------------------------------------
+
+
+def _object(objects: dict[str, SceneObject], name: str) -> SceneObject:
+    key = name.strip().lower()
+    if key not in objects:
+        objects[key] = SceneObject(name=name.strip())
+    return objects[key]
+
+
+def _item_names(value: Any) -> list[str]:
+    if isinstance(value, str):
+        return [part.strip() for part in _SPLIT.split(value) if part.strip()]
+    if isinstance(value, dict):
+        value = list(value)
+    names = []
+    for item in value if isinstance(value, list) else [value]:
+        name = item.get("name") if isinstance(item, dict) else item
+        if name is not None and str(name).strip():
+            names.append(str(name).strip())
+    return names
+
+
+def _phrases(value: Any) -> list[str]:
+    """Split "fridge is CLOSED, stove is off and tap is on" into one phrase per relation."""
+    pieces = field_texts(value if isinstance(value, list) else _SPLIT.split(str(value)))
+    phrases = []
+    for piece in pieces:
+        parts = [part.strip() for part in re.split(r"\band\b", piece)]
+        if len(parts) > 1 and all(_RELATION.match(part) for part in parts):
+            phrases += parts
+        else:
+            phrases.append(piece)
+    return phrases
+
+
+def _pairs(value: Any, names: list[str]) -> tuple[list[tuple[str, str]], list[str]]:
+    """(object, value) pairs from a dict, a list parallel to the items, or "x is y" phrases;
+    and the phrases that named no object."""
+    if isinstance(value, dict):
+        return [(str(k), v) for k, vs in value.items() for v in field_texts(vs)], []
+    phrases = _phrases(value)
+    if (
+        isinstance(value, list)
+        and len(phrases) == len(names)
+        and not any(_RELATION.match(p) for p in phrases)
+    ):
+        return list(zip(names, phrases, strict=True)), []
+    pairs, leftover = [], []
+    for phrase in phrases:
+        match = _RELATION.match(phrase)
+        if match:
+            pairs.append((_ARTICLE.sub("", match.group(1)).strip(), match.group(2).strip()))
+            continue
+        owner = next((n for n in names if phrase.lower().endswith(" " + n.lower())), None)
+        if owner is not None:
+            pairs.append((owner, phrase[: -len(owner)].strip()))
+        elif len(names) == 1:
+            pairs.append((names[0], phrase))
+        else:
+            leftover.append(phrase)
+    return pairs, leftover
+
+
+def build_scene(known: dict[str, Any], image_text: str | None) -> Scene | None:
+    """A Scene from a record's items, colour and state (and scene name and image text)."""
+    names = _item_names(known.get("items", []))
+    objects: dict[str, SceneObject] = {}
+    for name in names:
+        _object(objects, name)
+    colours, colour_rest = _pairs(known.get("colour", []), names)
+    for name, colour in colours:
+        _object(objects, name).attributes["color"] = colour.strip().lower()
+    states, state_rest = _pairs(known.get("state", []), names)
+    for name, state in states:
+        value = state.strip().strip(".").lower()
+        obj = _object(objects, name)
+        if value and value not in obj.states:
+            obj.states.append(value)
+    leftover = "; ".join(colour_rest + state_rest) or None
+    scene_name = known["scene"].strip() if isinstance(known.get("scene"), str) else None
+    if not (objects or leftover or scene_name or image_text):
+        return None
+    return Scene(
+        scene=scene_name, image=image_text, description=leftover, objects=list(objects.values())
+    )
+
+
+def find_image(
+    known: dict[str, Any], base: Path, warnings: list[str]
+) -> tuple[str | None, Path | None]:
+    """The image text for the scene, and the local file to store by hash when there is one."""
+    if "image" not in known:
+        return None, None
+    text = field_text(known["image"], "image")
+    if re.match(r"^[a-z][a-z0-9+.-]*://", text, re.IGNORECASE) or text.startswith("data:"):
+        return text, None  # a URL: kept as text, never downloaded
+    path = Path(text).expanduser()
+    for candidate in [path] if path.is_absolute() else [base / path, Path.cwd() / path]:
+        if candidate.is_file():
+            return text, candidate
+    warnings.append(f"image {text} not found; kept as text")
+    return text, None

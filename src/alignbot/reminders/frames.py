@@ -1,0 +1,628 @@
+"""Verb-led clauses: "never give me cola", "put the mugs on the shelf", "switch the stove off".
+
+The verb picks the frame: a transfer to a person (prefer / avoid what is handed over), a use,
+a placement (place / keep_apart / put back), "keep" and "leave" with their own idioms, or a
+robot action of the vocabulary whose subordinate clauses decide between require_before,
+require_after and require_at_end.
+"""
+
+from __future__ import annotations
+
+from alignbot.reminders.lexicon import (
+    ACTION_VERBS,
+    GIVE_VERBS,
+    KNOWN_NOUNS,
+    PLACE_VERBS,
+    RECIPIENTS,
+    STATE_ACTIONS,
+    USE_VERBS,
+)
+from alignbot.reminders.modifiers import plural_np, scope_phrase
+from alignbot.reminders.morph import lemma
+from alignbot.reminders.nouns import (
+    affords,
+    clean_np,
+    derive_choice,
+    is_pronoun,
+    is_recipient,
+    resolve_one,
+)
+from alignbot.reminders.phrases import (
+    LOCATIVE,
+    NEAR,
+    Phrase,
+    split_phrase,
+    strip_recipient,
+    take_particle,
+)
+from alignbot.reminders.readings import Context, Modifier, Reading
+
+OTHER_VERBS = frozenset(
+    {
+        "wash",
+        "clean",
+        "wipe",
+        "rinse",
+        "dry",
+        "check",
+        "water",
+        "feed",
+        "stir",
+        "fill",
+        "empty",
+        "cook",
+        "heat",
+        "boil",
+        "fry",
+        "bake",
+        "warm",
+        "toast",
+        "microwave",
+        "tidy",
+        "organize",
+        "organise",
+        "sort",
+        "fold",
+        "sweep",
+        "mop",
+        "vacuum",
+        "dust",
+        "unplug",
+        "lock",
+        "unlock",
+        "knock",
+        "ask",
+        "tell",
+        "call",
+        "say",
+        "sing",
+        "play",
+        "dance",
+        "let",
+        "help",
+        "remind",
+        "carry",
+        "peel",
+        "pour",
+        "refill",
+        "drain",
+        "season",
+        "serve",
+        "wear",
+        "brush",
+        "cover",
+        "uncover",
+        "shake",
+        "squeeze",
+        "spray",
+        "mix",
+        "label",
+        "throw",
+        "recycle",
+        "hand",
+    }
+)
+ALL_VERBS = (
+    frozenset(ACTION_VERBS)
+    | GIVE_VERBS
+    | USE_VERBS
+    | PLACE_VERBS
+    | OTHER_VERBS
+    | {"keep", "leave", "avoid"}
+)
+_LEAVE_STATES = {
+    "on": "switchoff",
+    "running": "switchoff",
+    "burning": "switchoff",
+    "plugged": "switchoff",
+    "open": "close",
+    "ajar": "close",
+    "unlocked": "close",
+    "unlatched": "close",
+    "out": "putback",
+    "around": "putback",
+    "behind": "putback",
+    "everywhere": "putback",
+    "lying": "putback",
+    "unattended": "switchoff",
+}
+_KEEP_STATES = {"closed": "close", "shut": "close", "off": "switchoff", "locked": "close"}
+_AFTER_LIKE = {"after", "when"}
+
+
+def resolve(np: str, ctx: Context, flag: str | None = None) -> str:
+    """A pronoun or empty object -> what it refers to: the last thing named, else the task's.
+
+    "the right one" after "the left burner" is the right burner."""
+    if np and not is_pronoun(np):
+        return resolve_one(np, ctx.referent or (ctx.task_nouns[-1] if ctx.task_nouns else None))
+    if ctx.referent:
+        return ctx.referent
+    if flag:
+        for noun in ctx.task_nouns:
+            if affords(noun, flag, ctx.scene):
+                return noun
+    return ctx.task_nouns[-1] if ctx.task_nouns else ""
+
+
+_GENERIC = {"stuff", "thing", "something", "anything", "one", "kind", "sort", "type"}
+_PLAIN = {
+    "real",
+    "good",
+    "other",
+    "right",
+    "usual",
+    "normal",
+    "proper",
+    "same",
+    "different",
+    "else",
+    "nice",
+    "regular",
+    "best",
+    "correct",
+    "that",
+    "this",
+    "some",
+}
+
+
+def vague(np: str) -> bool:
+    """ "the real stuff", "something else", "the other one": no description to match."""
+    words = np.split()
+    return bool(words) and words[-1] in _GENERIC and all(w in _PLAIN for w in words[:-1])
+
+
+def scope_of(mods: list[Modifier]) -> str | None:
+    for mod in mods:
+        if mod.scope:
+            return mod.scope
+    return None
+
+
+def verb_frame(
+    words: list[str], mods: list[Modifier], ctx: Context, flags: set[str]
+) -> list[Reading] | None:
+    """Readings of a clause that starts with a verb; None when it does not."""
+    verb = lemma(words[0], ALL_VERBS) if words else None
+    if verb is None or _noun_use(words):
+        return None
+    rest = words[1:]
+    if verb == "keep":
+        return keep_frame(rest, mods, ctx, flags)
+    if verb == "leave":
+        return leave_frame(rest, mods, ctx, flags)
+    if (
+        verb == "let"
+        and len(rest) > 1
+        and rest[1] in {"have", "eat", "drink", "get", "take", "use", "touch"}
+    ):
+        return give_frame([rest[0], *rest[2:]], mods, ctx, flags)  # "never let Sam have X"
+    if verb == "avoid":
+        flags.add("neg")
+        inner = verb_frame(rest, mods, ctx, flags) if rest else None
+        return inner if inner else use_frame(rest, mods, ctx, flags)
+    if (verb in PLACE_VERBS and verb != "return") or verb in {"put"}:
+        return place_frame(verb, rest, mods, ctx, flags)
+    if verb in {"return", "replace"}:
+        return place_frame("put", ["back", *rest], mods, ctx, flags)
+    if verb in ACTION_VERBS and _is_action_use(verb, rest, mods, flags):
+        return action_frame(verb, rest, mods, ctx, flags)
+    if verb in GIVE_VERBS:
+        return give_frame(rest, mods, ctx, flags)
+    if verb in USE_VERBS:
+        return use_frame(rest, mods, ctx, flags)
+    if verb in ACTION_VERBS:
+        return action_frame(verb, rest, mods, ctx, flags)
+    flags.add("unmapped")
+    return []
+
+
+_NOT_AN_OBJECT = {
+    "for",
+    "please",
+    "only",
+    "is",
+    "are",
+    "was",
+    "goes",
+    "go",
+    "should",
+    "must",
+    "belongs",
+    "belong",
+    "lives",
+    "stays",
+    "and",
+    "or",
+    "not",
+    "instead",
+    "rather",
+    "with",
+    "in",
+    "on",
+    "too",
+    "as",
+    "would",
+    "will",
+    "can",
+}
+
+
+def _noun_use(words: list[str]) -> bool:
+    """ "water for me", "drinks are in the fridge": the first word is a noun, not a verb."""
+    if words[0] not in KNOWN_NOUNS and words[0].rstrip("s") not in KNOWN_NOUNS:
+        return False
+    return len(words) == 1 or words[1] in _NOT_AN_OBJECT
+
+
+def _is_action_use(verb: str, rest: list[str], mods: list[Modifier], flags: set[str]) -> bool:
+    """ "take"/"grab"/"get" are robot actions in a rule about order, a choice otherwise."""
+    if verb not in {"take", "grab", "get", "pick", "open"}:
+        return True
+    particle, _ = take_particle(rest, set(ACTION_VERBS[verb]) - {""})
+    if verb == "get" and rest[:1] and (rest[0] in RECIPIENTS or rest[0] in {"my", "his", "her"}):
+        return False  # "get me a drink": a transfer
+    if verb == "open":
+        return "neg" not in flags
+    ordered = any(
+        m.is_before or (m.connective in _AFTER_LIKE and (m.trigger or m.end)) for m in mods
+    )
+    return bool(particle) or ordered or bool(flags & {"forgot", "first", "make_sure"})
+
+
+def _mentions(ctx: Context, *nps: str | None) -> None:
+    for np in nps:
+        if np and not is_pronoun(np) and not is_recipient(np):
+            ctx.referent = np
+
+
+def give_frame(
+    rest: list[str], mods: list[Modifier], ctx: Context, flags: set[str]
+) -> list[Reading]:
+    rest, _ = strip_recipient(rest, ctx.names)
+    phrase = split_phrase(rest, keep_with=True)
+    return _choice(phrase, mods, ctx, flags)
+
+
+def use_frame(
+    rest: list[str], mods: list[Modifier], ctx: Context, flags: set[str]
+) -> list[Reading]:
+    phrase = split_phrase(rest, keep_with=True)
+    as_pp = phrase.first({"as"})
+    if as_pp:  # "do not use it as water": the thing is not what it looks like
+        subject = resolve(clean_np(phrase.text()), ctx)
+        other = clean_np(as_pp[1])
+        if not subject or not other:
+            return []
+        if "neg" in flags:
+            return [Reading("identify", subject, instead_of=other, strength=1, hint="context")]
+        return [Reading("identify", subject, obj=other, strength=1, hint="context")]
+    return _choice(phrase, mods, ctx, flags)
+
+
+def _choice(phrase: Phrase, mods: list[Modifier], ctx: Context, flags: set[str]) -> list[Reading]:
+    """prefer or avoid the object of a transfer or a use."""
+    subject = clean_np(phrase.text())
+    for_pp = phrase.first({"for", "to"})
+    if not subject and for_pp and not is_recipient(clean_np(for_pp[1])):
+        subject = clean_np(for_pp[1])
+    subject = resolve(subject, ctx)
+    if not subject or is_recipient(subject):
+        return []
+    if "neg" not in flags and vague(subject):
+        return []  # "give me the real stuff": nothing a matcher could find
+    _mentions(ctx, subject)
+    scope = scope_of(mods)
+    if "neg" in flags:
+        return [Reading("avoid", subject, scope=scope, strength=_strength(flags))]
+    as_pp = phrase.first({"as"})
+    instead = clean_np(phrase.contrast())
+    vessel = phrase.first({"in", "on", "from"})
+    if vessel and clean_np(vessel[1]).split()[-1:] and clean_np(vessel[1]).split()[-1] in _VESSELS:
+        # "bring me my tea in the blue cup": the preference is the cup, when giving tea
+        mods = [*mods, Modifier("when", scope=scope_phrase("give", _plural(subject)))]
+        subject = clean_np(vessel[1])
+    return [
+        preference(
+            subject, clean_np(as_pp[1]) if as_pp else None, instead, mods, strength=_strength(flags)
+        )
+    ]
+
+
+_VESSELS = {
+    "cup",
+    "mug",
+    "glass",
+    "bowl",
+    "plate",
+    "tumbler",
+    "saucer",
+    "tray",
+    "thermos",
+    "flask",
+    "bottle",
+    "jar",
+    "dish",
+}
+
+
+def _plural(np: str) -> str:
+    return plural_np(np)
+
+
+def preference(
+    subject: str, choice: str | None, instead: str | None, mods: list[Modifier], strength: int = 2
+) -> Reading:
+    """A prefer reading; the choice set comes from the words, the modifiers or the subject."""
+    scope = scope_of(mods)
+    want = next((m.want for m in mods if m.want), None)
+    explicit = bool(choice or want)
+    choice = choice or want
+    if scope and scope.startswith("giving ") and choice is None:
+        asked = clean_np(scope[len("giving ") :])
+        if (asked and derive_choice(subject) in {asked, None}) or asked == subject.split()[-1]:
+            choice, scope, explicit = asked, None, True
+    if choice is None:
+        choice = derive_choice(subject)
+    return Reading(
+        "prefer",
+        subject,
+        obj=choice,
+        instead_of=instead or None,
+        scope=scope,
+        strength=strength,
+        explicit_obj=explicit,
+    )
+
+
+def _strength(flags: set[str]) -> int:
+    return 1 if "complaint" in flags else 2
+
+
+def place_frame(
+    verb: str, rest: list[str], mods: list[Modifier], ctx: Context, flags: set[str]
+) -> list[Reading]:
+    particle, rest = take_particle(rest, {"back", "away", "down"})
+    phrase = split_phrase(rest, keep_with=True)
+    if phrase.first(LOCATIVE | NEAR) is None:  # "store the bleach with the food"
+        phrase = split_phrase(rest)
+    subject = resolve(clean_np(phrase.text()), ctx)
+    dest_pp = phrase.first(LOCATIVE)
+    near_pp = phrase.first(NEAR)
+    dest = clean_np(dest_pp[1]) if dest_pp else ""
+    near = clean_np(near_pp[1]) if near_pp else ""
+    if not subject:
+        return []
+    _mentions(ctx, subject)
+    scope = scope_of(mods)
+    if "neg" in flags:
+        target = dest or near
+        if not target:
+            return []
+        return [Reading("keep_apart", subject, obj=target, scope=scope, strength=_strength(flags))]
+    timed = any(m.end or m.trigger or m.is_before for m in mods) or "end" in flags
+    if particle == "back" and dest and not timed:  # "put the towels back in the closet"
+        return [
+            Reading(
+                "place",
+                subject,
+                obj=dest,
+                instead_of=clean_np(phrase.contrast()) or None,
+                scope=scope,
+                strength=_strength(flags),
+            )
+        ]
+    if particle == "back" or (particle == "away" and not dest):
+        return [require("putback", subject, mods, ctx, flags, obj=dest or None)]
+    if dest or near:
+        return [
+            Reading(
+                "place",
+                subject,
+                obj=dest or near,
+                instead_of=clean_np(phrase.contrast()) or None,
+                scope=scope,
+                strength=_strength(flags),
+            )
+        ]
+    return []
+
+
+def keep_frame(
+    rest: list[str], mods: list[Modifier], ctx: Context, flags: set[str]
+) -> list[Reading]:
+    words = list(rest)
+    state = next((w for w in reversed(words[-2:]) if w in _KEEP_STATES), None)
+    apart = words and words[-1] in {"apart", "separate", "separated", "separately"}
+    if state and not apart:
+        words.remove(state)
+        subject = resolve(clean_np(" ".join(words)), ctx)
+        return [require(_KEEP_STATES[state], subject, mods, ctx, flags)] if subject else []
+    if apart:
+        words = words[:-1]
+    phrase = split_phrase(words, keep_with=True)
+    away = phrase.first(
+        {
+            "away from",
+            "out of",
+            "off",
+            "from",
+            "separate from",
+            "far from",
+            "apart from",
+            "separately from",
+            "out of reach of",
+        }
+    )
+    subject = resolve(clean_np(phrase.text()), ctx)
+    if apart and not away and " and " in subject:
+        first, second = subject.split(" and ", 1)
+        return [Reading("keep_apart", clean_np(first), obj=clean_np(second), scope=scope_of(mods))]
+    if away and subject:
+        other = clean_np(away[1].removeprefix("reach of ").removeprefix("the reach of "))
+        _mentions(ctx, subject)
+        if is_recipient(other) and other.endswith("me"):
+            return [Reading("avoid", subject, scope=scope_of(mods))]
+        return [Reading("keep_apart", subject, obj=other, scope=scope_of(mods))]
+    return place_frame("keep", words, mods, ctx, flags)
+
+
+def leave_frame(
+    rest: list[str], mods: list[Modifier], ctx: Context, flags: set[str]
+) -> list[Reading]:
+    words = [w for w in rest if w not in {"wide", "still", "all", "completely"}]
+    if words[-1:] == ["alone"]:
+        subject = resolve(clean_np(" ".join(words[:-1])), ctx)
+        return [Reading("avoid", subject)] if subject else []
+    for i, word in enumerate(words):
+        after = words[i + 1] if i + 1 < len(words) else None
+        if word in _LEAVE_STATES and i > 0 and (after is None or after not in {"the", "a", "my"}):
+            subject = resolve(clean_np(" ".join(words[:i])), ctx)
+            if not subject or not flags & {"neg", "complaint"}:
+                return []
+            _mentions(ctx, subject)
+            action = _LEAVE_STATES[word]
+            return [require(action, subject, mods, ctx, flags | {"end"})]
+    if "complaint" in flags:  # "you left the milk on the counter": it belongs back
+        phrase = split_phrase(words, keep_with=True)
+        subject = resolve(clean_np(phrase.text()), ctx)
+        if subject and phrase.first(LOCATIVE):
+            _mentions(ctx, subject)
+            return [require("putback", subject, mods, ctx, flags | {"end"})]
+        return []
+    return place_frame("leave", words, mods, ctx, flags)
+
+
+def action_frame(
+    verb: str, rest: list[str], mods: list[Modifier], ctx: Context, flags: set[str]
+) -> list[Reading]:
+    table = ACTION_VERBS[verb]
+    particle, rest = take_particle(rest, set(table) - {""})
+    action = table.get(particle) if particle else table.get("")
+    phrase = split_phrase(rest)
+    if action is None and not phrase.head and phrase.pps and phrase.pps[0][0] in table:
+        action, phrase = table[phrase.pps[0][0]], Phrase(phrase.pps[0][1], phrase.pps[1:])
+    if action is None:
+        return []
+    flag = {
+        "open": "openable",
+        "close": "openable",
+        "switchoff": "switchable",
+        "switchon": "switchable",
+    }.get(action)
+    subject = resolve(clean_np(phrase.text()), ctx, flag)
+    if not subject:
+        return []
+    _mentions(ctx, subject)
+    if "neg" in flags:
+        return [Reading("avoid", subject, scope=scope_of(mods))]
+    return [require(action, subject, mods, ctx, flags)]
+
+
+def require(
+    action: str,
+    subject: str,
+    mods: list[Modifier],
+    ctx: Context,
+    flags: set[str],
+    obj: str | None = None,
+) -> Reading:
+    """require_before / require_after / require_at_end, from what the modifiers say."""
+    scope = scope_of(mods)
+    before = next((m for m in mods if m.is_before), None)
+    after = next((m for m in mods if m.connective in _AFTER_LIKE and m.trigger), None)
+    end = "end" in flags or any(m.end for m in mods)
+    if before is not None and before.end:
+        end, before = True, None
+    if end and after is not None and not _about(after, subject):
+        # "if you cut onions, put the knife back when you're done": a scope, not a trigger
+        scope = scope or (scope_phrase(after.verb, "") if after.verb else None)
+        after = None
+    if before is None and "first" in flags:
+        before = ctx_task_trigger(ctx) or Modifier("first")
+    if before is not None:
+        trigger, target = trigger_of(before, action, subject, ctx)
+        return Reading(
+            "require_before",
+            subject,
+            obj=obj,
+            action=action,
+            trigger=trigger,
+            trigger_subject=target,
+            scope=scope,
+        )
+    if after is not None:
+        trigger, target = trigger_of(after, action, subject, ctx)
+        return Reading(
+            "require_after",
+            subject,
+            obj=obj,
+            action=action,
+            trigger=trigger,
+            trigger_subject=target,
+            scope=scope,
+        )
+    if end or action in STATE_ACTIONS:
+        return Reading("require_at_end", subject, obj=obj, action=action, scope=scope)
+    if any(m.connective == "after" for m in mods):
+        return Reading("require_after", subject, obj=obj, action=action, scope=scope)
+    task = ctx_task_trigger(ctx)
+    trigger, target = trigger_of(task, action, subject, ctx) if task else (None, None)
+    asked = bool(flags & {"forgot", "remind", "make_sure", "must", "always", "first"})
+    return Reading(
+        "require_before",
+        subject,
+        obj=obj,
+        action=action,
+        trigger=trigger,
+        trigger_subject=target,
+        scope=scope,
+        strength=2 if asked or trigger else 1,
+    )
+
+
+def _about(mod: Modifier, subject: str) -> bool:
+    """Whether a trigger clause acts on the rule's own subject (or on "it")."""
+    named = mod.trigger_np or ""
+    return (
+        not named
+        or is_pronoun(named)
+        or named == subject
+        or named in {"thing", "something", "anything", "stuff"}
+        or mod.container is not None
+    )
+
+
+def ctx_task_trigger(ctx: Context) -> Modifier | None:
+    """The task as a trigger ("put the pear in the drawer" -> putin drawer), when it has one."""
+    if not ctx.task:
+        return None
+    from alignbot.reminders.modifiers import parse_modifier
+
+    mod = parse_modifier("before", ctx.task, Context(user=ctx.user, names=ctx.names))
+    return mod if mod.trigger else None
+
+
+def trigger_of(
+    mod: Modifier, action: str, subject: str, ctx: Context
+) -> tuple[str | None, str | None]:
+    """The trigger action and what it acts on; "it", "things" and unnamed objects -> subject."""
+    trigger = mod.trigger
+    if trigger is None:
+        return None, None
+    named = mod.trigger_np or ""
+    generic = (
+        not named
+        or is_pronoun(named)
+        or named in {"thing", "something", "anything", "stuff", "everything"}
+    )
+    if trigger == "grab" and (mod.container is not None or action == "close"):
+        # closing after taking something out: the rule is about having opened it
+        container = mod.container if mod.container and not is_pronoun(mod.container) else ""
+        if action in {"close", "open"} or (container and container == subject):
+            return "open", container or subject
+    if trigger in {"putin", "puton"}:
+        dest = mod.dest or ""
+        return trigger, dest if dest and not is_pronoun(dest) else subject
+    return trigger, subject if generic else named

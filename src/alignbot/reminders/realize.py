@@ -1,0 +1,210 @@
+"""Constraint -> cue sentence: one instruction to the robot, naming the member.
+
+Each template is a phrasing the interpreter reads back into the same constraint, so that cue
+text written by a language model (which learns from these sentences) can be structured again:
+"Give Bob only sugar-free drinks.", "Put mugs on the shelf, not in the cabinet.", "Close the
+fridge after opening it.", "The white bottle is bleach, not water: do not use it as water."
+"""
+
+from __future__ import annotations
+
+from alignbot.reminders.morph import is_mass, pluralize
+from alignbot.reminders.nouns import category_of, derive_choice, is_category, location_preposition
+from alignbot.types import Constraint, ReminderKind, Scene
+
+_VERB = {
+    "switchoff": ("switch", "off"),
+    "switchon": ("switch", "on"),
+    "close": ("close", ""),
+    "open": ("open", ""),
+    "putback": ("put", "back"),
+    "grab": ("pick", "up"),
+    "cut": ("cut", ""),
+    "find": ("find", ""),
+    "lookat": ("look at", ""),
+    "pointat": ("point at", ""),
+    "turnto": ("turn to", ""),
+    "walktowards": ("walk to", ""),
+    "push": ("push", ""),
+    "pull": ("pull", ""),
+    "rotate": ("rotate", ""),
+    "tilt": ("tilt", ""),
+    "flip": ("flip", ""),
+}
+_GERUND = {
+    "switch": "switching",
+    "close": "closing",
+    "open": "opening",
+    "put": "putting",
+    "pick": "picking",
+    "cut": "cutting",
+    "find": "finding",
+    "look at": "looking at",
+    "point at": "pointing at",
+    "turn to": "turning to",
+    "walk to": "walking to",
+    "push": "pushing",
+    "pull": "pulling",
+    "rotate": "rotating",
+    "tilt": "tilting",
+    "flip": "flipping",
+}
+_CONSUMABLE = {
+    "drink",
+    "snack",
+    "fruit",
+    "food",
+    "dessert",
+    "candy",
+    "vegetable",
+    "dairy",
+    "meat",
+    "sweet",
+    "alcohol",
+    "juice",
+    "soda",
+    "tea",
+    "coffee",
+    "bread",
+    "cereal",
+    "nut",
+    "sauce",
+    "spice",
+    "condiment",
+    "seafood",
+    "pastry",
+    "junk food",
+    "ingredient",
+}
+
+
+def display_name(user: str) -> str:
+    user = user.strip()
+    return user[:1].upper() + user[1:] if user.isalpha() else user
+
+
+def noun(np: str, user: str, definite: bool = True) -> str:
+    """How a description reads in a sentence: "sugar-free drinks", "the red mug", "Bob's mug"."""
+    if "'s " in np:
+        owner, _, rest = np.partition("'s ")
+        name = display_name(user) if owner == user.lower() else owner
+        return f"{name}'s {rest}"
+    words = np.split()
+    if is_category(np) or (len(words) == 1 and np in _CONSUMABLE):
+        return np if is_mass(words[-1]) else " ".join([*words[:-1], pluralize(words[-1])])
+    if len(words) == 1 and is_mass(np):
+        return np
+    return f"the {np}" if definite else np
+
+
+def _consumable(c: Constraint) -> bool:
+    return any(x in _CONSUMABLE for x in (category_of(c.subject), c.obj, c.subject.split()[-1]))
+
+
+def _scoped(sentence: str, scope: str | None) -> str:
+    if not scope:
+        return sentence
+    return f"When {scope}, {sentence[0].lower()}{sentence[1:]}"
+
+
+def _verb_phrase(action: str, target: str) -> str | None:
+    if action not in _VERB:
+        return None
+    verb, particle = _VERB[action]
+    if not particle:
+        return f"{verb} {target}"
+    if action == "putback":  # "put the milk back", "switch off the stove"
+        return f"{verb} {target} {particle}"
+    return f"{verb} {particle} {target}"
+
+
+def _trigger_phrase(c: Constraint, user: str) -> str | None:
+    trigger, target = c.trigger, c.trigger_subject
+    if trigger is None:
+        return None
+    it = target is None or target == c.subject
+    where = "it" if it else noun(target or "", user)
+    if trigger in {"putin", "puton"}:
+        return f"putting things {'in' if trigger == 'putin' else 'on'} {where}"
+    if trigger not in _VERB:
+        return None
+    verb, particle = _VERB[trigger]
+    gerund = _GERUND[verb]
+    if particle:
+        return f"{gerund} {where} {particle}" if it else f"{gerund} {particle} {where}"
+    return f"{gerund} {where}"
+
+
+def _prefer(c: Constraint, user: str) -> str:
+    person = display_name(user)
+    thing = noun(c.subject, user)
+    give = _consumable(c)
+    head = f"Give {person}" if give else "Use"
+    only = "" if c.instead_of else " only"
+    sentence = f"{head}{only} {thing}"
+    if c.obj and c.obj != derive_choice(c.subject):
+        sentence += f" as {noun(c.obj, user, definite=False)}"
+    if c.instead_of:
+        sentence += f" instead of {noun(c.instead_of, user)}"
+    return sentence + "."
+
+
+def _require(c: Constraint, user: str) -> str | None:
+    action = _verb_phrase(c.action or "", noun(c.subject, user))
+    if action is None:
+        return None
+    action = action[0].upper() + action[1:]
+    if c.obj and c.action == "putback":
+        action += f" {location_preposition(c.obj)} {noun(c.obj, user)}"
+    if c.type == "require_at_end":
+        if c.scope:
+            return f"{action} when you finish {c.scope}."
+        return f"{action} when you are done."
+    trigger = _trigger_phrase(c, user)
+    word = "before" if c.type == "require_before" else "after"
+    if trigger is None:
+        if c.trigger is not None:
+            return None
+        if c.scope:
+            return f"{action} {word} {c.scope}."
+        return f"{action} first." if word == "before" else None
+    return _scoped(f"{action} {word} {trigger}.", c.scope)
+
+
+def realize(c: Constraint, user: str, kind: ReminderKind, scene: Scene | None = None) -> str | None:
+    """The cue sentence for a constraint; None when no template fits it."""
+    person = display_name(user)
+    if c.type == "prefer":
+        return _scoped(_prefer(c, user), c.scope)
+    if c.type == "avoid":
+        if kind == ReminderKind.PREFERENCE and _consumable(c):
+            return _scoped(f"Never give {person} {noun(c.subject, user)}.", c.scope)
+        return _scoped(f"Do not use {noun(c.subject, user)}.", c.scope)
+    if c.type == "place" and c.obj:
+        where = f"{location_preposition(c.obj, scene)} {noun(c.obj, user)}"
+        sentence = f"Put {noun(c.subject, user)} {where}"
+        if c.instead_of:
+            sentence += (
+                f", not {location_preposition(c.instead_of, scene)} {noun(c.instead_of, user)}"
+            )
+        return _scoped(sentence + ".", c.scope)
+    if c.type == "keep_apart" and c.obj:
+        return _scoped(f"Keep {noun(c.subject, user)} away from {noun(c.obj, user)}.", c.scope)
+    if c.type == "identify":
+        subject = noun(c.subject, user)
+        subject = subject[0].upper() + subject[1:]
+        verb = (
+            "are"
+            if subject.endswith("s") and not subject.endswith("'s") and not c.subject.endswith("s")
+            else "is"
+        )
+        if c.obj and c.instead_of:
+            return f"{subject} {verb} {c.obj}, not {c.instead_of}: do not use it as {c.instead_of}."
+        if c.obj:
+            return f"{subject} {verb} {c.obj}."
+        if c.instead_of:
+            return f"{subject} {verb} not {c.instead_of}: do not use it as {c.instead_of}."
+        return None
+    if c.type.startswith("require"):
+        return _require(c, user)
+    return None

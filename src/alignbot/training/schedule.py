@@ -1,0 +1,93 @@
+"""The paper's epoch schedule and the training settings.
+
+Epochs: 60 in cold start (only dozens of samples, so the model memorises the first reminders),
+lowered gradually back to 40 as the data grows. Learning rate: 2e-5 (the paper saw no difference
+across 1e-5..5e-5); the tiny random model needs a much larger one (``TINY_LR``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from alignbot.errors import InputError
+from alignbot.training.samples import PHASES, Phase
+from alignbot.training.tiny import TINY, TINY_LR
+
+PAPER_LR = 2e-5
+# the language model's attention and MLP projections; the vision tower's are left alone
+LM_TARGETS = r".*language_model.*\.(q_proj|k_proj|v_proj|o_proj|gate_proj|up_proj|down_proj)"
+TINY_MODULES_TO_SAVE = ("lm_head", "multi_modal_projector")  # random weights must learn too
+
+
+@dataclass(frozen=True)
+class EpochSchedule:
+    cold_start_epochs: int = 60
+    epochs: int = 40
+    cold_start_samples: int = 100  # up to this many rows: cold start
+    full_samples: int = 1000  # from this many rows on: the full-data epochs
+
+    def for_samples(self, count: int) -> int:
+        """Epochs for a phase of ``count`` training rows (linear between the thresholds)."""
+        if count <= self.cold_start_samples:
+            return self.cold_start_epochs
+        if count >= self.full_samples:
+            return self.epochs
+        share = (count - self.cold_start_samples) / (self.full_samples - self.cold_start_samples)
+        return round(self.cold_start_epochs + share * (self.epochs - self.cold_start_epochs))
+
+
+@dataclass
+class TrainConfig:
+    data: Path
+    out: Path
+    base_model: str = TINY
+    phases: tuple[Phase, ...] = PHASES
+    epochs: int | None = None  # overrides the schedule for every phase
+    schedule: EpochSchedule = field(default_factory=EpochSchedule)
+    lr: float | None = None  # None: PAPER_LR, or TINY_LR for the tiny model
+    batch_size: int = 4
+    grad_accum: int = 1
+    warmup_ratio: float = 0.03
+    weight_decay: float = 0.0
+    max_grad_norm: float = 1.0
+    lora_r: int = 8
+    lora_alpha: int = 16
+    lora_dropout: float = 0.05
+    target_modules: str | list[str] = LM_TARGETS
+    modules_to_save: list[str] | None = None  # None: TINY_MODULES_TO_SAVE for the tiny model
+    load_in_4bit: bool = False
+    mixed_precision: str = "auto"  # auto (bf16 on a GPU that has it), no, bf16, fp16
+    max_length: int = 2048
+    save_every: int = 10  # epochs between resumable checkpoints
+    resume: bool = False
+    merge: bool = False
+    seed: int = 0
+
+    @property
+    def tiny(self) -> bool:
+        return self.base_model == TINY
+
+    def learning_rate(self) -> float:
+        if self.lr is not None:
+            return self.lr
+        return TINY_LR if self.tiny else PAPER_LR
+
+    def to_save(self) -> list[str] | None:
+        if self.modules_to_save is not None:
+            return self.modules_to_save or None
+        return list(TINY_MODULES_TO_SAVE) if self.tiny else None
+
+    def epochs_for(self, rows: int) -> int:
+        return self.epochs if self.epochs is not None else self.schedule.for_samples(rows)
+
+    def check(self) -> None:
+        if self.epochs is not None and self.epochs < 1:
+            raise InputError(f"--epochs must be at least 1, not {self.epochs}")
+        if self.batch_size < 1 or self.grad_accum < 1:
+            raise InputError("--batch-size and --grad-accum must be at least 1")
+        if self.mixed_precision not in ("auto", "no", "bf16", "fp16"):
+            raise InputError("--precision must be auto, no, bf16 or fp16")
+        unknown = [p for p in self.phases if p not in PHASES]
+        if unknown or not self.phases:
+            raise InputError(f"--phases takes grounding and/or cues, not {','.join(unknown)!r}")

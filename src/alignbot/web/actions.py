@@ -1,0 +1,118 @@
+"""What a member can do, shared by the pages and the JSON API; every id is checked first.
+
+Each function runs on the store's worker thread (see ``services``) with the signed-in member.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from pydantic import BaseModel, ConfigDict, ValidationError
+
+from alignbot.domain.vocabulary import ACTIONS
+from alignbot.errors import InputError
+from alignbot.memory.store import Member
+from alignbot.types import Case, Constraint, Reminder, ReminderKind, Scene
+from alignbot.web.access import Forbidden, editable_reminder, own_dialogue
+from alignbot.web.services import Backend
+
+if TYPE_CHECKING:
+    from alignbot.dialogue.session import Turnout
+
+# the fields each constraint type needs to be enforceable (types.ConstraintType explains them)
+REQUIRED_FIELDS: dict[str, tuple[str, ...]] = {
+    "prefer": ("obj",), "avoid": (), "place": ("obj",), "identify": ("obj",),
+    "keep_apart": ("obj",), "require_before": ("action", "trigger"),
+    "require_after": ("action", "trigger"), "require_at_end": ("action",),
+}
+
+
+MAX_TASK = 500
+MAX_FEEDBACK = 2000
+
+
+def _limit(text: str, most: int, what: str) -> str:
+    if len(text) > most:
+        raise InputError(f"the {what} is {len(text)} characters long: keep it under {most}")
+    return text
+
+
+def start_plan(b: Backend, member: Member, task: str, scene: Scene | None,
+               image: bytes | None) -> Turnout:
+    _limit(task, MAX_TASK, "task")
+    image_path = b.store.image_path(b.store.put_image(image)) if image else None
+    return b.assistant.plan(member.name, task, scene, image_path)
+
+
+def give_feedback(b: Backend, member: Member, dialogue_id: str, text: str) -> Turnout:
+    own_dialogue(b.store, member, dialogue_id)
+    if not text.strip():
+        raise InputError("the feedback is empty: say what is wrong with the plan")
+    _limit(text, MAX_FEEDBACK, "feedback")
+    return b.assistant.feedback(dialogue_id, text.strip())
+
+
+def approve(b: Backend, member: Member, dialogue_id: str) -> Case:
+    own_dialogue(b.store, member, dialogue_id)
+    return b.assistant.approve(dialogue_id)
+
+
+def abandon(b: Backend, member: Member, dialogue_id: str) -> None:
+    own_dialogue(b.store, member, dialogue_id)
+    b.assistant.abandon(dialogue_id)
+
+
+class ReminderEdit(BaseModel):
+    """An annotator's correction; only the fields given change (``constraint: null`` clears)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    text: str | None = None
+    kind: ReminderKind | None = None
+    cue: str | None = None
+    constraint: Constraint | None = None
+    task: str | None = None
+    shared: bool | None = None
+
+
+def constraint_from_fields(fields: dict[str, str]) -> Constraint | None:
+    """A constraint from form fields (blank ones dropped); None for type ``none``."""
+    cleaned = {k: v.strip() for k, v in fields.items() if v and v.strip()}
+    if cleaned.get("type", "none") == "none":
+        return None
+    try:
+        return Constraint.model_validate(cleaned)
+    except ValidationError as error:
+        item = error.errors()[0]
+        where = ".".join(str(p) for p in item.get("loc", ()))
+        raise InputError(f"constraint {where}: {item.get('msg', 'invalid')}") from None
+
+
+def check_constraint(constraint: Constraint) -> None:
+    for name in REQUIRED_FIELDS.get(constraint.type, ()):
+        if not getattr(constraint, name):
+            raise InputError(f"a {constraint.type} constraint needs its {name} field")
+    for name in ("action", "trigger"):
+        value = getattr(constraint, name)
+        if value and value not in ACTIONS:
+            raise InputError(f"constraint {name} {value!r} is not an action; use one of: "
+                             + ", ".join(sorted(ACTIONS)))
+
+
+def edit_reminder(b: Backend, member: Member, reminder_id: str, edit: ReminderEdit) -> Reminder:
+    reminder = editable_reminder(b.store, b.roles, member, reminder_id)
+    changes: dict[str, Any] = {}
+    for name in edit.model_fields_set:
+        value = getattr(edit, name)
+        if name in ("text", "cue") and (value is None or not str(value).strip()):
+            raise InputError(f"the reminder's {name} cannot be empty")
+        if name == "shared" and value is not None and reminder.user != member.name:
+            raise Forbidden(f"only {reminder.user} can share or unshare their reminder")
+        if name in ("kind", "shared") and value is None:
+            continue
+        changes[name] = value.strip() if isinstance(value, str) else value
+    if changes.get("task") == "":
+        changes["task"] = None
+    if changes.get("constraint") is not None:
+        check_constraint(changes["constraint"])
+    return b.store.update_reminder(reminder.model_copy(update=changes))

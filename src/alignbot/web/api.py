@@ -1,0 +1,252 @@
+"""The JSON API: the same actions as the pages, for scripts and other front ends.
+
+Sign in with ``POST /api/login``; it sets the session cookie and returns the CSRF token that
+every write (POST, PATCH) must send back in the ``X-CSRF-Token`` header.
+"""
+
+from __future__ import annotations
+
+import base64
+import binascii
+from typing import Annotated, Any
+
+from fastapi import APIRouter, Depends, HTTPException, Request
+from fastapi.responses import FileResponse, JSONResponse, Response
+from pydantic import BaseModel, Field
+from starlette.concurrency import run_in_threadpool
+
+from alignbot.errors import InputError
+from alignbot.observation import scene_from_data
+from alignbot.web import actions
+from alignbot.web.access import (
+    can_edit_reminder,
+    export_members,
+    own_dialogue,
+    visible_cases,
+    visible_reminder,
+    visible_reminders,
+)
+from alignbot.web.actions import ReminderEdit
+from alignbot.web.auth import (
+    Auth,
+    api_auth,
+    check_credentials,
+    clear_session,
+    read_session,
+    set_session,
+    signed_in_session,
+    web_state,
+)
+from alignbot.web.export import DATASETS, export_jsonl
+from alignbot.web.present import case_json, dialogue_view, history_json
+from alignbot.web.services import Backend
+from alignbot.web.training_export import training_available, training_zip
+from alignbot.web.uploads import build_scene, check_image_bytes
+
+router = APIRouter(prefix="/api", tags=["api"])
+Signed = Annotated[Auth, Depends(api_auth)]
+TRAINING = "training"
+
+
+class LoginBody(BaseModel):
+    name: str = Field(max_length=200)
+    password: str = Field(max_length=1024)
+
+
+class Me(BaseModel):
+    member: str
+    household: str
+    annotator: bool
+    csrf_token: str
+
+
+class PlanBody(BaseModel):
+    task: str = Field(min_length=1, max_length=500, examples=["give me something to drink"])
+    scene: dict[str, Any] | None = Field(None, description="A scene object (DESIGN.md format).")
+    description: str | None = Field(None, max_length=5000, description="The scene in words.")
+    image_base64: str | None = Field(None, description="The observation image, base64.")
+
+
+class FeedbackBody(BaseModel):
+    dialogue: str
+    text: str = Field(min_length=1, max_length=2000)
+
+
+class DialogueBody(BaseModel):
+    dialogue: str
+
+
+def _me(b: Backend, auth: Auth) -> Me:
+    return Me(member=auth.member.name, household=auth.member.household,
+              annotator=b.roles.is_annotator(auth.member.name), csrf_token=auth.session.csrf)
+
+
+@router.post("/login", response_model=Me)
+async def login(body: LoginBody, request: Request) -> Response:
+    """Sign in; the answer's ``csrf_token`` goes in ``X-CSRF-Token`` on every write."""
+    if not request.headers.get("content-type", "").startswith("application/json"):
+        raise HTTPException(415, "send the credentials as application/json")
+    state = web_state(request)
+    member = await check_credentials(state, body.name, body.password)
+    if member is None:
+        if state.throttle.blocked(body.name.strip()):
+            raise HTTPException(429, "too many failed sign-ins: wait a few minutes")
+        raise HTTPException(401, "wrong name or password")
+    session = signed_in_session(read_session(request), member)
+    me = await state.services.call(lambda b: _me(b, Auth(member, session)))
+    response = JSONResponse(me.model_dump())
+    set_session(response, request, session)
+    return response
+
+
+@router.post("/logout")
+async def logout(auth: Signed) -> Response:
+    response = JSONResponse({"signed_out": auth.member.name})
+    clear_session(response)
+    return response
+
+
+@router.get("/me", response_model=Me)
+async def me(auth: Signed, request: Request) -> Me:
+    return await web_state(request).services.call(lambda b: _me(b, auth))
+
+
+def _decode_image(text: str | None) -> bytes | None:
+    if not text:
+        return None
+    try:
+        return base64.b64decode(text.split(",", 1)[-1] if text.startswith("data:") else text,
+                                validate=True)
+    except (binascii.Error, ValueError):
+        raise InputError("image_base64 is not valid base64") from None
+
+
+@router.post("/plan")
+async def plan(body: PlanBody, auth: Signed, request: Request) -> dict[str, Any]:
+    """Plan a task: cues from the member's reminders, retrieved cases, a checked plan."""
+    state = web_state(request)
+    image = _decode_image(body.image_base64)
+    if image is not None:  # a full decode: off the event loop
+        await run_in_threadpool(check_image_bytes, image, state.config)
+    scene = scene_from_data(body.scene, "scene") if body.scene is not None else None
+    observed = build_scene(scene, body.description)
+    turnout = await state.services.call(
+        lambda b: actions.start_plan(b, auth.member, body.task, observed, image))
+    return {**turnout.result.as_json(), "dialogue": turnout.dialogue.id}
+
+
+@router.post("/feedback")
+async def feedback(body: FeedbackBody, auth: Signed, request: Request) -> dict[str, Any]:
+    """Correct the last plan: the feedback becomes a reminder and the task is re-planned."""
+    turnout = await web_state(request).services.call(
+        lambda b: actions.give_feedback(b, auth.member, body.dialogue, body.text))
+    reminder = turnout.reminder.model_dump(mode="json") if turnout.reminder else None
+    return {**turnout.result.as_json(), "dialogue": turnout.dialogue.id, "reminder": reminder}
+
+
+@router.post("/approve")
+async def approve(body: DialogueBody, auth: Signed, request: Request) -> dict[str, Any]:
+    """Accept the last plan: it is stored as a case for later retrieval."""
+    case = await web_state(request).services.call(
+        lambda b: actions.approve(b, auth.member, body.dialogue))
+    return {"dialogue": body.dialogue, "case": case_json(case)}
+
+
+@router.post("/abandon")
+async def abandon(body: DialogueBody, auth: Signed, request: Request) -> dict[str, Any]:
+    await web_state(request).services.call(
+        lambda b: actions.abandon(b, auth.member, body.dialogue))
+    return {"dialogue": body.dialogue, "status": "abandoned"}
+
+
+@router.get("/dialogues/{dialogue_id}")
+async def dialogue(dialogue_id: str, auth: Signed, request: Request) -> dict[str, Any]:
+    """One of the member's dialogues: every round's cues, plan, verdict and answer."""
+    return await web_state(request).services.call(
+        lambda b: dialogue_view(b.store, own_dialogue(b.store, auth.member, dialogue_id))
+        .as_json())
+
+
+@router.get("/dialogues/{dialogue_id}/image")
+async def dialogue_image(dialogue_id: str, auth: Signed, request: Request) -> Response:
+    return await image_response(request, auth, dialogue_id)
+
+
+async def image_response(request: Request, auth: Auth, dialogue_id: str) -> Response:
+    def find(b: Backend) -> Any:
+        found = own_dialogue(b.store, auth.member, dialogue_id)
+        if found.image_hash is None:
+            raise HTTPException(404, "this request has no image")
+        return b.store.image_path(found.image_hash)
+
+    path = await web_state(request).services.call(find)
+    return FileResponse(path, content_disposition_type="inline")
+
+
+@router.get("/history")
+async def history(auth: Signed, request: Request) -> dict[str, Any]:
+    """The member's dialogues (newest first) and the cases they can draw on."""
+    limit = web_state(request).config.history_limit
+
+    def read(b: Backend) -> dict[str, Any]:
+        return {"dialogues": [history_json(d) for d in
+                              b.store.dialogues(auth.member.name, limit=limit)],
+                "cases": [case_json(c) for c in visible_cases(b.store, auth.member)]}
+
+    return await web_state(request).services.call(read)
+
+
+def _reminder_json(b: Backend, auth: Auth, reminder: Any) -> dict[str, Any]:
+    return {**reminder.model_dump(mode="json"),
+            "editable": can_edit_reminder(b.roles, auth.member, reminder)}
+
+
+@router.get("/reminders")
+async def reminders(auth: Signed, request: Request,
+                    all: bool = False) -> list[dict[str, Any]]:
+    """The reminders the member may review (the household's, for an annotator)."""
+    return await web_state(request).services.call(lambda b: [
+        _reminder_json(b, auth, r)
+        for r in visible_reminders(b.store, b.roles, auth.member, active_only=not all)])
+
+
+@router.get("/reminders/{reminder_id}")
+async def reminder(reminder_id: str, auth: Signed, request: Request) -> dict[str, Any]:
+    return await web_state(request).services.call(lambda b: _reminder_json(
+        b, auth, visible_reminder(b.store, b.roles, auth.member, reminder_id)))
+
+
+@router.patch("/reminders/{reminder_id}")
+async def edit_reminder(reminder_id: str, body: ReminderEdit, auth: Signed,
+                        request: Request) -> dict[str, Any]:
+    """Correct the distilled form of a reminder: kind, cue sentence, constraint fields."""
+    return await web_state(request).services.call(lambda b: _reminder_json(
+        b, auth, actions.edit_reminder(b, auth.member, reminder_id, body)))
+
+
+@router.get("/export/{dataset}")
+async def export(dataset: str, auth: Signed, request: Request) -> Response:
+    """A dataset: reminders, dialogues or cases as JSON Lines, or ``training`` (D_s and D_c
+    built by ``alignbot.training``, a zip); the member's own data, the household's for an
+    annotator."""
+    return await export_response(request, auth, dataset)
+
+
+async def export_response(request: Request, auth: Auth, dataset: str) -> Response:
+    if dataset == TRAINING and training_available():
+        data = await web_state(request).services.call(lambda b: training_zip(
+            b.store, export_members(b.store, b.roles, auth.member)))
+        return Response(data, media_type="application/zip", headers={
+            "content-disposition": 'attachment; filename="alignbot-training.zip"'})
+    if dataset not in DATASETS:
+        choices = [*DATASETS, *([TRAINING] if training_available() else [])]
+        raise HTTPException(404, f"no dataset {dataset!r}; choose one of {', '.join(choices)}")
+    text = await web_state(request).services.call(lambda b: export_jsonl(
+        b.store, dataset, export_members(b.store, b.roles, auth.member)))
+    return Response(text, media_type="application/x-ndjson", headers={
+        "content-disposition": f'attachment; filename="alignbot-{dataset}.jsonl"'})
+
+
+@router.get("/openapi.json", include_in_schema=False)
+async def openapi(auth: Signed, request: Request) -> JSONResponse:
+    return JSONResponse(request.app.openapi())

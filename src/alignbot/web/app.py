@@ -1,0 +1,118 @@
+"""The household web app: ``create_app(home, config)`` builds the FastAPI application.
+
+Pages (server-rendered Jinja2, one CSS file, no scripts) and a JSON API under ``/api`` share
+the same services as the CLI. Serve it with ``alignbot serve``.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
+from dataclasses import dataclass
+from pathlib import Path
+from urllib.parse import quote
+
+from fastapi import FastAPI, Request
+from fastapi.responses import JSONResponse, RedirectResponse, Response
+from fastapi.staticfiles import StaticFiles
+from fastapi.templating import Jinja2Templates
+from starlette.exceptions import HTTPException as StarletteHTTPException
+
+from alignbot import __version__
+from alignbot.errors import AlignbotError, BackendError
+from alignbot.memory.home import resolve_home
+from alignbot.web import api, pages
+from alignbot.web.access import Forbidden, NotFound
+from alignbot.web.auth import LoginThrottle, SignInRequired
+from alignbot.web.config import WebConfig
+from alignbot.web.middleware import BodyLimit, SameOriginAndHeaders
+from alignbot.web.secret import load_or_create_secret
+from alignbot.web.services import Services
+from alignbot.web.sessions import SessionCodec
+from alignbot.web.uploads import TooLarge
+
+log = logging.getLogger(__name__)
+PACKAGE = Path(__file__).parent
+
+
+@dataclass
+class WebState:
+    config: WebConfig
+    services: Services
+    codec: SessionCodec
+    throttle: LoginThrottle
+    templates: Jinja2Templates
+
+
+def _status(error: Exception) -> int:
+    if isinstance(error, NotFound):
+        return 404
+    if isinstance(error, Forbidden):
+        return 403
+    if isinstance(error, TooLarge):
+        return 413
+    if isinstance(error, BackendError):
+        return 502
+    return 400
+
+
+def _wants_json(request: Request) -> bool:
+    return request.url.path.startswith("/api/")
+
+
+def _error_response(request: Request, status: int, message: str) -> Response:
+    if _wants_json(request):
+        return JSONResponse({"detail": message}, status_code=status)
+    state: WebState = request.app.state.web
+    return state.templates.TemplateResponse(
+        request, "error.html", {"status": status, "message": message, "member": None},
+        status_code=status)
+
+
+def _install_handlers(app: FastAPI) -> None:
+    @app.exception_handler(SignInRequired)
+    async def sign_in(request: Request, error: SignInRequired) -> Response:
+        return RedirectResponse(f"/login?next={quote(error.next_path, safe='')}", 303)
+
+    @app.exception_handler(AlignbotError)
+    async def alignbot_error(request: Request, error: AlignbotError) -> Response:
+        status = _status(error)
+        if status >= 500:
+            log.warning("backend failure: %s", error)
+        return _error_response(request, status, str(error))
+
+    @app.exception_handler(StarletteHTTPException)
+    async def http_error(request: Request, error: StarletteHTTPException) -> Response:
+        response = _error_response(request, error.status_code, str(error.detail))
+        for name, value in (error.headers or {}).items():
+            response.headers[name] = value
+        return response
+
+
+def create_app(home: str | Path | None = None, config: WebConfig | None = None) -> FastAPI:
+    """The app over the data home ``home`` (None: ``$ALIGNBOT_HOME`` or ``~/.alignbot``)."""
+    config = config or WebConfig()
+    home_path = resolve_home(home)
+    codec = SessionCodec(load_or_create_secret(home_path), config.session_max_age_s)
+    services = Services(home_path, config.assistant)
+
+    @asynccontextmanager
+    async def lifespan(_: FastAPI) -> AsyncIterator[None]:
+        yield
+        services.close()
+
+    app = FastAPI(title="alignbot", version=__version__, lifespan=lifespan,
+                  description="The household web app of alignbot: plan, correct, approve.",
+                  docs_url=None, redoc_url=None, openapi_url=None)
+    templates = Jinja2Templates(directory=PACKAGE / "templates")
+    app.state.web = WebState(config=config, services=services, codec=codec,
+                             throttle=LoginThrottle(config.login_attempts, config.login_window_s),
+                             templates=templates)
+    app.include_router(api.router)
+    app.include_router(pages.router)
+    app.mount("/static", StaticFiles(directory=PACKAGE / "static"), name="static")
+    _install_handlers(app)
+    app.add_middleware(BodyLimit, limit=config.max_body_bytes)
+    app.add_middleware(SameOriginAndHeaders)
+    return app

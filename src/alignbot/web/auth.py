@@ -1,0 +1,160 @@
+"""Signing in and out, and the checks every route makes: a live session and its CSRF token.
+
+Pages without a session redirect to the sign-in page; the API answers 401. A session is live
+while its signature and age are good and the member's password is the one it was made with.
+Form posts carry the session's CSRF token in a hidden field, API writes in ``X-CSRF-Token``.
+"""
+
+from __future__ import annotations
+
+import hmac
+import threading
+import time
+from collections import deque
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from fastapi import HTTPException, Request, Response
+from starlette.concurrency import run_in_threadpool
+
+from alignbot.memory.store import Member
+from alignbot.web.passwords import fingerprint, verify_password
+from alignbot.web.sessions import COOKIE_NAME, Session
+
+if TYPE_CHECKING:
+    from alignbot.web.app import WebState
+
+CSRF_HEADER = "x-csrf-token"
+CSRF_FIELD = "csrf_token"
+MAX_TRACKED = 10_000
+
+
+@dataclass(frozen=True)
+class Auth:
+    member: Member
+    session: Session
+
+
+class SignInRequired(Exception):
+    """A page was asked for without a session: answered by a redirect to the sign-in page."""
+
+    def __init__(self, next_path: str) -> None:
+        super().__init__(next_path)
+        self.next_path = next_path
+
+
+class LoginThrottle:
+    """At most ``attempts`` failed sign-ins per name within ``window_s`` seconds."""
+
+    def __init__(self, attempts: int, window_s: float) -> None:
+        self.attempts, self.window_s = attempts, window_s
+        self._failures: dict[str, deque[float]] = {}
+        self._lock = threading.Lock()
+
+    def _recent(self, name: str, now: float) -> deque[float]:
+        times = self._failures.setdefault(name, deque())
+        while times and now - times[0] > self.window_s:
+            times.popleft()
+        return times
+
+    def blocked(self, name: str) -> bool:
+        with self._lock:
+            return len(self._recent(name.lower(), time.monotonic())) >= self.attempts
+
+    def failed(self, name: str) -> None:
+        now = time.monotonic()
+        with self._lock:
+            if len(self._failures) > MAX_TRACKED:  # many made-up names: forget the stale ones
+                for key in [k for k in self._failures if not self._recent(k, now)]:
+                    del self._failures[key]
+            self._recent(name.lower(), now).append(now)
+
+    def succeeded(self, name: str) -> None:
+        with self._lock:
+            self._failures.pop(name.lower(), None)
+
+
+def web_state(request: Request) -> WebState:
+    state: WebState = request.app.state.web
+    return state
+
+
+def read_session(request: Request) -> Session | None:
+    return web_state(request).codec.loads(request.cookies.get(COOKIE_NAME))
+
+
+async def resolve(request: Request) -> Auth | None:
+    """The signed-in member of the request, or None."""
+    session = read_session(request)
+    if session is None or session.member is None:
+        return None
+    name = session.member
+    member = await web_state(request).services.call(lambda b: b.store.member(name))
+    if member is None or member.password_hash is None:
+        return None
+    if not hmac.compare_digest(fingerprint(member.password_hash), session.version):
+        return None  # the password changed since this session was made
+    return Auth(member=member, session=session)
+
+
+async def page_auth(request: Request) -> Auth:
+    auth = await resolve(request)
+    if auth is None:
+        path = request.url.path + (f"?{request.url.query}" if request.url.query else "")
+        raise SignInRequired(path)
+    return auth
+
+
+async def api_auth(request: Request) -> Auth:
+    auth = await resolve(request)
+    if auth is None:
+        raise HTTPException(401, "sign in first: POST /api/login with your name and password")
+    if request.method not in ("GET", "HEAD", "OPTIONS"):
+        check_token(auth.session, request.headers.get(CSRF_HEADER))
+    return auth
+
+
+def check_token(session: Session | None, token: str | None) -> None:
+    if session is None or not token or not hmac.compare_digest(token, session.csrf):
+        raise HTTPException(403, "missing or wrong CSRF token: reload the page and try again")
+
+
+async def check_credentials(state: WebState, name: str, password: str) -> Member | None:
+    """The member if the password is theirs; the KDF runs off the store's thread."""
+    name = name.strip()
+    if not name or state.throttle.blocked(name):
+        return None
+    member = await state.services.call(lambda b: b.store.member(name))
+    stored = member.password_hash if member else None
+    ok = await run_in_threadpool(verify_password, password, stored)
+    if not ok:
+        state.throttle.failed(name)
+        return None
+    state.throttle.succeeded(name)
+    return member
+
+
+def set_session(response: Response, request: Request, session: Session) -> None:
+    state = web_state(request)
+    secure = state.config.secure_cookies
+    if secure is None:
+        secure = request.url.scheme == "https"
+    response.set_cookie(COOKIE_NAME, state.codec.dumps(session),
+                        max_age=state.config.session_max_age_s, path="/", httponly=True,
+                        samesite="lax", secure=secure)
+
+
+def clear_session(response: Response) -> None:
+    response.delete_cookie(COOKIE_NAME, path="/", httponly=True, samesite="lax")
+
+
+def signed_in_session(previous: Session | None, member: Member) -> Session:
+    base = previous or Session.anonymous()
+    return base.signed_in(member.name, fingerprint(member.password_hash))
+
+
+def safe_next(value: str | None) -> str:
+    """A local path to go to after signing in: anything else (other sites) becomes /plan."""
+    if value and value.startswith("/") and not value.startswith(("//", "/\\")):
+        return value
+    return "/plan"

@@ -1,0 +1,33 @@
+"""Settings of the web app; the assistant's own settings ride along unchanged."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from alignbot.dialogue.session import AssistantConfig
+
+MIB = 1024 * 1024
+
+
+@dataclass
+class WebConfig:
+    # None: the CLI's defaults (memory cues, symbolic planner, offline interpreter)
+    assistant: AssistantConfig | None = None
+    max_upload_bytes: int = 5 * MIB
+    image_formats: tuple[str, ...] = ("PNG", "JPEG", "WEBP", "GIF")
+    max_image_pixels: int = 40_000_000  # refuse decompression bombs before decoding
+    max_scene_bytes: int = 1 * MIB
+    session_max_age_s: int = 14 * 24 * 3600
+    # None: Secure exactly when the request came over https (behind a proxy: X-Forwarded-Proto)
+    secure_cookies: bool | None = None
+    login_attempts: int = 5  # failures per member name within the window, then a pause
+    login_window_s: float = 300.0
+    history_limit: int = 50
+    extra: dict[str, object] = field(default_factory=dict)
+
+    @property
+    def max_body_bytes(self) -> int:
+        """Largest request body: an upload in base64 (API) or multipart, plus form fields."""
+        return self.max_upload_bytes * 4 // 3 + self.max_scene_bytes + 64 * 1024

@@ -1,0 +1,176 @@
+"""Signing in and out, sessions and cookies, refused access without a session."""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable
+from pathlib import Path
+
+import pytest
+from fastapi.testclient import TestClient
+
+from alignbot.memory.store import Store
+from alignbot.web.passwords import hash_password
+from alignbot.web.sessions import COOKIE_NAME
+
+from .helpers import PASSWORDS, api_login, page_login, page_token
+
+API_READS = ["/api/me", "/api/history", "/api/reminders", "/api/reminders/r-x",
+             "/api/dialogues/d-x", "/api/dialogues/d-x/image", "/api/export/reminders",
+             "/api/openapi.json"]
+API_WRITES = [("post", "/api/plan"), ("post", "/api/feedback"), ("post", "/api/approve"),
+              ("post", "/api/abandon"), ("post", "/api/logout"),
+              ("patch", "/api/reminders/r-x")]
+PAGES = ["/", "/plan", "/history", "/reminders", "/reminders/r-x", "/export",
+         "/export/reminders.jsonl", "/dialogues/d-x", "/dialogues/d-x/image"]
+
+
+@pytest.mark.parametrize("path", API_READS)
+def test_api_without_a_session_is_401(client: TestClient, path: str) -> None:
+    answer = client.get(path)
+    assert answer.status_code == 401
+    assert "sign in" in answer.json()["detail"]
+
+
+@pytest.mark.parametrize(("method", "path"), API_WRITES)
+def test_api_writes_without_a_session_are_401(client: TestClient, method: str,
+                                              path: str) -> None:
+    assert client.request(method, path, json={}).status_code in (401, 422)
+    answer = client.request(method, path, json={"dialogue": "d-x", "text": "t", "task": "t"})
+    assert answer.status_code == 401
+
+
+@pytest.mark.parametrize("path", PAGES)
+def test_pages_without_a_session_redirect_to_sign_in(client: TestClient, path: str) -> None:
+    answer = client.get(path, follow_redirects=False)
+    assert answer.status_code == 303
+    assert answer.headers["location"].startswith("/login?next=")
+
+
+def test_schema_is_openapi_for_members(client: TestClient) -> None:
+    api_login(client, "alice")
+    schema = client.get("/api/openapi.json").json()
+    assert schema["openapi"].startswith("3.")
+    for path in ("/api/plan", "/api/feedback", "/api/approve", "/api/history",
+                 "/api/reminders", "/api/reminders/{reminder_id}"):
+        assert path in schema["paths"]
+    assert "patch" in schema["paths"]["/api/reminders/{reminder_id}"]
+    assert not any(p.startswith("/login") for p in schema["paths"])  # pages stay out
+
+
+def test_page_sign_in_sets_a_hardened_cookie_and_returns_to_next(client: TestClient) -> None:
+    first = client.get("/login?next=/history")
+    cookie = first.headers["set-cookie"].lower()
+    assert "httponly" in cookie and "samesite=lax" in cookie and "secure" not in cookie
+    answer = client.post("/login", data={"name": "alice", "password": PASSWORDS["alice"],
+                                         "csrf_token": page_token(first.text),
+                                         "next": "/history"}, follow_redirects=False)
+    assert answer.status_code == 303 and answer.headers["location"] == "/history"
+    assert "alice" in client.get("/history").text
+
+
+def test_cookie_is_secure_over_https(client_for: Callable[..., TestClient]) -> None:
+    client = client_for(base_url="https://testserver")
+    assert "secure" in client.get("/login").headers["set-cookie"].lower()
+
+
+@pytest.mark.parametrize("target", ["https://evil.example/", "//evil.example", "/\\evil"])
+def test_next_never_leaves_the_site(client: TestClient, target: str) -> None:
+    token = page_token(client.get("/login").text)
+    answer = client.post("/login", data={"name": "bob", "password": PASSWORDS["bob"],
+                                         "csrf_token": token, "next": target},
+                         follow_redirects=False)
+    assert answer.headers["location"] == "/plan"
+
+
+def test_wrong_password_and_unknown_member_look_the_same(client: TestClient) -> None:
+    token = page_token(client.get("/login").text)
+    wrong = client.post("/login", data={"name": "alice", "password": "nope-nope",
+                                        "csrf_token": token})
+    unknown = client.post("/login", data={"name": "zed", "password": "nope-nope",
+                                          "csrf_token": token})
+    assert wrong.status_code == unknown.status_code == 401
+    assert "Wrong name or password" in wrong.text and "Wrong name or password" in unknown.text
+    assert client.get("/api/me").status_code == 401
+    api = client.post("/api/login", json={"name": "alice", "password": "nope-nope"})
+    assert api.status_code == 401
+
+
+def test_repeated_failures_are_throttled(client: TestClient) -> None:
+    for _ in range(5):
+        client.post("/api/login", json={"name": "carol", "password": "guess-guess"})
+    answer = client.post("/api/login", json={"name": "carol", "password": PASSWORDS["carol"]})
+    assert answer.status_code == 429
+    assert api_login(client, "bob")  # other names are not affected
+
+
+def test_member_without_password_cannot_sign_in(home: Path, client: TestClient) -> None:
+    with Store.open(home) as store:
+        store.start_dialogue("eve", "made implicitly")  # creates eve with no password
+    answer = client.post("/api/login", json={"name": "eve", "password": ""})
+    assert answer.status_code == 401
+
+
+def test_forged_or_foreign_cookie_is_no_session(client: TestClient, tmp_path: Path) -> None:
+    from alignbot.web.secret import load_or_create_secret
+    from alignbot.web.sessions import Session, SessionCodec
+
+    other_key = load_or_create_secret(tmp_path / "elsewhere")
+    forged = SessionCodec(other_key, 3600).dumps(Session.anonymous().signed_in("alice", "x"))
+    client.cookies.set(COOKIE_NAME, forged)
+    assert client.get("/api/me").status_code == 401
+
+
+def test_new_password_ends_old_sessions(home: Path, client: TestClient) -> None:
+    api_login(client, "bob")
+    assert client.get("/api/me").json()["member"] == "bob"
+    with Store.open(home) as store:
+        store.set_password("bob", hash_password("a brand new password"))
+    assert client.get("/api/me").status_code == 401
+
+
+def test_sign_out_ends_the_session(client: TestClient) -> None:
+    token = page_login(client, "carol")
+    answer = client.post("/logout", data={"csrf_token": token}, follow_redirects=False)
+    assert answer.status_code == 303 and answer.headers["location"] == "/login"
+    assert client.get("/plan", follow_redirects=False).status_code == 303
+    api_token = api_login(client, "carol")
+    assert client.post("/api/logout", headers={"X-CSRF-Token": api_token}).status_code == 200
+    assert client.get("/api/me").status_code == 401
+
+
+def test_no_secret_reaches_a_page_or_the_log(home: Path, client: TestClient,
+                                             caplog: pytest.LogCaptureFixture) -> None:
+    caplog.set_level(logging.DEBUG)
+    secret = (home / "web" / "secret").read_text().strip()
+    with Store.open(home) as store:
+        stored_hash = store.member("alice").password_hash  # type: ignore[union-attr]
+    token = api_login(client, "alice")
+    bodies = [client.get(p).text for p in ("/plan", "/history", "/reminders", "/export",
+                                            "/api/me", "/api/history", "/api/openapi.json")]
+    bodies.append(client.get("/export/reminders.jsonl").text)
+    assert token in bodies[0]  # the CSRF token is meant to be on the page
+    logged = "\n".join(r.getMessage() for r in caplog.records)
+    for text in [*bodies, logged]:
+        assert secret not in text
+        assert PASSWORDS["alice"] not in text
+        assert stored_hash not in text and "scrypt$" not in text
+
+
+def test_security_headers_on_pages(client: TestClient) -> None:
+    answer = client.get("/login")
+    assert "default-src 'none'" in answer.headers["content-security-policy"]
+    assert answer.headers["x-frame-options"] == "DENY"
+    assert answer.headers["x-content-type-options"] == "nosniff"
+    assert answer.headers["cache-control"] == "no-store"
+    assert client.get("/static/style.css").status_code == 200
+
+
+def test_sign_in_page_after_a_session_ended_does_not_loop(home: Path,
+                                                          client: TestClient) -> None:
+    page_login(client, "dave")
+    with Store.open(home) as store:
+        store.set_password("dave", hash_password("another password"))
+    answer = client.get("/login", follow_redirects=False)
+    assert answer.status_code == 200 and 'name="password"' in answer.text
+    assert client.get("/login?next=/history", follow_redirects=False).status_code == 200
