@@ -67,7 +67,11 @@ def test_placement_rules_for_tidying(kitchen: Scene) -> None:
     assert result.valid, result.violations
     # the banana was never mentioned: it follows the apple, another fruit
     assert 'putin ("banana", "blue bowl")' in steps(result)
-    refused = plan(kitchen, "put away the banana")
+    # without a rule: where things of its kind are, else a plain receptacle, else refuse
+    guessed = plan(kitchen, "put away the banana")
+    assert guessed.valid and 'putin ("banana", "blue bowl")' in steps(guessed)
+    bare = Scene(objects=[SceneObject(name="banana", category="fruit", location="table")])
+    refused = plan(bare, "put away the banana")
     assert not refused.plan and "no reminder says where" in (refused.error or "")
 
 

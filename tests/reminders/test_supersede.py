@@ -27,7 +27,7 @@ def remind(text: str, user: str = "bob", **fields: object) -> Reminder:
         constraint=reading.constraint,
         created_at=_START + timedelta(minutes=number),
         **fields,
-    )  # type: ignore[arg-type]
+    )
 
 
 @pytest.mark.parametrize(

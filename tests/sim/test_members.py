@@ -227,3 +227,15 @@ def test_phrasings_vary_with_the_rng(suite: Suite, member_name: str) -> None:
     plan = plan_for(scenario, tidy=False)
     texts = {member.review(scenario, plan, random.Random(seed)).reminder_text for seed in range(30)}
     assert len(texts) >= 2
+
+
+def test_annotation_scopes_reach_every_phrasing_of_their_tasks(suite: Suite) -> None:
+    """What the member means by a scoped rule, the distilled scope says to the system too."""
+    from alignbot.reminders.scope import applies
+
+    for member in suite.members():
+        for rule in member.profile.rules:
+            for task_id in suite.tasks:
+                if rule.scope != "all" and rule.applies_to(task_id):
+                    for text in suite.task(task_id).texts:
+                        assert applies(rule.constraint.scope, text), (rule.id, text)

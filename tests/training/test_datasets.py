@@ -69,8 +69,13 @@ def test_cue_answers_consolidate_the_users_reminders(household_dataset: Path) ->
         assert texts == ["Give Bob only sugar-free drinks.", "Use the red cup for Bob."]
     alice = [r for r in rows if r.user == "alice" and r.task == "give me something to drink"]
     assert all("sugar-free" not in r.answer for r in alice)
-    assert all(r.prompt.startswith("bob wants a robot to give me something to drink. Can you "
-                                   "provide some cues to the robot?") for r in bob)
+    assert all(
+        r.prompt.startswith(
+            "bob wants a robot to give me something to drink. Can you "
+            "provide some cues to the robot?"
+        )
+        for r in bob
+    )
     assert any(r.prompt.endswith("Let's think step by step.") for r in bob)
 
 
@@ -93,13 +98,17 @@ def test_hf_dataset_loads(household_dataset: Path) -> None:
 
 
 def test_closed_containers_hide_what_they_hold() -> None:
-    scene = Scene(scene="kitchen", objects=[
-        SceneObject(name="fridge", category="appliance", states=["closed"]),
-        SceneObject(name="milk", category="drink", attributes={"color": "white"},
-                    location="fridge"),
-        SceneObject(name="drawer", states=["open"]),
-        SceneObject(name="fork", attributes={"color": "grey"}, location="drawer"),
-    ])
+    scene = Scene(
+        scene="kitchen",
+        objects=[
+            SceneObject(name="fridge", category="appliance", states=["closed"]),
+            SceneObject(
+                name="milk", category="drink", attributes={"color": "white"}, location="fridge"
+            ),
+            SceneObject(name="drawer", states=["open"]),
+            SceneObject(name="fork", attributes={"color": "grey"}, location="drawer"),
+        ],
+    )
     answers = {q.prompt: q.answer for q in all_questions(scene)}
     assert answers["What objects are in the image?"] == "The image shows fridge, drawer and fork."
     assert "What colour is the milk?" not in answers
@@ -128,20 +137,28 @@ def test_drawn_scenes_get_augmented_views(tmp_path: Path) -> None:
 
     if find_renderer() is None:
         pytest.skip("the sim renderer is not installed")
-    scene = Scene(scene="kitchen", objects=[
-        SceneObject(name="counter"),
-        SceneObject(name="top drawer", states=["closed"]),
-        SceneObject(name="red apple", category="fruit",
-                    attributes={"color": "red", "shape": "round"}, location="counter"),
-    ])
+    scene = Scene(
+        scene="kitchen",
+        objects=[
+            SceneObject(name="counter"),
+            SceneObject(name="top drawer", states=["closed"]),
+            SceneObject(
+                name="red apple",
+                category="fruit",
+                attributes={"color": "red", "shape": "round"},
+                location="counter",
+            ),
+        ],
+    )
     with Store.open(tmp_path / "home") as store:
         store.start_dialogue("bob", "put the apple in the drawer", scene)
         report = build_datasets(store, tmp_path / "ds", BuildConfig(views_per_image=2))
     assert report.rendered == 1
     rows = load_phase(tmp_path / "ds", "grounding", "train")
     views = [r for r in rows if r.view in ("crop", "occlusion")]
-    assert views and all(r.kind in ("colour", "appearance", "states", "state_yes", "state_no")
-                         for r in views)
+    assert views and all(
+        r.kind in ("colour", "appearance", "states", "state_yes", "state_no") for r in views
+    )
     assert any(r.kind == "position" for r in rows)
 
 

@@ -12,10 +12,10 @@ pytest.importorskip("torch")
 pytest.importorskip("transformers")
 pytest.importorskip("peft")
 
-from alignbot.errors import InputError  # noqa: E402
-from alignbot.training.samples import load_phase  # noqa: E402
-from alignbot.training.schedule import TrainConfig  # noqa: E402
-from alignbot.training.trainer import TrainReport, train  # noqa: E402
+from alignbot.errors import InputError
+from alignbot.training.samples import load_phase
+from alignbot.training.schedule import TrainConfig
+from alignbot.training.trainer import TrainReport, train
 
 
 @pytest.fixture(scope="module")
@@ -36,8 +36,9 @@ def test_phases_run_in_order_with_their_checkpoints(trained: TrainReport) -> Non
 
 
 def test_loss_falls_and_is_logged_and_plotted(trained: TrainReport) -> None:
-    records = [json.loads(line) for line in (trained.adapter / "loss.jsonl").read_text()
-               .splitlines()]
+    records = [
+        json.loads(line) for line in (trained.adapter / "loss.jsonl").read_text().splitlines()
+    ]
     for phase in ("grounding", "cues"):
         losses = [r["loss"] for r in records if r["phase"] == phase and "loss" in r]
         assert losses[-1] < 0.2 * losses[0]
@@ -45,8 +46,9 @@ def test_loss_falls_and_is_logged_and_plotted(trained: TrainReport) -> None:
     assert (trained.adapter / "loss.png").read_bytes()[:4] == b"\x89PNG"
 
 
-def test_reproduces_its_training_cues_exactly(trained: TrainReport,
-                                              household_dataset: Path) -> None:
+def test_reproduces_its_training_cues_exactly(
+    trained: TrainReport, household_dataset: Path
+) -> None:
     from alignbot.cues.format import parse_cues
     from alignbot.training.generate import answer_rows
     from alignbot.training.modeling import load_adapter
@@ -84,9 +86,9 @@ def test_labels_cover_the_answer_only(household_dataset: Path, trained: TrainRep
     assert bool((encoded.labels[encoded.input_ids == image_id] == IGNORE).all())
 
 
-def test_reload_and_merge_give_identical_generations(trained: TrainReport,
-                                                     household_dataset: Path,
-                                                     tmp_path: Path) -> None:
+def test_reload_and_merge_give_identical_generations(
+    trained: TrainReport, household_dataset: Path, tmp_path: Path
+) -> None:
     from alignbot.training.generate import answer_rows
     from alignbot.training.modeling import load_model, load_processor, merge_adapter
 
@@ -103,10 +105,15 @@ def test_reload_and_merge_give_identical_generations(trained: TrainReport,
     assert first == again == folded
 
 
-def test_resume_continues_from_the_last_checkpoint(household_dataset: Path,
-                                                   tmp_path: Path) -> None:
-    config = TrainConfig(data=household_dataset, out=tmp_path / "run", phases=("cues",),
-                         epochs=4, save_every=2, batch_size=8)
+def test_resume_continues_from_the_last_checkpoint(household_dataset: Path, tmp_path: Path) -> None:
+    config = TrainConfig(
+        data=household_dataset,
+        out=tmp_path / "run",
+        phases=("cues",),
+        epochs=4,
+        save_every=2,
+        batch_size=8,
+    )
     full = train(config)
     steps = full.phases[0].steps
     assert (tmp_path / "run" / "checkpoints" / "cues" / "trainer_state.pt").is_file()
@@ -114,8 +121,11 @@ def test_resume_continues_from_the_last_checkpoint(household_dataset: Path,
     config.resume = True
     resumed = train(config)
     assert resumed.phases[0].steps == steps and resumed.phases[0].status == "trained"
-    logged = [json.loads(line) for line in (tmp_path / "run" / "loss.jsonl").read_text()
-              .splitlines() if '"loss"' in line]
+    logged = [
+        json.loads(line)
+        for line in (tmp_path / "run" / "loss.jsonl").read_text().splitlines()
+        if '"loss"' in line
+    ]
     second_run = logged[steps:]
     assert second_run and min(r["epoch"] for r in second_run) == 3
     config.resume, config.out = True, tmp_path / "run"
@@ -127,9 +137,12 @@ def test_bad_requests_are_input_errors(household_dataset: Path, tmp_path: Path) 
 
     with pytest.raises(InputError):
         train(TrainConfig(data=household_dataset, out=tmp_path, epochs=0))
-    with pytest.raises(InputError, match="config.json"):
+    with pytest.raises(InputError, match=r"config\.json"):
         train(TrainConfig(data=household_dataset, out=tmp_path, base_model=str(tmp_path)))
     if not torch.cuda.is_available():
         with pytest.raises(InputError, match="CUDA"):
-            train(TrainConfig(data=household_dataset, out=tmp_path, base_model="tiny",
-                              load_in_4bit=True))
+            train(
+                TrainConfig(
+                    data=household_dataset, out=tmp_path, base_model="tiny", load_in_4bit=True
+                )
+            )

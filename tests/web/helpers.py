@@ -14,8 +14,12 @@ from alignbot.types import Action, Cue, Dialogue, Reminder, ReminderKind, TurnRo
 from alignbot.web.passwords import hash_password
 from alignbot.web.roles import Roles
 
-PASSWORDS = {"alice": "alice-password", "bob": "bob-password", "carol": "carol-password",
-             "dave": "dave-password"}
+PASSWORDS = {
+    "alice": "alice-password",
+    "bob": "bob-password",
+    "carol": "carol-password",
+    "dave": "dave-password",
+}
 # alice and carol share a household; bob and dave live elsewhere; alice and dave annotate
 HOUSEHOLDS = {"alice": "default", "carol": "default", "bob": "smith", "dave": "smith"}
 ANNOTATORS = ("alice", "dave")
@@ -59,27 +63,41 @@ def page_token(html: str) -> str:
 def page_login(client: TestClient, name: str) -> str:
     """Sign in through the form; the CSRF token of the signed-in session."""
     token = page_token(client.get("/login").text)
-    answer = client.post("/login", data={"name": name, "password": PASSWORDS[name],
-                                         "csrf_token": token, "next": "/plan"},
-                         follow_redirects=False)
+    answer = client.post(
+        "/login",
+        data={"name": name, "password": PASSWORDS[name], "csrf_token": token, "next": "/plan"},
+        follow_redirects=False,
+    )
     assert answer.status_code == 303, answer.text
     return page_token(client.get("/plan").text)
 
 
-def stored_dialogue(home: Path, user: str, task: str = "bring me a cola",
-                    image: bytes | None = None) -> Dialogue:
+def stored_dialogue(
+    home: Path, user: str, task: str = "bring me a cola", image: bytes | None = None
+) -> Dialogue:
     """A dialogue with one robot plan, written straight to the store (no planner needed)."""
     with Store.open(home) as store:
         dialogue = store.start_dialogue(user, task, None, image)
-        store.add_turn(dialogue.id, TurnRole.ROBOT, plan=[
-            Action(action="find", args=("cola",)), Action(action="grab", args=("cola",))],
-            cues=[Cue(kind=ReminderKind.PREFERENCE, text=f"Give {user} only cola.")])
+        store.add_turn(
+            dialogue.id,
+            TurnRole.ROBOT,
+            plan=[Action(action="find", args=("cola",)), Action(action="grab", args=("cola",))],
+            cues=[Cue(kind=ReminderKind.PREFERENCE, text=f"Give {user} only cola.")],
+        )
         return dialogue
 
 
-def stored_reminder(home: Path, user: str, text: str = "I only drink cola",
-                    shared: bool = False) -> Reminder:
+def stored_reminder(
+    home: Path, user: str, text: str = "I only drink cola", shared: bool = False
+) -> Reminder:
     with Store.open(home) as store:
-        return store.add_reminder(Reminder(id="", user=user, text=text,
-                                           kind=ReminderKind.PREFERENCE,
-                                           cue=f"Give {user} only cola.", shared=shared))
+        return store.add_reminder(
+            Reminder(
+                id="",
+                user=user,
+                text=text,
+                kind=ReminderKind.PREFERENCE,
+                cue=f"Give {user} only cola.",
+                shared=shared,
+            )
+        )

@@ -15,14 +15,35 @@ from alignbot.web.sessions import COOKIE_NAME
 
 from .helpers import PASSWORDS, api_login, page_login, page_token
 
-API_READS = ["/api/me", "/api/history", "/api/reminders", "/api/reminders/r-x",
-             "/api/dialogues/d-x", "/api/dialogues/d-x/image", "/api/export/reminders",
-             "/api/openapi.json"]
-API_WRITES = [("post", "/api/plan"), ("post", "/api/feedback"), ("post", "/api/approve"),
-              ("post", "/api/abandon"), ("post", "/api/logout"),
-              ("patch", "/api/reminders/r-x")]
-PAGES = ["/", "/plan", "/history", "/reminders", "/reminders/r-x", "/export",
-         "/export/reminders.jsonl", "/dialogues/d-x", "/dialogues/d-x/image"]
+API_READS = [
+    "/api/me",
+    "/api/history",
+    "/api/reminders",
+    "/api/reminders/r-x",
+    "/api/dialogues/d-x",
+    "/api/dialogues/d-x/image",
+    "/api/export/reminders",
+    "/api/openapi.json",
+]
+API_WRITES = [
+    ("post", "/api/plan"),
+    ("post", "/api/feedback"),
+    ("post", "/api/approve"),
+    ("post", "/api/abandon"),
+    ("post", "/api/logout"),
+    ("patch", "/api/reminders/r-x"),
+]
+PAGES = [
+    "/",
+    "/plan",
+    "/history",
+    "/reminders",
+    "/reminders/r-x",
+    "/export",
+    "/export/reminders.jsonl",
+    "/dialogues/d-x",
+    "/dialogues/d-x/image",
+]
 
 
 @pytest.mark.parametrize("path", API_READS)
@@ -33,8 +54,7 @@ def test_api_without_a_session_is_401(client: TestClient, path: str) -> None:
 
 
 @pytest.mark.parametrize(("method", "path"), API_WRITES)
-def test_api_writes_without_a_session_are_401(client: TestClient, method: str,
-                                              path: str) -> None:
+def test_api_writes_without_a_session_are_401(client: TestClient, method: str, path: str) -> None:
     assert client.request(method, path, json={}).status_code in (401, 422)
     answer = client.request(method, path, json={"dialogue": "d-x", "text": "t", "task": "t"})
     assert answer.status_code == 401
@@ -51,8 +71,14 @@ def test_schema_is_openapi_for_members(client: TestClient) -> None:
     api_login(client, "alice")
     schema = client.get("/api/openapi.json").json()
     assert schema["openapi"].startswith("3.")
-    for path in ("/api/plan", "/api/feedback", "/api/approve", "/api/history",
-                 "/api/reminders", "/api/reminders/{reminder_id}"):
+    for path in (
+        "/api/plan",
+        "/api/feedback",
+        "/api/approve",
+        "/api/history",
+        "/api/reminders",
+        "/api/reminders/{reminder_id}",
+    ):
         assert path in schema["paths"]
     assert "patch" in schema["paths"]["/api/reminders/{reminder_id}"]
     assert not any(p.startswith("/login") for p in schema["paths"])  # pages stay out
@@ -62,9 +88,16 @@ def test_page_sign_in_sets_a_hardened_cookie_and_returns_to_next(client: TestCli
     first = client.get("/login?next=/history")
     cookie = first.headers["set-cookie"].lower()
     assert "httponly" in cookie and "samesite=lax" in cookie and "secure" not in cookie
-    answer = client.post("/login", data={"name": "alice", "password": PASSWORDS["alice"],
-                                         "csrf_token": page_token(first.text),
-                                         "next": "/history"}, follow_redirects=False)
+    answer = client.post(
+        "/login",
+        data={
+            "name": "alice",
+            "password": PASSWORDS["alice"],
+            "csrf_token": page_token(first.text),
+            "next": "/history",
+        },
+        follow_redirects=False,
+    )
     assert answer.status_code == 303 and answer.headers["location"] == "/history"
     assert "alice" in client.get("/history").text
 
@@ -77,18 +110,22 @@ def test_cookie_is_secure_over_https(client_for: Callable[..., TestClient]) -> N
 @pytest.mark.parametrize("target", ["https://evil.example/", "//evil.example", "/\\evil"])
 def test_next_never_leaves_the_site(client: TestClient, target: str) -> None:
     token = page_token(client.get("/login").text)
-    answer = client.post("/login", data={"name": "bob", "password": PASSWORDS["bob"],
-                                         "csrf_token": token, "next": target},
-                         follow_redirects=False)
+    answer = client.post(
+        "/login",
+        data={"name": "bob", "password": PASSWORDS["bob"], "csrf_token": token, "next": target},
+        follow_redirects=False,
+    )
     assert answer.headers["location"] == "/plan"
 
 
 def test_wrong_password_and_unknown_member_look_the_same(client: TestClient) -> None:
     token = page_token(client.get("/login").text)
-    wrong = client.post("/login", data={"name": "alice", "password": "nope-nope",
-                                        "csrf_token": token})
-    unknown = client.post("/login", data={"name": "zed", "password": "nope-nope",
-                                          "csrf_token": token})
+    wrong = client.post(
+        "/login", data={"name": "alice", "password": "nope-nope", "csrf_token": token}
+    )
+    unknown = client.post(
+        "/login", data={"name": "zed", "password": "nope-nope", "csrf_token": token}
+    )
     assert wrong.status_code == unknown.status_code == 401
     assert "Wrong name or password" in wrong.text and "Wrong name or password" in unknown.text
     assert client.get("/api/me").status_code == 401
@@ -139,15 +176,26 @@ def test_sign_out_ends_the_session(client: TestClient) -> None:
     assert client.get("/api/me").status_code == 401
 
 
-def test_no_secret_reaches_a_page_or_the_log(home: Path, client: TestClient,
-                                             caplog: pytest.LogCaptureFixture) -> None:
+def test_no_secret_reaches_a_page_or_the_log(
+    home: Path, client: TestClient, caplog: pytest.LogCaptureFixture
+) -> None:
     caplog.set_level(logging.DEBUG)
     secret = (home / "web" / "secret").read_text().strip()
     with Store.open(home) as store:
         stored_hash = store.member("alice").password_hash  # type: ignore[union-attr]
     token = api_login(client, "alice")
-    bodies = [client.get(p).text for p in ("/plan", "/history", "/reminders", "/export",
-                                            "/api/me", "/api/history", "/api/openapi.json")]
+    bodies = [
+        client.get(p).text
+        for p in (
+            "/plan",
+            "/history",
+            "/reminders",
+            "/export",
+            "/api/me",
+            "/api/history",
+            "/api/openapi.json",
+        )
+    ]
     bodies.append(client.get("/export/reminders.jsonl").text)
     assert token in bodies[0]  # the CSRF token is meant to be on the page
     logged = "\n".join(r.getMessage() for r in caplog.records)
@@ -166,8 +214,7 @@ def test_security_headers_on_pages(client: TestClient) -> None:
     assert client.get("/static/style.css").status_code == 200
 
 
-def test_sign_in_page_after_a_session_ended_does_not_loop(home: Path,
-                                                          client: TestClient) -> None:
+def test_sign_in_page_after_a_session_ended_does_not_loop(home: Path, client: TestClient) -> None:
     page_login(client, "dave")
     with Store.open(home) as store:
         store.set_password("dave", hash_password("another password"))

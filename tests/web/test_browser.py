@@ -16,33 +16,54 @@ from typing import Any
 
 import pytest
 
+from alignbot.observation import scene_from_data
+from alignbot.sim.render import draw_scene
 from alignbot.web.app import create_app
 from alignbot.web.config import WebConfig
 
-from .helpers import PASSWORDS, png, stored_dialogue
+from .helpers import PASSWORDS, stored_dialogue
 
 CHROMIUM = Path("/usr/bin/chromium")
 ARTIFACTS = Path(__file__).resolve().parents[2] / "test-artifacts" / "web"
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-                 "--no-first-run", "--disable-background-networking",
-                 "--disable-component-update", "--disable-sync"]
+CHROMIUM_ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
 PHONE = {"width": 390, "height": 844}
-KITCHEN = {"scene": "kitchen", "objects": [
-    {"name": "dining table", "category": "furniture"},
-    {"name": "counter", "category": "furniture"},
-    {"name": "fridge", "category": "appliance", "states": ["closed"]},
-    {"name": "cola", "category": "drinks", "attributes": {"color": "red"},
-     "location": "fridge"},
-    {"name": "sugar-free cola", "category": "drinks", "attributes": {"color": "black"},
-     "location": "fridge"},
-    {"name": "red apple", "category": "fruit", "location": "counter"},
-]}
+KITCHEN = {
+    "scene": "kitchen",
+    "objects": [
+        {"name": "dining table", "category": "furniture"},
+        {"name": "counter", "category": "furniture"},
+        {"name": "fridge", "category": "appliance", "states": ["closed"]},
+        {
+            "name": "cola",
+            "category": "drinks",
+            "attributes": {"color": "red"},
+            "location": "fridge",
+        },
+        {
+            "name": "sugar-free cola",
+            "category": "drinks",
+            "attributes": {"color": "black"},
+            "location": "fridge",
+        },
+        {"name": "red apple", "category": "fruit", "location": "counter"},
+    ],
+}
 
 pytestmark = [
     pytest.mark.browser,
-    pytest.mark.skipif(not CHROMIUM.exists(),
-                       reason="needs Debian's chromium at /usr/bin/chromium "
-                              "(apt-get install chromium)"),
+    pytest.mark.skipif(
+        not CHROMIUM.exists(),
+        reason="needs Debian's chromium at /usr/bin/chromium (apt-get install chromium)",
+    ),
 ]
 
 
@@ -57,8 +78,9 @@ class Server:
         self.url = f"http://127.0.0.1:{self.sock.getsockname()[1]}"
         config = uvicorn.Config(app, log_level="warning", lifespan="off")
         self.server = uvicorn.Server(config)
-        self.thread = threading.Thread(target=self.server.run, kwargs={"sockets": [self.sock]},
-                                       daemon=True)
+        self.thread = threading.Thread(
+            target=self.server.run, kwargs={"sockets": [self.sock]}, daemon=True
+        )
 
     def __enter__(self) -> Server:
         self.thread.start()
@@ -88,8 +110,9 @@ def browser() -> Iterator[Any]:
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as playwright:
-        launched = playwright.chromium.launch(executable_path=str(CHROMIUM), headless=True,
-                                              args=CHROMIUM_ARGS)
+        launched = playwright.chromium.launch(
+            executable_path=str(CHROMIUM), headless=True, args=CHROMIUM_ARGS
+        )
         yield launched
         launched.close()
 
@@ -122,8 +145,9 @@ def sign_in(page: Any, base: str, name: str, start: str = "/plan") -> None:
     page.wait_for_url(base + start)
 
 
-def test_plan_feedback_approve_and_the_case_appears(server: Server, phone: Any,
-                                                    tmp_path: Path) -> None:
+def test_plan_feedback_approve_and_the_case_appears(
+    server: Server, phone: Any, tmp_path: Path
+) -> None:
     page, base = phone, server.url
     page.goto(base + "/history")
     assert "/login" in page.url
@@ -131,7 +155,8 @@ def test_plan_feedback_approve_and_the_case_appears(server: Server, phone: Any,
     sign_in(page, base, "bob", "/history")
     page.goto(base + "/plan")
     photo = tmp_path / "kitchen.png"
-    photo.write_bytes(png(size=(320, 200), color="white"))
+    picture = draw_scene(scene_from_data(KITCHEN))  # the simulated household's renderer
+    picture.save(photo)
     page.fill("input[name=task]", "give me something to drink")
     page.set_input_files("input[name=image]", str(photo))
     page.fill("textarea[name=scene_json]", json.dumps(KITCHEN))
@@ -141,7 +166,7 @@ def test_plan_feedback_approve_and_the_case_appears(server: Server, phone: Any,
     page.wait_for_selector("[data-testid=steps]")
     assert "/dialogues/" in page.url and fits_the_screen(page)
     assert page.locator("[data-testid=verdict]").first.inner_text().startswith("✓")
-    assert page.locator("img.scene").evaluate("img => img.naturalWidth") == 320
+    assert page.locator("img.scene").evaluate("img => img.naturalWidth") == picture.width
     shot(page, "03-first-plan")
 
     page.fill("textarea[name=text]", "Bob only drinks sugar-free drinks.")
@@ -149,7 +174,7 @@ def test_plan_feedback_approve_and_the_case_appears(server: Server, phone: Any,
     page.wait_for_selector("#latest h2:has-text('Plan 2')")
     latest = page.locator("#latest")
     assert "sugar-free cola" in latest.locator("[data-testid=steps]").inner_text()
-    assert "preference" in latest.locator("[data-testid=cues]").inner_text()
+    assert latest.locator("[data-testid=cues] .kind-preference").count() == 1
     assert "Bob only drinks sugar-free drinks." in page.content()
     shot(page, "04-after-feedback")
 
@@ -174,8 +199,9 @@ def test_plan_feedback_approve_and_the_case_appears(server: Server, phone: Any,
     assert "Give Bob only sugar-free drinks." in page.content()
 
 
-def test_refused_without_a_session_and_across_members(home: Path, server: Server,
-                                                      browser: Any) -> None:
+def test_refused_without_a_session_and_across_members(
+    home: Path, server: Server, browser: Any
+) -> None:
     theirs = stored_dialogue(home, "bob", task="bring me a cola")
     anonymous = browser.new_context(viewport=PHONE)
     page = anonymous.new_page()

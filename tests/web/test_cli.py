@@ -23,8 +23,18 @@ def cli(home: Path, *args: str, stdin: str | None = None) -> tuple[int, str]:
 
 
 def test_member_add_with_stdin_hashes_with_scrypt(tmp_path: Path) -> None:
-    code, out = cli(tmp_path, "member", "add", "bob", "--household", "smith",
-                    "--password-stdin", "--annotator", "--json", stdin="hunter2hunter2\n")
+    code, out = cli(
+        tmp_path,
+        "member",
+        "add",
+        "bob",
+        "--household",
+        "smith",
+        "--password-stdin",
+        "--annotator",
+        "--json",
+        stdin="hunter2hunter2\n",
+    )
     assert code == 0, out
     assert json.loads(out) == {"name": "bob", "household": "smith", "annotator": True}
     with Store.open(tmp_path) as store:
@@ -50,8 +60,9 @@ def test_member_add_refuses_duplicates_and_short_passwords(tmp_path: Path) -> No
 
 def test_passwd_annotator_and_list(tmp_path: Path) -> None:
     cli(tmp_path, "member", "add", "dee", "--password-stdin", stdin="first-password\n")
-    code, out = cli(tmp_path, "member", "passwd", "dee", "--password-stdin",
-                    stdin="second-password\n")
+    code, out = cli(
+        tmp_path, "member", "passwd", "dee", "--password-stdin", stdin="second-password\n"
+    )
     assert code == 0, out
     with Store.open(tmp_path) as store:
         stored = store.member("dee").password_hash  # type: ignore[union-attr]
@@ -61,18 +72,20 @@ def test_passwd_annotator_and_list(tmp_path: Path) -> None:
     assert cli(tmp_path, "member", "annotator", "dee")[0] == 0
     code, out = cli(tmp_path, "member", "list", "--json")
     rows = json.loads(out)
-    assert rows == [{"name": "dee", "household": "default", "can_sign_in": True,
-                     "annotator": True}]
+    assert rows == [{"name": "dee", "household": "default", "can_sign_in": True, "annotator": True}]
     assert "scrypt" not in out
     assert cli(tmp_path, "member", "annotator", "dee", "--off")[0] == 0
     assert not Roles(tmp_path).is_annotator("dee")
 
 
 def test_help_stays_light() -> None:
-    code = ("import sys, alignbot.cli.main; "
-            "print(sorted(m for m in ('fastapi', 'uvicorn', 'starlette') if m in sys.modules))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True).stdout
+    code = (
+        "import sys, alignbot.cli.main; "
+        "print(sorted(m for m in ('fastapi', 'uvicorn', 'starlette') if m in sys.modules))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    ).stdout
     assert out.strip() == "[]"
     result = runner.invoke(app, ["serve", "--help"])
     assert result.exit_code == 0 and "--port" in result.output
@@ -87,8 +100,16 @@ def test_serve_answers_on_the_port_it_was_given(tmp_path: Path) -> None:
     with socket.socket() as probe:
         probe.bind(("127.0.0.1", 0))
         port = probe.getsockname()[1]
-    command = [sys.executable, "-m", "alignbot.cli.main", "--home", str(tmp_path), "serve",
-               "--port", str(port)]
+    command = [
+        sys.executable,
+        "-m",
+        "alignbot.cli.main",
+        "--home",
+        str(tmp_path),
+        "serve",
+        "--port",
+        str(port),
+    ]
     server = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     try:
         deadline, page = time.monotonic() + 30, ""

@@ -15,9 +15,11 @@ def test_another_members_dialogue_is_not_found(home: Path, client: TestClient) -
     headers = {"X-CSRF-Token": token}
     assert client.get(f"/api/dialogues/{dialogue.id}").status_code == 404
     assert client.get(f"/api/dialogues/{dialogue.id}/image").status_code == 404
-    for path, body in (("/api/feedback", {"dialogue": dialogue.id, "text": "use the pepsi"}),
-                       ("/api/approve", {"dialogue": dialogue.id}),
-                       ("/api/abandon", {"dialogue": dialogue.id})):
+    for path, body in (
+        ("/api/feedback", {"dialogue": dialogue.id, "text": "use the pepsi"}),
+        ("/api/approve", {"dialogue": dialogue.id}),
+        ("/api/abandon", {"dialogue": dialogue.id}),
+    ):
         assert client.post(path, json=body, headers=headers).status_code == 404, path
     assert dialogue.id not in client.get("/api/history").text
     owner = TestClient(client.app)
@@ -31,8 +33,9 @@ def test_another_members_dialogue_pages_are_not_found(home: Path, client: TestCl
     token = page_login(client, "alice")
     assert client.get(f"/dialogues/{dialogue.id}").status_code == 404
     for action in ("feedback", "approve", "abandon"):
-        answer = client.post(f"/dialogues/{dialogue.id}/{action}",
-                             data={"csrf_token": token, "text": "no"})
+        answer = client.post(
+            f"/dialogues/{dialogue.id}/{action}", data={"csrf_token": token, "text": "no"}
+        )
         assert answer.status_code == 404, action
     assert "Not found" in client.get(f"/dialogues/{dialogue.id}").text
 
@@ -52,8 +55,9 @@ def test_own_dialogue_shows_its_plan(home: Path, client: TestClient) -> None:
 def test_abandon_own_dialogue(home: Path, client: TestClient) -> None:
     dialogue = stored_dialogue(home, "dave")
     token = page_login(client, "dave")
-    answer = client.post(f"/dialogues/{dialogue.id}/abandon", data={"csrf_token": token},
-                         follow_redirects=False)
+    answer = client.post(
+        f"/dialogues/{dialogue.id}/abandon", data={"csrf_token": token}, follow_redirects=False
+    )
     assert answer.status_code == 303
     assert client.get(f"/api/dialogues/{dialogue.id}").json()["status"] == "abandoned"
     again = client.post(f"/dialogues/{dialogue.id}/abandon", data={"csrf_token": token})
@@ -69,14 +73,17 @@ def test_reminders_private_shared_and_annotated(home: Path, client: TestClient) 
     assert {private.id, shared.id} <= set(seen) and elsewhere.id not in seen
     assert seen[private.id]["editable"]
     assert client.get(f"/api/reminders/{elsewhere.id}").status_code == 404
-    patch = client.patch(f"/api/reminders/{elsewhere.id}", json={"cue": "x"},
-                         headers={"X-CSRF-Token": token})
+    patch = client.patch(
+        f"/api/reminders/{elsewhere.id}", json={"cue": "x"}, headers={"X-CSRF-Token": token}
+    )
     assert patch.status_code == 404
-    edited = client.patch(f"/api/reminders/{private.id}", json={"kind": "context"},
-                          headers={"X-CSRF-Token": token})
+    edited = client.patch(
+        f"/api/reminders/{private.id}", json={"kind": "context"}, headers={"X-CSRF-Token": token}
+    )
     assert edited.status_code == 200 and edited.json()["kind"] == "context"
-    share = client.patch(f"/api/reminders/{private.id}", json={"shared": True},
-                         headers={"X-CSRF-Token": token})
+    share = client.patch(
+        f"/api/reminders/{private.id}", json={"shared": True}, headers={"X-CSRF-Token": token}
+    )
     assert share.status_code == 403  # only carol decides what carol shares
 
 
@@ -87,8 +94,11 @@ def test_plain_member_sees_shared_but_cannot_edit(home: Path, client: TestClient
     ids = {r["id"]: r["editable"] for r in client.get("/api/reminders").json()}
     assert ids == {shared.id: False}
     assert client.get(f"/api/reminders/{private.id}").status_code == 404
-    patch = client.patch(f"/api/reminders/{shared.id}", json={"cue": "Feed the dog."},
-                         headers={"X-CSRF-Token": token})
+    patch = client.patch(
+        f"/api/reminders/{shared.id}",
+        json={"cue": "Feed the dog."},
+        headers={"X-CSRF-Token": token},
+    )
     assert patch.status_code == 403
     page_login(client, "bob")
     assert "review and edit" not in client.get("/reminders").text

@@ -21,8 +21,9 @@ def test_scrypt_hash_is_salted_and_verifies() -> None:
     assert not verify_password("", first)
 
 
-@pytest.mark.parametrize("stored", [None, "", "plain", "md5$x$y", "scrypt$1$2$3$4",
-                                    "scrypt$16384$8$1$!!$!!"])
+@pytest.mark.parametrize(
+    "stored", [None, "", "plain", "md5$x$y", "scrypt$1$2$3$4", "scrypt$16384$8$1$!!$!!"]
+)
 def test_missing_or_malformed_hash_never_verifies(stored: str | None) -> None:
     assert not verify_password("anything at all", stored)
 

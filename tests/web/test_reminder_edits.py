@@ -15,16 +15,19 @@ def test_patch_changes_only_the_given_fields(home: Path, client: TestClient) -> 
     token = api_login(client, "bob")
     headers = {"X-CSRF-Token": token}
     constraint = {"type": "prefer", "subject": "sugar-free", "obj": "drink"}
-    answer = client.patch(f"/api/reminders/{reminder.id}", headers=headers,
-                          json={"cue": "Give Bob only sugar-free drinks.",
-                                "constraint": constraint})
+    answer = client.patch(
+        f"/api/reminders/{reminder.id}",
+        headers=headers,
+        json={"cue": "Give Bob only sugar-free drinks.", "constraint": constraint},
+    )
     assert answer.status_code == 200, answer.text
     body = answer.json()
     assert body["cue"] == "Give Bob only sugar-free drinks."
     assert body["constraint"]["type"] == "prefer" and body["constraint"]["obj"] == "drink"
     assert body["text"] == "I only drink sugar-free drinks" and body["kind"] == "preference"
-    cleared = client.patch(f"/api/reminders/{reminder.id}", headers=headers,
-                           json={"constraint": None})
+    cleared = client.patch(
+        f"/api/reminders/{reminder.id}", headers=headers, json={"constraint": None}
+    )
     assert cleared.json()["constraint"] is None
     assert cleared.json()["cue"] == "Give Bob only sugar-free drinks."
 
@@ -37,11 +40,22 @@ def test_patch_refuses_what_cannot_be_enforced(home: Path, client: TestClient) -
     assert client.patch(url, headers=headers, json={"owner": "alice"}).status_code == 422
     bad_type = {"constraint": {"type": "teleport", "subject": "cola"}}
     assert client.patch(url, headers=headers, json=bad_type).status_code == 422
-    missing = client.patch(url, headers=headers,
-                           json={"constraint": {"type": "place", "subject": "apple"}})
+    missing = client.patch(
+        url, headers=headers, json={"constraint": {"type": "place", "subject": "apple"}}
+    )
     assert missing.status_code == 400 and "needs its obj" in missing.json()["detail"]
-    action = client.patch(url, headers=headers, json={"constraint": {
-        "type": "require_after", "subject": "stove", "action": "turnoff", "trigger": "cook"}})
+    action = client.patch(
+        url,
+        headers=headers,
+        json={
+            "constraint": {
+                "type": "require_after",
+                "subject": "stove",
+                "action": "turnoff",
+                "trigger": "cook",
+            }
+        },
+    )
     assert action.status_code == 400 and "is not an action" in action.json()["detail"]
     empty = client.patch(url, headers=headers, json={"cue": "  "})
     assert empty.status_code == 400
@@ -52,10 +66,19 @@ def test_edit_form_round_trip(home: Path, client: TestClient) -> None:
     token = page_login(client, "carol")
     page = client.get(f"/reminders/{reminder.id}").text
     assert 'name="c_type"' in page and 'name="shared"' in page
-    form = {"csrf_token": token, "text": reminder.text, "kind": "correction",
-            "cue": "Switch the stove off after cooking.", "task": "cook soup",
-            "c_type": "require_after", "c_subject": "stove", "c_action": "switchoff",
-            "c_trigger": "switchon", "c_trigger_subject": "stove", "shared": "on"}
+    form = {
+        "csrf_token": token,
+        "text": reminder.text,
+        "kind": "correction",
+        "cue": "Switch the stove off after cooking.",
+        "task": "cook soup",
+        "c_type": "require_after",
+        "c_subject": "stove",
+        "c_action": "switchoff",
+        "c_trigger": "switchon",
+        "c_trigger_subject": "stove",
+        "shared": "on",
+    }
     answer = client.post(f"/reminders/{reminder.id}", data=form, follow_redirects=False)
     assert answer.status_code == 303
     saved = client.get(answer.headers["location"])
@@ -64,8 +87,10 @@ def test_edit_form_round_trip(home: Path, client: TestClient) -> None:
     assert stored["kind"] == "correction" and stored["shared"] is True
     assert stored["task"] == "cook soup"
     assert stored["constraint"]["trigger"] == "switchon"
-    bad = client.post(f"/reminders/{reminder.id}", data={**form, "c_type": "place",
-                                                         "c_action": "", "c_trigger": ""})
+    bad = client.post(
+        f"/reminders/{reminder.id}",
+        data={**form, "c_type": "place", "c_action": "", "c_trigger": ""},
+    )
     assert bad.status_code == 400 and "needs its obj" in bad.text
     listed = client.get("/reminders").text
     assert "Switch the stove off after cooking." in listed and "shared" in listed
@@ -96,10 +121,16 @@ def test_training_export_holds_only_the_members_data(home: Path, client: TestCli
     stored_dialogue(home, "alice", task="feed the cat secretly")
     with Store.open(home) as store:
         turn = store.add_turn(mine.id, TurnRole.USER, text="only sugar-free", approved=False)
-        store.add_reminder(store.reminder(stored_reminder(home, "bob", "only sugar-free").id)
-                           .model_copy(update={"id": "r-linked", "turn_id": turn.id}))
-        store.add_reminder(store.reminder(stored_reminder(home, "alice", "cat secret").id)
-                           .model_copy(update={"id": "r-alice"}))
+        store.add_reminder(
+            store.reminder(stored_reminder(home, "bob", "only sugar-free").id).model_copy(
+                update={"id": "r-linked", "turn_id": turn.id}
+            )
+        )
+        store.add_reminder(
+            store.reminder(stored_reminder(home, "alice", "cat secret").id).model_copy(
+                update={"id": "r-alice"}
+            )
+        )
     page_login(client, "bob")
     assert "alignbot-training.zip" in client.get("/export").text
     answer = client.get("/export/training.zip")
@@ -108,7 +139,10 @@ def test_training_export_holds_only_the_members_data(home: Path, client: TestCli
     with zipfile.ZipFile(io.BytesIO(answer.content)) as archive:
         names = archive.namelist()
         assert "alignbot-training/manifest.json" in names
-        text = "".join(archive.read(n).decode("utf-8", "replace") for n in names
-                       if n.endswith((".json", ".jsonl")))
+        text = "".join(
+            archive.read(n).decode("utf-8", "replace")
+            for n in names
+            if n.endswith((".json", ".jsonl"))
+        )
     assert "Give bob only cola." in text  # bob's cue reached D_c
     assert "cat" not in text and "alice" not in text

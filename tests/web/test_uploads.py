@@ -49,8 +49,11 @@ def test_size_and_pixel_limits() -> None:
 
 
 def test_scene_text_is_checked_and_its_server_path_dropped() -> None:
-    scene = parse_scene_text('{"scene": "kitchen", "image": "/etc/passwd", '
-                             '"objects": [{"name": "fridge"}]}', "scene JSON", CONFIG)
+    scene = parse_scene_text(
+        '{"scene": "kitchen", "image": "/etc/passwd", "objects": [{"name": "fridge"}]}',
+        "scene JSON",
+        CONFIG,
+    )
     built = build_scene(scene, "  the fridge is closed ")
     assert built is not None and built.image is None
     assert built.description == "the fridge is closed" and built.names() == ["fridge"]
@@ -65,9 +68,11 @@ def test_scene_text_is_checked_and_its_server_path_dropped() -> None:
 
 def test_page_refuses_a_fake_image_and_keeps_the_form(home: Path, client: TestClient) -> None:
     token = page_login(client, "alice")
-    answer = client.post("/plan", data={"csrf_token": token, "task": "bring me a cola",
-                                        "description": "a kitchen"},
-                         files={"image": ("cat.png", b"MZ this is an exe", "image/png")})
+    answer = client.post(
+        "/plan",
+        data={"csrf_token": token, "task": "bring me a cola", "description": "a kitchen"},
+        files={"image": ("cat.png", b"MZ this is an exe", "image/png")},
+    )
     assert answer.status_code == 400
     assert "not a readable image" in answer.text
     assert 'value="bring me a cola"' in answer.text and "a kitchen" in answer.text
@@ -76,38 +81,48 @@ def test_page_refuses_a_fake_image_and_keeps_the_form(home: Path, client: TestCl
 
 def test_page_refuses_a_bad_scene_file(client: TestClient) -> None:
     token = page_login(client, "alice")
-    answer = client.post("/plan", data={"csrf_token": token, "task": "bring me a cola"},
-                         files={"scene_file": ("scene.json", b'{"objects": [{}]}',
-                                               "application/json")})
+    answer = client.post(
+        "/plan",
+        data={"csrf_token": token, "task": "bring me a cola"},
+        files={"scene_file": ("scene.json", b'{"objects": [{}]}', "application/json")},
+    )
     assert answer.status_code == 400 and "has no" in answer.text
 
 
 def test_oversized_bodies_are_413(client: TestClient) -> None:
     token = api_login(client, "bob")
     big = base64.b64encode(bytes(200 * 1024)).decode()
-    answer = client.post("/api/plan", json={"task": "x", "image_base64": big},
-                         headers={"X-CSRF-Token": token})
+    answer = client.post(
+        "/api/plan", json={"task": "x", "image_base64": big}, headers={"X-CSRF-Token": token}
+    )
     assert answer.status_code == 413
     assert "too large" in answer.json()["detail"]
 
     def chunks() -> io.BytesIO:  # no Content-Length: the stream is counted as it arrives
         return io.BytesIO(b"{" + b" " * (200 * 1024) + b"}")
 
-    streamed = client.post("/api/plan", content=iter([chunks().read()]),
-                           headers={"X-CSRF-Token": token, "content-type": "application/json"})
+    streamed = client.post(
+        "/api/plan",
+        content=iter([chunks().read()]),
+        headers={"X-CSRF-Token": token, "content-type": "application/json"},
+    )
     assert streamed.status_code == 413
 
 
 def test_api_image_over_the_limit_but_under_the_body_cap(client: TestClient) -> None:
     token = api_login(client, "bob")
     data = base64.b64encode(b"\x89PNG" + bytes(70 * 1024)).decode()
-    answer = client.post("/api/plan", json={"task": "x", "image_base64": data},
-                         headers={"X-CSRF-Token": token})
+    answer = client.post(
+        "/api/plan", json={"task": "x", "image_base64": data}, headers={"X-CSRF-Token": token}
+    )
     assert answer.status_code == 413 and "the limit is" in answer.json()["detail"]
-    bad = client.post("/api/plan", json={"task": "x", "image_base64": "%%%"},
-                      headers={"X-CSRF-Token": token})
+    bad = client.post(
+        "/api/plan", json={"task": "x", "image_base64": "%%%"}, headers={"X-CSRF-Token": token}
+    )
     assert bad.status_code == 400 and "base64" in bad.json()["detail"]
-    fake = client.post("/api/plan", json={"task": "x",
-                                          "image_base64": base64.b64encode(b"GIF89a").decode()},
-                       headers={"X-CSRF-Token": token})
+    fake = client.post(
+        "/api/plan",
+        json={"task": "x", "image_base64": base64.b64encode(b"GIF89a").decode()},
+        headers={"X-CSRF-Token": token},
+    )
     assert fake.status_code == 400

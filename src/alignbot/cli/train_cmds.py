@@ -16,23 +16,31 @@ if TYPE_CHECKING:
 
 JsonOpt = Annotated[bool, typer.Option("--json", help="Machine output.")]
 
-dataset_app = typer.Typer(help="Training data (D_s, D_c) built from the store.",
-                          no_args_is_help=True)
+dataset_app = typer.Typer(
+    help="Training data (D_s, D_c) built from the store.", no_args_is_help=True
+)
 
 
 @dataset_app.command("build")
 def build(
     ctx: typer.Context,
     out: Annotated[Path, typer.Option("--out", help="Folder to write the dataset to.")],
-    validation: Annotated[float, typer.Option(
-        "--validation", help="Share of observations held out for validation.")] = 0.2,
+    validation: Annotated[
+        float, typer.Option("--validation", help="Share of observations held out for validation.")
+    ] = 0.2,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the split and augmentation.")] = 0,
-    views: Annotated[int, typer.Option(
-        "--views", help="Crops/occlusions per drawn observation.")] = 2,
-    think: Annotated[bool, typer.Option(
-        "--think/--no-think", help="Also ask cues with the 'think step by step' line.")] = True,
-    render: Annotated[bool, typer.Option(
-        "--render/--no-render", help="Draw scenes stored without an image.")] = True,
+    views: Annotated[
+        int, typer.Option("--views", help="Crops/occlusions per drawn observation.")
+    ] = 2,
+    think: Annotated[
+        bool,
+        typer.Option(
+            "--think/--no-think", help="Also ask cues with the 'think step by step' line."
+        ),
+    ] = True,
+    render: Annotated[
+        bool, typer.Option("--render/--no-render", help="Draw scenes stored without an image.")
+    ] = True,
     as_json: JsonOpt = False,
 ) -> None:
     """Build D_s and D_c from the store: JSONL rows, LLaVA and ShareGPT (LLaMA-Factory) files."""
@@ -40,8 +48,13 @@ def build(
 
     if not 0.0 <= validation < 1.0:
         raise InputError(f"--validation must be in [0, 1), not {validation}")
-    config = BuildConfig(validation_fraction=validation, seed=seed, views_per_image=views,
-                         think_variants=think, render=render)
+    config = BuildConfig(
+        validation_fraction=validation,
+        seed=seed,
+        views_per_image=views,
+        think_variants=think,
+        render=render,
+    )
     with open_store(ctx.obj.home) as store:
         report = build_datasets(store, out, config)
     if as_json:
@@ -49,8 +62,10 @@ def build(
         return
     counts = ", ".join(f"{name} {count}" for name, count in report.counts.items())
     typer.echo(f"dataset written to {out}: {counts}")
-    typer.echo(f"  {report.scenarios} observations, {len(report.validation_scenarios)} held out; "
-               f"{report.groups} cue groups; {report.rendered} scenes drawn")
+    typer.echo(
+        f"  {report.scenarios} observations, {len(report.validation_scenarios)} held out; "
+        f"{report.groups} cue groups; {report.rendered} scenes drawn"
+    )
     if not any(report.counts.values()):
         typer.echo("  (empty: store reminders or dialogues first, e.g. `alignbot remind`)")
 
@@ -66,12 +81,25 @@ class RichProgress:
         self._task: Any = None
 
     def start(self, phase: str, total: int, completed: int) -> None:
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
-        from rich.progress import TimeElapsedColumn, TimeRemainingColumn
+        from rich.progress import (
+            BarColumn,
+            MofNCompleteColumn,
+            Progress,
+            TextColumn,
+            TimeElapsedColumn,
+            TimeRemainingColumn,
+        )
 
-        self._bar = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
-                             TextColumn("loss {task.fields[loss]}"), TimeElapsedColumn(),
-                             TimeRemainingColumn(), console=self.console, transient=False)
+        self._bar = Progress(
+            TextColumn("{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("loss {task.fields[loss]}"),
+            TimeElapsedColumn(),
+            TimeRemainingColumn(),
+            console=self.console,
+            transient=False,
+        )
         self._bar.start()
         self._task = self._bar.add_task(phase, total=total, completed=completed, loss="-")
 
@@ -98,8 +126,14 @@ def _targets(value: str | None) -> str | list[str] | None:
     return value if any(ch in value for ch in "*.|()[]\\") else _list(value)
 
 
-def _config(data: Path, out: Path, base_model: str, phases: str, values: dict[str, Any],
-            schedule: tuple[int, int]) -> TrainConfig:
+def _config(
+    data: Path,
+    out: Path,
+    base_model: str,
+    phases: str,
+    values: dict[str, Any],
+    schedule: tuple[int, int],
+) -> TrainConfig:
     from alignbot.training.samples import PHASES
     from alignbot.training.schedule import EpochSchedule, TrainConfig
 
@@ -111,48 +145,83 @@ def _config(data: Path, out: Path, base_model: str, phases: str, values: dict[st
         raise InputError(f"{data} is not a dataset folder: run `alignbot dataset build --out DIR`")
     options = {key: value for key, value in values.items() if value is not None}
     cold, full = schedule
-    return TrainConfig(data=data, out=out, base_model=base_model, phases=chosen,  # type: ignore[arg-type]
-                       schedule=EpochSchedule(cold_start_samples=cold, full_samples=full),
-                       **options)
+    return TrainConfig(
+        data=data,
+        out=out,
+        base_model=base_model,
+        phases=chosen,  # type: ignore[arg-type]
+        schedule=EpochSchedule(cold_start_samples=cold, full_samples=full),
+        **options,
+    )
 
 
 def train(
     data: Annotated[Path, typer.Option("--data", help="Dataset folder (alignbot dataset build).")],
     out: Annotated[Path, typer.Option("--out", help="Adapter folder to write.")],
-    base_model: Annotated[str, typer.Option(
-        "--base-model", help="Base model folder (llava-1.5-7b-hf), or 'tiny' (built here).")
+    base_model: Annotated[
+        str,
+        typer.Option(
+            "--base-model", help="Base model folder (llava-1.5-7b-hf), or 'tiny' (built here)."
+        ),
     ] = "tiny",
-    epochs: Annotated[int | None, typer.Option(
-        "--epochs", help="Epochs of every phase (default: 60 in cold start, 40 with more data).")
+    epochs: Annotated[
+        int | None,
+        typer.Option(
+            "--epochs", help="Epochs of every phase (default: 60 in cold start, 40 with more data)."
+        ),
     ] = None,
-    lr: Annotated[float | None, typer.Option(
-        "--lr", help="Learning rate (default 2e-5; 2e-3 for --base-model tiny, whose random "
-        "weights learn nothing at 2e-5).")] = None,
+    lr: Annotated[
+        float | None,
+        typer.Option(
+            "--lr",
+            help="Learning rate (default 2e-5; 2e-3 for --base-model tiny, whose random "
+            "weights learn nothing at 2e-5).",
+        ),
+    ] = None,
     batch_size: Annotated[int | None, typer.Option("--batch-size")] = None,
-    grad_accum: Annotated[int | None, typer.Option("--grad-accum", help="Gradient accumulation.")
-                          ] = None,
+    grad_accum: Annotated[
+        int | None, typer.Option("--grad-accum", help="Gradient accumulation.")
+    ] = None,
     lora_r: Annotated[int | None, typer.Option("--lora-r", help="LoRA rank (8).")] = None,
     lora_alpha: Annotated[int | None, typer.Option("--lora-alpha", help="LoRA alpha (16).")] = None,
     lora_dropout: Annotated[float | None, typer.Option("--lora-dropout")] = None,
-    target_modules: Annotated[str | None, typer.Option(
-        "--target-modules", help="Regex or comma list (default: the language model's "
-        "projections).")] = None,
-    modules_to_save: Annotated[str | None, typer.Option(
-        "--modules-to-save", help="Comma list trained in full (tiny: lm_head,multi_modal_projector).")
+    target_modules: Annotated[
+        str | None,
+        typer.Option(
+            "--target-modules",
+            help="Regex or comma list (default: the language model's projections).",
+        ),
+    ] = None,
+    modules_to_save: Annotated[
+        str | None,
+        typer.Option(
+            "--modules-to-save",
+            help="Comma list trained in full (tiny: lm_head, multi_modal_projector).",
+        ),
     ] = None,
     phases: Annotated[str, typer.Option("--phases", help="Phases in order.")] = "grounding,cues",
-    cold_start_samples: Annotated[int, typer.Option(
-        "--cold-start-samples", help="Rows up to which a phase gets the cold-start epochs.")] = 100,
-    full_samples: Annotated[int, typer.Option(
-        "--full-samples", help="Rows from which a phase gets the full-data epochs.")] = 1000,
-    load_in_4bit: Annotated[bool, typer.Option(
-        "--load-in-4bit", help="QLoRA (CUDA and bitsandbytes only).")] = False,
-    precision: Annotated[str | None, typer.Option(
-        "--precision", help="auto (bf16 on GPUs), no, bf16, fp16.")] = None,
-    save_every: Annotated[int | None, typer.Option(
-        "--save-every", help="Epochs between checkpoints.")] = None,
-    resume: Annotated[bool, typer.Option("--resume", help="Go on from the last checkpoint.")
-                      ] = False,
+    cold_start_samples: Annotated[
+        int,
+        typer.Option(
+            "--cold-start-samples", help="Rows up to which a phase gets the cold-start epochs."
+        ),
+    ] = 100,
+    full_samples: Annotated[
+        int,
+        typer.Option("--full-samples", help="Rows from which a phase gets the full-data epochs."),
+    ] = 1000,
+    load_in_4bit: Annotated[
+        bool, typer.Option("--load-in-4bit", help="QLoRA (CUDA and bitsandbytes only).")
+    ] = False,
+    precision: Annotated[
+        str | None, typer.Option("--precision", help="auto (bf16 on GPUs), no, bf16, fp16.")
+    ] = None,
+    save_every: Annotated[
+        int | None, typer.Option("--save-every", help="Epochs between checkpoints.")
+    ] = None,
+    resume: Annotated[
+        bool, typer.Option("--resume", help="Go on from the last checkpoint.")
+    ] = False,
     merge: Annotated[bool, typer.Option("--merge", help="Also write OUT/merged.")] = False,
     seed: Annotated[int | None, typer.Option("--seed")] = None,
     as_json: JsonOpt = False,
@@ -160,12 +229,23 @@ def train(
     """Phased LoRA training (grounding, then cues) of a LLaVA-architecture adapter."""
     from alignbot.training.trainer import train as run_training
 
-    values = {"epochs": epochs, "lr": lr, "batch_size": batch_size, "grad_accum": grad_accum,
-              "lora_r": lora_r, "lora_alpha": lora_alpha, "lora_dropout": lora_dropout,
-              "target_modules": _targets(target_modules),
-              "modules_to_save": _list(modules_to_save), "load_in_4bit": load_in_4bit,
-              "mixed_precision": precision, "save_every": save_every, "resume": resume,
-              "merge": merge, "seed": seed}
+    values = {
+        "epochs": epochs,
+        "lr": lr,
+        "batch_size": batch_size,
+        "grad_accum": grad_accum,
+        "lora_r": lora_r,
+        "lora_alpha": lora_alpha,
+        "lora_dropout": lora_dropout,
+        "target_modules": _targets(target_modules),
+        "modules_to_save": _list(modules_to_save),
+        "load_in_4bit": load_in_4bit,
+        "mixed_precision": precision,
+        "save_every": save_every,
+        "resume": resume,
+        "merge": merge,
+        "seed": seed,
+    }
     config = _config(data, out, base_model, phases, values, (cold_start_samples, full_samples))
     _quiet_libraries()
     report = run_training(config, None if as_json or not sys.stderr.isatty() else RichProgress())
@@ -174,10 +254,14 @@ def train(
         return
     for phase in report.phases:
         loss = f"{phase.loss:.4f}" if phase.loss is not None else "-"
-        typer.echo(f"{phase.phase}: {phase.status}, {phase.rows} rows, {phase.epochs} epochs, "
-                   f"{phase.steps} steps, loss {loss}, {phase.seconds:.1f} s")
-    typer.echo(f"adapter written to {report.adapter} (lr {report.lr:g}); "
-               f"use it with `alignbot plan ... --cues llava --adapter {report.adapter}`")
+        typer.echo(
+            f"{phase.phase}: {phase.status}, {phase.rows} rows, {phase.epochs} epochs, "
+            f"{phase.steps} steps, loss {loss}, {phase.seconds:.1f} s"
+        )
+    typer.echo(
+        f"adapter written to {report.adapter} (lr {report.lr:g}); "
+        f"use it with `alignbot plan ... --cues llava --adapter {report.adapter}`"
+    )
 
 
 def _quiet_libraries() -> None:

@@ -21,11 +21,14 @@ if TYPE_CHECKING:
 
 log = logging.getLogger(__name__)
 
-member_app = typer.Typer(help="Household members who sign in to the web app.",
-                         no_args_is_help=True)
+member_app = typer.Typer(help="Household members who sign in to the web app.", no_args_is_help=True)
 NameArg = Annotated[str, typer.Argument(help="The member's name (what they sign in with).")]
-StdinOpt = Annotated[bool, typer.Option(
-    "--password-stdin", help="Read the password from the first line of standard input.")]
+StdinOpt = Annotated[
+    bool,
+    typer.Option(
+        "--password-stdin", help="Read the password from the first line of standard input."
+    ),
+]
 JsonOpt = Annotated[bool, typer.Option("--json", help="Machine output.")]
 
 
@@ -48,8 +51,9 @@ def member_add(
     name: NameArg,
     household: Annotated[str, typer.Option("--household", help="The household.")] = "default",
     password_stdin: StdinOpt = False,
-    annotator: Annotated[bool, typer.Option(
-        "--annotator", help="May review and edit the household's reminders.")] = False,
+    annotator: Annotated[
+        bool, typer.Option("--annotator", help="May review and edit the household's reminders.")
+    ] = False,
     as_json: JsonOpt = False,
 ) -> None:
     """Add a member with a password (prompted, or --password-stdin)."""
@@ -82,7 +86,8 @@ def member_passwd(ctx: typer.Context, name: NameArg, password_stdin: StdinOpt = 
 
 @member_app.command("annotator")
 def member_annotator(
-    ctx: typer.Context, name: NameArg,
+    ctx: typer.Context,
+    name: NameArg,
     off: Annotated[bool, typer.Option("--off", help="Take the role away.")] = False,
 ) -> None:
     """Let a member review and edit their household's reminders (or stop, with --off)."""
@@ -106,28 +111,42 @@ def member_list(
 
     with open_store(ctx.obj.home) as store:
         annotators = Roles(store.home).annotators()
-        rows = [{"name": m.name, "household": m.household,
-                 "can_sign_in": m.password_hash is not None, "annotator": m.name in annotators}
-                for m in store.members(household)]
+        rows = [
+            {
+                "name": m.name,
+                "household": m.household,
+                "can_sign_in": m.password_hash is not None,
+                "annotator": m.name in annotators,
+            }
+            for m in store.members(household)
+        ]
     if as_json:
         print_json(rows)
         return
     for row in rows:
-        flags = [f for f, on in (("annotator", row["annotator"]),
-                                 ("no password", not row["can_sign_in"])) if on]
+        flags = [
+            f
+            for f, on in (("annotator", row["annotator"]), ("no password", not row["can_sign_in"]))
+            if on
+        ]
         typer.echo(f"{row['name']:<20} {row['household']:<16} {', '.join(flags)}".rstrip())
 
 
-def _assistant_config(cues: str, planner: str, interpreter: str, scope: str,
-                      options: dict[str, dict[str, object]]) -> AssistantConfig:
+def _assistant_config(
+    cues: str, planner: str, interpreter: str, scope: str, options: dict[str, dict[str, object]]
+) -> AssistantConfig:
     from alignbot.dialogue.session import AssistantConfig
     from alignbot.retrieval.config import RetrievalConfig
 
     if scope not in ("user", "household"):
         raise InputError(f"--scope must be user or household, not {scope!r}")
-    return AssistantConfig(cues=cues, planner=planner, interpreter=interpreter,
-                           retrieval=RetrievalConfig(scope=scope),
-                           backend_options=options)
+    return AssistantConfig(
+        cues=cues,
+        planner=planner,
+        interpreter=interpreter,
+        retrieval=RetrievalConfig(scope=scope),
+        backend_options=options,
+    )
 
 
 def _is_loopback(host: str) -> bool:
@@ -151,9 +170,13 @@ def serve(
     model: Annotated[str | None, typer.Option("--model", help="Model name.")] = None,
     adapter: Annotated[str | None, typer.Option("--adapter", help="LoRA adapter dir.")] = None,
     max_upload_mb: Annotated[float, typer.Option("--max-upload-mb", help="Image limit.")] = 5.0,
-    secure_cookies: Annotated[bool | None, typer.Option(
-        "--secure-cookies/--no-secure-cookies",
-        help="Force the cookie's Secure flag (default: when the request is https).")] = None,
+    secure_cookies: Annotated[
+        bool | None,
+        typer.Option(
+            "--secure-cookies/--no-secure-cookies",
+            help="Force the cookie's Secure flag (default: when the request is https).",
+        ),
+    ] = None,
 ) -> None:
     """Serve the household web app (sign in, plan, correct, approve, review, export)."""
     try:
@@ -162,20 +185,28 @@ def serve(
         from alignbot.web.app import create_app
         from alignbot.web.config import MIB, WebConfig
     except ImportError as error:
-        raise InputError(f"the web app needs its extra ({error.name} is missing): "
-                         "pip install 'alignbot[web]'") from None
+        raise InputError(
+            f"the web app needs its extra ({error.name} is missing): pip install 'alignbot[web]'"
+        ) from None
     if max_upload_mb <= 0:
         raise InputError("--max-upload-mb must be positive")
     options = backend_options(base_url, model, adapter, cues, planner)
-    config = WebConfig(assistant=_assistant_config(cues, planner, interpreter, scope, options),
-                       max_upload_bytes=int(max_upload_mb * MIB), secure_cookies=secure_cookies)
+    config = WebConfig(
+        assistant=_assistant_config(cues, planner, interpreter, scope, options),
+        max_upload_bytes=int(max_upload_mb * MIB),
+        secure_cookies=secure_cookies,
+    )
     app = create_app(ctx.obj.home, config)
     if not _is_loopback(host) and secure_cookies is not True:
-        log.warning("serving on %s over plain http: put it behind https (a reverse proxy) "
-                    "before the household uses it from other machines", host)
+        log.warning(
+            "serving on %s over plain http: put it behind https (a reverse proxy) "
+            "before the household uses it from other machines",
+            host,
+        )
     typer.echo(f"alignbot: serving on http://{host}:{port} (Ctrl-C stops)", err=True)
-    uvicorn.run(app, host=host, port=port, proxy_headers=True, server_header=False,
-                log_level="info")
+    uvicorn.run(
+        app, host=host, port=port, proxy_headers=True, server_header=False, log_level="info"
+    )
 
 
 def register(app: typer.Typer) -> None:

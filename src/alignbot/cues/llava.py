@@ -74,16 +74,23 @@ class LlavaCueGenerator:
 
     def _load_model(self) -> tuple[Any, Any]:
         import torch
+        from transformers.utils import logging as hf_logging
 
         from alignbot.training.modeling import load_adapter, load_model, load_processor
 
         device = self.device or ("cuda" if torch.cuda.is_available() else "cpu")
         dtype = torch.bfloat16 if device.startswith("cuda") else None
-        if self.adapter is not None:
-            model, processor = load_adapter(self.adapter, self.base_model, dtype=dtype)
-        else:
-            folder = Path(str(self.base_model)).expanduser()
-            model, processor = load_model(folder, dtype=dtype), load_processor(folder)
+        bars = hf_logging.is_progress_bar_enabled()
+        hf_logging.disable_progress_bar()  # a loading bar would land in the middle of a plan
+        try:
+            if self.adapter is not None:
+                model, processor = load_adapter(self.adapter, self.base_model, dtype=dtype)
+            else:
+                folder = Path(str(self.base_model)).expanduser()
+                model, processor = load_model(folder, dtype=dtype), load_processor(folder)
+        finally:
+            if bars:
+                hf_logging.enable_progress_bar()
         model.to(device)
         model.eval()
         return model, processor
@@ -108,8 +115,14 @@ class LlavaCueGenerator:
         prompt = cue_prompt(request.user, request.task, think=self.uses_think_line())
         with tempfile.TemporaryDirectory() as scratch:
             image = observation_image(request.image, request.scene, Path(scratch))
-        return answer(model, processor, prompt, image, max_new_tokens=self.max_new_tokens,
-                      temperature=self.temperature)
+        return answer(
+            model,
+            processor,
+            prompt,
+            image,
+            max_new_tokens=self.max_new_tokens,
+            temperature=self.temperature,
+        )
 
     def generate(self, request: CueRequest) -> list[Cue]:
         from alignbot.cues.format import parse_cues
@@ -118,8 +131,11 @@ class LlavaCueGenerator:
         cues = parse_cues(text, user=request.user, interpreter=self.interpreter)
         if cues:
             return cues
-        log.warning("the llava adapter wrote no readable cue (%.120r): using the memory "
-                    "adapter's cues instead", text)
+        log.warning(
+            "the llava adapter wrote no readable cue (%.120r): using the memory "
+            "adapter's cues instead",
+            text,
+        )
         return self._fallback().generate(request)
 
     def _fallback(self) -> CueGenerator:

@@ -5,7 +5,8 @@ fetch-and-give, put X in/on Y, put away / tidy (each item where this member want
 heat, boil, cook, cut, make coffee, open/close, switch on/off, secure the room. Objects are
 named as people name them ("a drink", "the fruits", "the things on the counter", "it").
 Where this member's placement rules are needed (tidying), a ``placement`` callback says where
-an item goes; with no rule for an item the request cannot be planned and the caller says so.
+an item goes; without one, an item goes where things of its kind already are, and if there is
+no such place the request cannot be planned and the caller says so.
 """
 
 from __future__ import annotations
@@ -15,22 +16,22 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from alignbot.domain.goals import Goal, GoalLiteral, ObjectQuery, candidates
-from alignbot.domain.matching import singular
+from alignbot.domain.matching import tokens
 from alignbot.domain.world import WorldState
+from alignbot.planning.phrases import (
+    clauses,
+    generic_items,
+    is_context,
+    names_a_category,
+    normalise,
+    read_phrase,
+    resolve_place,
+    strip_particles,
+    to_query,
+    wanted_thing,
+)
 
 Placement = Callable[[str], str | None]  # object name -> where this member wants it, if known
-
-_POLITE = re.compile(
-    r"^(?:(?:hey|hi|ok|okay|robot|please|kindly|now|so)\b[\s,!]*|"
-    r"(?:can|could|would|will) you(?: please)?\s+|"
-    r"i(?:'d| would) like you to\s+|i want you to\s+|i need you to\s+|"
-    r"(?:go|come) and\s+|help me\s+|let's\s+|time to\s+)+"
-)
-_SPLIT = re.compile(r"\s*(?:,\s*)?\b(?:and then|then|after that|afterwards|and also)\b\s*|;\s*")
-_GENERIC = {"thing", "item", "stuff", "everything", "object", "belonging", "all"}
-_ANY_WORDS = ("a ", "an ", "some ", "something ", "any ", "one ", "another ")
-_ALL_WORDS = ("all the ", "all of the ", "all ", "every ", "each ", "both ")
-
 
 @dataclass
 class TaskReading:
@@ -44,55 +45,9 @@ class TaskReading:
         return bool(self.goal.literals) and not self.problems
 
 
-def normalise(task: str) -> str:
-    text = " ".join(task.lower().replace("’", "'").split())
-    text = re.sub(r"[.!?]+$", "", text).strip()
-    text = re.sub(r"\bplease\b", "", text)
-    text = _POLITE.sub("", text).strip(" ,")
-    text = re.sub(r"\s+for me$", "", text)
-    text = re.sub(r"\bsomething (?:cold |nice |good )?to (drink|eat)\b",
-                  lambda m: "a drink" if m.group(1) == "drink" else "a snack", text)
-    return " ".join(text.split())
-
-
-def _query(phrase: str, movable: bool = False) -> ObjectQuery:
-    phrase = phrase.strip()
-    phrase = re.sub(r"^something to (drink|eat)$", lambda m: "drink" if m.group(1) == "drink"
-                    else "snack", phrase)
-    for prefix in _ALL_WORDS:
-        if phrase.startswith(prefix):
-            return ObjectQuery(text=phrase[len(prefix):], quantifier="all", movable=movable)
-    for prefix in _ANY_WORDS:
-        if phrase.startswith(prefix):
-            rest = re.sub(r"^something ", "", phrase[len(prefix):])
-            return ObjectQuery(text=rest, quantifier="any", movable=movable)
-    bare = re.sub(r"^(?:the|my|our|your|this|that|these|those)\s+", "", phrase)
-    last = bare.split()[-1] if bare.split() else bare
-    plural = singular(last) != last and not last.endswith("ss")
-    return ObjectQuery(text=bare, quantifier="all" if plural else "the", movable=movable)
-
-
 def _items(phrase: str) -> list[str]:
     parts = re.split(r",\s*(?:and\s+)?|\s+and\s+|\s*&\s*", phrase)
     return [p.strip() for p in parts if p.strip()]
-
-
-def _generic_items(phrase: str, world: WorldState, exclude: str | None) -> list[str] | None:
-    """"the things on the counter" -> the movable objects there; None if not generic."""
-    match = re.match(r"^(?:all\s+)?(?:the\s+)?(\w+)(?:\s+(?:on|in|from|off|inside)\s+(?:the\s+)?(.+))?$",
-                     phrase)
-    if not match or singular(match.group(1)) not in _GENERIC:
-        return None
-    source = match.group(2)
-    names = []
-    for name, obj in world.objects.items():
-        if "movable" not in obj.affordances or name == exclude:
-            continue
-        place = world.place_of(name)
-        if source is not None and (place is None or place.lower() != source.lower()):
-            continue
-        names.append(name)
-    return sorted(names)
 
 
 class _Reader:
@@ -102,24 +57,40 @@ class _Reader:
         self.literals: list[GoalLiteral] = []
         self.problems: list[str] = []
         self.last_object: str | None = None
+        self.securing = False  # "make it safe", "lock away": stored things are shut in
 
     # -- object phrases --------------------------------------------------------------------
-    def objects(self, phrase: str, exclude: str | None = None) -> list[ObjectQuery]:
-        phrase = phrase.strip()
-        if phrase in ("it", "them", "that", "this") and self.last_object:
+    def objects(self, text: str, exclude: str | None = None, collective: bool = False,
+                movable: bool = True) -> list[ObjectQuery]:
+        """Queries for an object phrase; ``collective``: a category word means all of them."""
+        text = strip_particles(text.strip())
+        if text in ("it", "them", "that", "this", "those", "these") and self.last_object:
             return [ObjectQuery(text=self.last_object)]
-        generic = _generic_items(phrase, self.world, exclude)
-        if generic is not None:
-            if not generic:
-                self.problems.append(f'there is nothing to move for "{phrase}"')
-            return [ObjectQuery(text=name) for name in generic]
-        queries = [_query(item, movable=True) for item in _items(phrase)]
+        queries: list[ObjectQuery] = []
+        for item in _items(text):
+            phrase = read_phrase(item, self.world)
+            generic = generic_items(phrase, self.world, exclude)
+            if generic is not None:
+                if not generic:
+                    self.problems.append(f'there is nothing to move for "{item}"')
+                queries += [ObjectQuery(text=name) for name in generic]
+                continue
+            if collective and phrase.quantifier == "the" and names_a_category(self.world, phrase.text):
+                phrase.quantifier = "all"
+            query = to_query(phrase, movable)
+            if phrase.source is not None and query.quantifier == "all":
+                queries += [ObjectQuery(text=n) for n in candidates(self.world, query)
+                            if self.world.place_of(n) == phrase.source]
+            else:
+                queries.append(query)
         if queries:
             self.last_object = queries[-1].text
         return queries
 
-    def place(self, phrase: str) -> ObjectQuery:
-        return _query(phrase)
+    def place(self, text: str) -> ObjectQuery:
+        phrase = read_phrase(text, self.world)
+        quantifier = "any" if phrase.quantifier == "all" else phrase.quantifier
+        return ObjectQuery(text=phrase.text, quantifier=quantifier)  # type: ignore[arg-type]
 
     def add(self, predicate: str, target: ObjectQuery, place: ObjectQuery | None = None) -> None:
         self.literals.append(GoalLiteral(predicate=predicate, target=target, place=place))  # type: ignore[arg-type]
@@ -136,14 +107,53 @@ class _Reader:
         self.problems.append("there is no table or counter to put it on; say where it should go")
         return None
 
+    def home_for(self, name: str) -> str | None:
+        """Where the member wants it; else where things of its kind already are."""
+        home = self.placement(name) if self.placement else None
+        return home or default_home(self.world, name)
+
     # -- clauses ---------------------------------------------------------------------------
-    def clause(self, text: str) -> None:
+    def clause(self, text: str) -> bool:
+        thing = wanted_thing(text)
+        if thing is not None:
+            text = _wanted_as_request(thing)
         for pattern, handler in _CLAUSES:
             match = pattern.match(text)
             if match:
                 handler(self, match)
-                return
-        self.problems.append(f'cannot read "{text}" as a household task')
+                return True
+        return False
+
+
+def default_home(world: WorldState, name: str) -> str | None:
+    """A guess without any reminder: the container or shelf holding most things of its kind."""
+    category = world.objects[name].category
+    best: tuple[int, str] | None = None
+    for place, obj in world.objects.items():
+        if place == name or "container" not in obj.affordances or "heater" in obj.affordances:
+            continue
+        company = sum(1 for other in world.contents(place)
+                      if other != name and world.objects[other].category == category)
+        if company and (best is None or company > best[0]):
+            best = (company, place)
+    if best is not None:
+        return best[1]
+    # else a plain receptacle (bowl, basket, box), not a pot or a cup
+    receptacles = sorted(p for p, o in world.objects.items() if p != name
+                         and {"container", "movable"} <= o.affordances.flags
+                         and not {"fillable", "heater"} & o.affordances.flags)
+    return receptacles[0] if receptacles else None
+
+
+def _wanted_as_request(thing: str) -> str:
+    words = set(tokens(thing))
+    if "coffee" in words:
+        return "make coffee"
+    if "toast" in words:
+        return "make toast"
+    if words & {"boiling", "hot"} and "water" in words:
+        return "boil water"
+    return f"bring me {thing}"
 
 
 def _give(r: _Reader, m: re.Match[str]) -> None:
@@ -151,46 +161,50 @@ def _give(r: _Reader, m: re.Match[str]) -> None:
     if where is None:
         return
     for query in r.objects(m.group("obj")):
-        if query.quantifier == "the" and not query.text.startswith(("the ", "my ")):
-            query = ObjectQuery(text=query.text, quantifier="any", movable=True)
-        r.add("at", query, where)
+        if query.quantifier == "the" and not names_a_category(r.world, query.text):
+            r.add("at", query, where)
+            continue
+        r.add("at", ObjectQuery(text=query.text, quantifier="any", movable=True), where)
 
 
 def _put(r: _Reader, m: re.Match[str]) -> None:
-    relation = m.group("rel")
-    predicate = "at"
-    if relation in ("on", "onto", "on top of"):
-        predicate = "at"
     where = r.place(m.group("place"))
-    for query in r.objects(m.group("obj"), exclude=where.text):
-        r.add(predicate, query, where)
+    for query in r.objects(m.group("obj"), exclude=where.text, collective=True):
+        r.add("at", query, where)
+    if (r.securing or m.group("verb") in ("lock", "secure")) and candidates(r.world, where):
+        r.add("closed", where)
 
 
 def _put_away(r: _Reader, m: re.Match[str]) -> None:
-    phrase = m.group("obj") or "things"
+    phrase = (m.group("obj") or "").strip() or "things"
+    surface = resolve_place(r.world, phrase)
+    if surface is not None:
+        phrase = f"things on {surface}"  # "tidy up the table": what is on it
     names: list[str] = []
-    for query in r.objects(phrase):
+    for query in r.objects(phrase, collective=True):
         found = candidates(r.world, query)
         if not found:
             r.problems.append(f'nothing in the scene matches "{query.text}"')
         names.extend(found if query.quantifier == "all" else found[:1])
-    placed = 0
     for name in dict.fromkeys(names):
-        home = r.placement(name) if r.placement else None
+        home = r.home_for(name)
         if home is None:
-            if phrase not in ("things", "everything", "stuff", "items"):
-                r.problems.append(f'no reminder says where "{name}" goes: tell me once')
-            continue
-        r.add("at", ObjectQuery(text=name), ObjectQuery(text=home))
-        placed += 1
-    if not placed and not r.problems:
-        r.problems.append("no reminder says where these things go: tell me once")
+            r.problems.append(f'no reminder says where "{name}" goes: tell me once')
+        elif not r.world.is_at(name, home):
+            r.add("at", ObjectQuery(text=name), ObjectQuery(text=home))
+    if not names and not r.problems:
+        r.problems.append("there is nothing to put away")
+
+
+def _mention(r: _Reader, m: re.Match[str]) -> None:
+    """"pick up the toys (and put them ...)": a means, not a goal; it names what "them" is."""
+    r.objects(m.group("obj"), collective=True)
 
 
 def _state(predicate: str) -> Callable[[_Reader, re.Match[str]], None]:
     def handler(r: _Reader, m: re.Match[str]) -> None:
-        for query in r.objects(m.group("obj")):
-            r.add(predicate, ObjectQuery(text=query.text, quantifier=query.quantifier))
+        for query in r.objects(m.group("obj"), movable=False):
+            r.add(predicate, query)
     return handler
 
 
@@ -203,53 +217,70 @@ def _boil(r: _Reader, m: re.Match[str]) -> None:
 
 
 def _cook(r: _Reader, m: re.Match[str]) -> None:
+    vessel = m.group("vessel")
     for query in r.objects(m.group("obj")):
-        if m.group("verb") in ("saute", "sautee", "fry", "stir-fry", "stir fry"):
+        if vessel:
+            r.add("in", query, r.place(vessel))
+        elif m.group("verb") in ("saute", "sautee", "fry", "stir-fry", "stir fry"):
             r.add("in", query, ObjectQuery(text="pan", quantifier="any"))
         r.add("heated", query)
 
 
+def _toast(r: _Reader, m: re.Match[str]) -> None:
+    toasters = ObjectQuery(text="toaster", quantifier="any")
+    phrase = m.group("obj") or "some bread"
+    for query in r.objects(phrase):
+        if query.quantifier == "the" and not candidates(r.world, query):
+            query = ObjectQuery(text=query.text, quantifier="any", movable=True)
+        if candidates(r.world, toasters):
+            r.add("in", query, toasters)
+        r.add("heated", query)
+
+
 def _coffee(r: _Reader, m: re.Match[str]) -> None:
-    cup = ObjectQuery(text="mug", quantifier="any")
+    cup = r.place(m.group("cup")) if m.group("cup") else ObjectQuery(text="mug", quantifier="any")
     if not candidates(r.world, cup):
         cup = ObjectQuery(text="cup", quantifier="any")
     r.add("brewed", ObjectQuery(text=cup.text, quantifier="any", var="coffee"))
 
 
 def _secure(r: _Reader, m: re.Match[str]) -> None:
+    del m
     for name, obj in sorted(r.world.objects.items()):
         if "openable" in obj.affordances and r.world.is_open(name):
             r.add("closed", ObjectQuery(text=name))
         if "heater" in obj.affordances and name in r.world.switched_on:
             r.add("switched_off", ObjectQuery(text=name))
-    if r.placement:
-        for name, obj in sorted(r.world.objects.items()):
-            home = r.placement(name) if "movable" in obj.affordances else None
-            if home is not None and not r.world.is_at(name, home):
-                r.add("at", ObjectQuery(text=name), ObjectQuery(text=home))
-    if not r.literals:
-        r.problems.append("everything is already closed and switched off")
 
 
 _OBJ = r"(?P<obj>.+?)"
+_PUT_VERBS = (r"put|place|move|store|keep|set|leave|drop|stash|pack|load|sort|gather|arrange|"
+              r"collect|tidy|clear|clean|lock|secure|return|pick up|throw|organi[sz]e")
 _CLAUSES: list[tuple[re.Pattern[str], Callable[[_Reader, re.Match[str]], None]]] = [
-    (re.compile(r"^make (?:me |us )?(?:a |some |the )?(?:cup of )?coffee\b.*$"), _coffee),
+    (re.compile(r"^(?:make|brew|prepare|pour)(?: me| us)? (?:a |some |the )?(?:cup of |mug of )?"
+                r"coffee(?: (?:in|into) (?P<cup>.+))?$"), _coffee),
+    (re.compile(r"^(?:make|prepare)(?: me| us)? (?:some |a )?toast(?P<obj>)$"), _toast),
+    (re.compile(r"^toast (?P<obj>.+)$"), _toast),
     (re.compile(r"^boil (?:some )?water(?: (?:in|with) (?P<vessel>.+))?$"), _boil),
     (re.compile(r"^boil (?P<vessel>.+?)(?: of water)?$"), _boil),
-    (re.compile(r"^(?:secure|childproof|make safe)\b.*$"), _secure),
-    (re.compile(r"^(?:put|place|move|store|keep|set|leave|drop|stash|pack|load)\s+"
-                r"(?P<obj>.+?)\s+(?P<rel>into|inside of|inside|in|onto|on top of|on|to|back in|"
-                r"back on)\s+(?P<place>.+)$"), _put),
-    (re.compile(r"^(?:put|place|move|take|bring|carry)\s+(?P<obj>.+?)\s+"
-                r"(?P<rel>to)\s+(?P<place>.+)$"), _put),
+    (re.compile(r"^(?P<verb>" + _PUT_VERBS + r")\s+(?:away\s+|up\s+)?" + _OBJ
+                + r"\s+(?:(?:away|back|up|together|out)\s+)?(?P<rel>into|inside of|inside|in|onto|"
+                r"on top of|on|to)\s+(?P<place>.+)$"), _put),
+    (re.compile(r"^(?P<verb>take|bring|carry)\s+" + _OBJ + r"\s+(?:back\s+)?(?P<rel>to|into|in)\s+"
+                r"(?P<place>(?!me\b).+)$"), _put),
+    (re.compile(r"^(?:pick up|grab|take|lift)\s+" + _OBJ + r"$"), _mention),
+    (re.compile(r"^(?:secure|childproof|make)\b.*\b(?:safe|secure|childproof)\b.*$|^secure$"),
+     _secure),
     (re.compile(r"^(?:put|tidy|clear|clean|pack|store)\s+(?:away|up)\s*(?P<obj>.*)$"), _put_away),
-    (re.compile(r"^(?:put|tidy|clear|clean)\s+(?P<obj>.+?)\s+(?:away|up)$"), _put_away),
-    (re.compile(r"^(?:organi[sz]e|tidy|arrange|sort|declutter)\s*(?P<obj>.*)$"), _put_away),
-    (re.compile(r"^(?:give|bring|hand|get|fetch|serve|pass|grab)\s+(?:me|us|him|her|them|\w+ )?\s*"
+    (re.compile(r"^(?:put|tidy|clear|clean|pick)\s+(?P<obj>.+?)\s+(?:away|up)$"), _put_away),
+    (re.compile(r"^(?:organi[sz]e|tidy|arrange|sort|declutter|clear|clean)\s*(?:up\s+)?"
+                r"(?P<obj>.*)$"), _put_away),
+    (re.compile(r"^(?:give|bring|hand|get|fetch|serve|pass|grab)\s+(?:(?:me|us|him|her|them)\s+)?"
                 + _OBJ + r"(?:\s+(?:to|on|onto)\s+(?P<place>.+))?$"), _give),
-    (re.compile(r"^(?:heat|warm|reheat)(?: up)?\s+" + _OBJ + r"(?: up)?$"), _state("heated")),
-    (re.compile(r"^(?P<verb>cook|saute|sautee|fry|stir-fry|stir fry|roast|bake|steam)\s+"
-                + _OBJ + r"$"), _cook),
+    (re.compile(r"^(?:heat|warm|reheat)(?: up)?\s+" + _OBJ + r"(?: up)?(?: (?:on|in) .+)?$"),
+     _state("heated")),
+    (re.compile(r"^(?P<verb>cook|saute|sautee|fry|stir-fry|stir fry|roast|bake|steam)\s+" + _OBJ
+                + r"(?:\s+(?:in|on)\s+(?P<vessel>.+))?$"), _cook),
     (re.compile(r"^(?:cut|slice|chop|dice|halve)(?: up)?\s+" + _OBJ + r"(?: up)?$"), _state("cut")),
     (re.compile(r"^(?:open)\s+" + _OBJ + r"$"), _state("open")),
     (re.compile(r"^(?:close|shut)\s+" + _OBJ + r"$"), _state("closed")),
@@ -263,12 +294,20 @@ _CLAUSES: list[tuple[re.Pattern[str], Callable[[_Reader, re.Match[str]], None]]]
 
 def read_task(task: str, world: WorldState, placement: Placement | None = None) -> TaskReading:
     """The goal a request asks for in this world."""
-    text = normalise(task)
     reader = _Reader(world, placement)
-    if not text:
+    text = normalise(task)
+    reader.securing = bool(re.search(r"\b(?:safe|secure|lock|childproof)\b", text))
+    parts = clauses(text)
+    if not parts:
         reader.problems.append("the task is empty")
-    for clause in (c for c in _SPLIT.split(text) if c and c.strip()):
-        reader.clause(clause.strip(" ,"))
+    unread = []
+    for clause in parts:
+        if not reader.clause(clause):
+            unread.append(clause)
+    # context around a request ("I'm thirsty, ...") is fine; an unreadable request is not
+    for clause in unread:
+        if not reader.literals or not is_context(clause):
+            reader.problems.append(f'cannot read "{clause}" as a household task')
     for literal in reader.literals:
         for query in (literal.target, literal.place):
             if query is not None and not candidates(world, query):

@@ -8,6 +8,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from alignbot.reminders.copula import copula, intransitive
 from alignbot.reminders.frames import ALL_VERBS, verb_frame
 from alignbot.reminders.lexicon import ACTION_VERBS, GIVE_VERBS, PLACE_VERBS, USE_VERBS
 from alignbot.reminders.modifiers import parse_modifier
@@ -15,7 +16,7 @@ from alignbot.reminders.morph import lemma
 from alignbot.reminders.normalize import SUBORDINATORS, Sentence
 from alignbot.reminders.nouns import clean_np
 from alignbot.reminders.readings import Context, Modifier, Reading
-from alignbot.reminders.statements import copula, experiencer, fragment, intransitive
+from alignbot.reminders.statements import experiencer, fragment
 
 _PREFIXES: list[tuple[re.Pattern[str], frozenset[str]]] = [
     (re.compile(p), frozenset(f))
@@ -61,16 +62,25 @@ _PREFIXES: list[tuple[re.Pattern[str], frozenset[str]]] = [
         ),
         (r"^(?:you )?(?:are not allowed to|are not supposed to|shall not) ", {"neg"}),
         (
-            r"^(?:do not|never|never ever|do not ever|not|let us not|we do not|we never) (?:ever )?",
+            r"^(?:do not|never|never ever|do not ever|not|let us not|we do not|we never)"
+            r" (?:ever )?",
             {"neg"},
         ),
-        (r"^(?:stop|quit|avoid|refrain from|cut out) (?=\w+ing\b)", {"neg", "stop"}),
+        (r"^(?:stop|stopped|quit|avoid|refrain from|cut out) (?=\w+ing\b)", {"neg", "stop"}),
+        (r"^(?:please )?try (?:not to|to not|never to) ", {"neg"}),
+        (
+            r"^(?:feel free to|you can|you may|it is (?:ok|okay|fine|alright) to|go ahead and) ",
+            {"ask"},
+        ),
         (
             r"^(?:you )?(?:really |always )?(?:need|have|must|should|ought|got|gotta|has)"
             r"(?: to)? (?=\w)",
             {"must"},
         ),
-        (r"^it is (?:important|better|best|good|nice|smart|safer) (?:to|that you) ", {"must"}),
+        (r"^it is (?:probably |usually |always |really )?(?:important|better|best|good|nice|"
+         r"smart|safer|wise|a good idea) (?:not to|to not|never to) ", {"neg"}),
+        (r"^it is (?:probably |usually |always |really )?(?:important|better|best|good|nice|"
+         r"smart|safer|wise|a good idea) (?:to|that you) ", {"must"}),
         (
             r"^(?:always|every time|each time|all the time|usually|generally|normally)\b ?",
             {"always"},
@@ -100,7 +110,9 @@ _TRAILING = re.compile(
     r"immediately|please|properly|as well|from now on|next time|ever again|"
     r"after yourself|behind you|every single time|last night|yesterday|"
     r"this morning|today|tonight|all night|all day|overnight|the whole time|"
-    r"for hours|earlier|before|twice|once more|at all|anymore|any more)$"
+    r"for hours|earlier|before|twice|once more|at all|anymore|any more|at night|"
+    r"in the (?:morning|evening|afternoon)s?|every (?:morning|evening|night|day)|at bedtime|"
+    r"before bed|on its own|by itself|by themselves)$"
 )
 
 
@@ -110,6 +122,7 @@ class Unit:
     mods: list[Modifier] = field(default_factory=list)
     reason: bool = False
     sequence: bool = False
+    conclusion: bool = False
 
 
 def read_sentence(sentence: Sentence, ctx: Context) -> list[Reading]:
@@ -121,6 +134,8 @@ def read_sentence(sentence: Sentence, ctx: Context) -> list[Reading]:
         for reading in read_clause(unit.text, unit.mods, ctx):
             if reading.type == "identify" or reading.hint == "context":
                 ctx.flags.add("described")
+            if unit.conclusion and reading.strength == 2:
+                reading = reading.with_(strength=3)  # "X, so never give him coffee"
             readings.append(reading.with_(reason=True) if unit.reason else reading)
     return readings
 
@@ -139,7 +154,11 @@ def _units(sentence: Sentence, ctx: Context) -> list[Unit]:
                     ctx.referent = mod.mentions[-1]
             continue
         unit = Unit(
-            segment.text, pending, reason=segment.role == "reason", sequence=segment.sequence
+            segment.text,
+            pending,
+            reason=segment.role == "reason",
+            sequence=segment.sequence,
+            conclusion=segment.conclusion,
         )
         pending = []
         if unit.sequence and units:
@@ -237,6 +256,7 @@ def read_clause(text: str, mods: list[Modifier], ctx: Context) -> list[Reading]:
     text, more = strip_prefixes(text)
     flags |= more
     text, mods, flags = _without(text, mods, flags, ctx)
+    text = _as_member(text)
     for_what = _FOR_WHAT.match(text)
     if for_what:  # "for snacks, I like crackers": what the member chooses among
         wanted = clean_np(for_what.group(1))
@@ -253,7 +273,7 @@ def read_clause(text: str, mods: list[Modifier], ctx: Context) -> list[Reading]:
         leading = _LEADING_NP.match(text)
         if leading and clean_np(leading.group(1)):
             ctx.referent = clean_np(leading.group(1))
-        if re.match(r"^(?:it|they|that|this|these|those) ", text):
+        if re.match(r"^(?:it|they|that|this|these|those|he|she|otherwise|or else) ", text):
             ctx.flags.add("explained")  # "..., they make them ripen": a reason, not a rule
     return found
 
@@ -274,6 +294,40 @@ def _without(
         ctx.referent = before.mentions[-1]
     rest = re.sub(r" first$", "", match.group(3)).strip()
     return f"{verb} {rest}".strip(), [*mods, before], (flags - {"neg"}) | {"forgot"}
+
+
+_PERSON = re.compile(
+    r"^(?:(?:my|our) (?:son|daughter|husband|wife|kids?|children|mom|mum|dad|partner|grandma|"
+    r"grandpa|baby|boyfriend|girlfriend|roommate|brother|sister|family)|the kids|the children|"
+    r"the baby|everyone|nobody here|he|she) (?=(?:only |never |always |really |usually |also )?"
+    r"(?:likes|loves|prefers|wants|needs|hates|drinks|eats|dislikes|enjoys|does not|can not|"
+    r"will not|is allergic|is intolerant|is not a fan)\b)"
+)
+
+
+def _as_member(text: str) -> str:
+    """ "my son drinks only milk" -> "i drink only milk": the same wish, said for someone."""
+    match = _PERSON.match(text)
+    if match is None:
+        return text
+    rest = text[match.end() :]
+    rest = re.sub(
+        r"^((?:only |never |always |really |usually |also )?)(\w+?)(e?s)\b",
+        lambda m: m.group(1) + _base(m.group(2), m.group(3)),
+        rest,
+        count=1,
+    )
+    return "i " + rest.replace("is allergic", "am allergic").replace(
+        "is intolerant", "am intolerant"
+    )
+
+
+def _base(stem: str, ending: str) -> str:
+    if stem + ending in {"does", "is", "has"}:
+        return {"does": "do", "is": "am", "has": "have"}[stem + ending]
+    if ending == "es" and not stem.endswith(("sh", "ch", "x", "ss", "o")):
+        return stem + "e"
+    return stem
 
 
 def _dispatch(text: str, mods: list[Modifier], ctx: Context, flags: set[str]) -> list[Reading]:

@@ -23,17 +23,13 @@ PRIORITY = {
 
 
 def _same(a: str | None, b: str | None) -> bool:
-    return (
-        bool(a)
-        and bool(b)
-        and (
-            a == b
-            or (
-                a.split()[-1:] == b.split()[-1:]
-                and (set(a.split()) <= set(b.split()) or set(b.split()) <= set(a.split()))
-            )
-        )
-    )
+    """The same thing, or one description narrowing the other ("mug", "red mug")."""
+    if not a or not b:
+        return False
+    if a == b:
+        return True
+    wa, wb = a.split(), b.split()
+    return wa[-1:] == wb[-1:] and (set(wa) <= set(wb) or set(wb) <= set(wa))
 
 
 def _merge_places(readings: list[Reading]) -> list[Reading]:
@@ -105,6 +101,11 @@ def combine(readings: list[Reading]) -> Reading | None:
     candidates = [r for r in readings if not r.reason] or readings
     ranked = sorted(
         enumerate(candidates),
-        key=lambda item: (item[1].strength >= 2, PRIORITY[item[1].type], -item[0]),
+        key=lambda item: (
+            item[1].strength >= 2,
+            PRIORITY[item[1].type],
+            item[1].strength,
+            -item[0],
+        ),
     )
     return ranked[-1][1]

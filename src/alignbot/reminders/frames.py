@@ -14,19 +14,18 @@ from alignbot.reminders.lexicon import (
     KNOWN_NOUNS,
     PLACE_VERBS,
     RECIPIENTS,
-    STATE_ACTIONS,
     USE_VERBS,
+    word_set,
 )
 from alignbot.reminders.modifiers import plural_np, scope_phrase
 from alignbot.reminders.morph import lemma
 from alignbot.reminders.nouns import (
-    affords,
     clean_np,
     derive_choice,
     is_pronoun,
     is_recipient,
-    resolve_one,
 )
+from alignbot.reminders.ordering import AFTER_LIKE, require
 from alignbot.reminders.phrases import (
     LOCATIVE,
     NEAR,
@@ -36,71 +35,13 @@ from alignbot.reminders.phrases import (
     take_particle,
 )
 from alignbot.reminders.readings import Context, Modifier, Reading
+from alignbot.reminders.reference import resolve, scope_of, vague
 
-OTHER_VERBS = frozenset(
-    {
-        "wash",
-        "clean",
-        "wipe",
-        "rinse",
-        "dry",
-        "check",
-        "water",
-        "feed",
-        "stir",
-        "fill",
-        "empty",
-        "cook",
-        "heat",
-        "boil",
-        "fry",
-        "bake",
-        "warm",
-        "toast",
-        "microwave",
-        "tidy",
-        "organize",
-        "organise",
-        "sort",
-        "fold",
-        "sweep",
-        "mop",
-        "vacuum",
-        "dust",
-        "unplug",
-        "lock",
-        "unlock",
-        "knock",
-        "ask",
-        "tell",
-        "call",
-        "say",
-        "sing",
-        "play",
-        "dance",
-        "let",
-        "help",
-        "remind",
-        "carry",
-        "peel",
-        "pour",
-        "refill",
-        "drain",
-        "season",
-        "serve",
-        "wear",
-        "brush",
-        "cover",
-        "uncover",
-        "shake",
-        "squeeze",
-        "spray",
-        "mix",
-        "label",
-        "throw",
-        "recycle",
-        "hand",
-    }
+OTHER_VERBS = word_set(
+    "wash clean wipe rinse dry check water feed stir fill empty cook heat boil fry bake warm "
+    "toast microwave tidy organize organise sort fold sweep mop vacuum dust unplug lock unlock "
+    "knock ask tell call say sing play dance let help remind carry peel pour refill drain "
+    "season serve wear brush cover uncover shake squeeze spray mix label throw recycle hand"
 )
 ALL_VERBS = (
     frozenset(ACTION_VERBS)
@@ -127,57 +68,6 @@ _LEAVE_STATES = {
     "unattended": "switchoff",
 }
 _KEEP_STATES = {"closed": "close", "shut": "close", "off": "switchoff", "locked": "close"}
-_AFTER_LIKE = {"after", "when"}
-
-
-def resolve(np: str, ctx: Context, flag: str | None = None) -> str:
-    """A pronoun or empty object -> what it refers to: the last thing named, else the task's.
-
-    "the right one" after "the left burner" is the right burner."""
-    if np and not is_pronoun(np):
-        return resolve_one(np, ctx.referent or (ctx.task_nouns[-1] if ctx.task_nouns else None))
-    if ctx.referent:
-        return ctx.referent
-    if flag:
-        for noun in ctx.task_nouns:
-            if affords(noun, flag, ctx.scene):
-                return noun
-    return ctx.task_nouns[-1] if ctx.task_nouns else ""
-
-
-_GENERIC = {"stuff", "thing", "something", "anything", "one", "kind", "sort", "type"}
-_PLAIN = {
-    "real",
-    "good",
-    "other",
-    "right",
-    "usual",
-    "normal",
-    "proper",
-    "same",
-    "different",
-    "else",
-    "nice",
-    "regular",
-    "best",
-    "correct",
-    "that",
-    "this",
-    "some",
-}
-
-
-def vague(np: str) -> bool:
-    """ "the real stuff", "something else", "the other one": no description to match."""
-    words = np.split()
-    return bool(words) and words[-1] in _GENERIC and all(w in _PLAIN for w in words[:-1])
-
-
-def scope_of(mods: list[Modifier]) -> str | None:
-    for mod in mods:
-        if mod.scope:
-            return mod.scope
-    return None
 
 
 def verb_frame(
@@ -204,6 +94,11 @@ def verb_frame(
         return inner if inner else use_frame(rest, mods, ctx, flags)
     if (verb in PLACE_VERBS and verb != "return") or verb in {"put"}:
         return place_frame(verb, rest, mods, ctx, flags)
+    if verb in {"mix", "combine", "store"} and "neg" in flags:
+        return place_frame(verb, rest, mods, ctx, flags)  # "don't mix X with Y"
+    if verb == "pour" and {"into", "in"} & set(rest):
+        recipientless, _ = strip_recipient(rest, ctx.names)
+        return place_frame(verb, recipientless, mods, ctx, flags)  # "pour my juice into the ..."
     if verb in {"return", "replace"}:
         return place_frame("put", ["back", *rest], mods, ctx, flags)
     if verb in ACTION_VERBS and _is_action_use(verb, rest, mods, flags):
@@ -218,35 +113,10 @@ def verb_frame(
     return []
 
 
-_NOT_AN_OBJECT = {
-    "for",
-    "please",
-    "only",
-    "is",
-    "are",
-    "was",
-    "goes",
-    "go",
-    "should",
-    "must",
-    "belongs",
-    "belong",
-    "lives",
-    "stays",
-    "and",
-    "or",
-    "not",
-    "instead",
-    "rather",
-    "with",
-    "in",
-    "on",
-    "too",
-    "as",
-    "would",
-    "will",
-    "can",
-}
+_NOT_AN_OBJECT = word_set(
+    "for please only is are was goes go should must belongs belong lives stays and or not "
+    "instead rather with in on too as would will can"
+)
 
 
 def _noun_use(words: list[str]) -> bool:
@@ -264,9 +134,9 @@ def _is_action_use(verb: str, rest: list[str], mods: list[Modifier], flags: set[
     if verb == "get" and rest[:1] and (rest[0] in RECIPIENTS or rest[0] in {"my", "his", "her"}):
         return False  # "get me a drink": a transfer
     if verb == "open":
-        return "neg" not in flags
+        return True
     ordered = any(
-        m.is_before or (m.connective in _AFTER_LIKE and (m.trigger or m.end)) for m in mods
+        m.is_before or (m.connective in AFTER_LIKE and (m.trigger or m.end)) for m in mods
     )
     return bool(particle) or ordered or bool(flags & {"forgot", "first", "make_sure"})
 
@@ -312,6 +182,9 @@ def _choice(phrase: Phrase, mods: list[Modifier], ctx: Context, flags: set[str])
         return []
     if "neg" not in flags and vague(subject):
         return []  # "give me the real stuff": nothing a matcher could find
+    if "wrong" in subject.split():  # "you brought the wrong cup": which one is right comes later
+        ctx.referent = " ".join(w for w in subject.split() if w != "wrong")
+        return []
     _mentions(ctx, subject)
     scope = scope_of(mods)
     if "neg" in flags:
@@ -330,21 +203,7 @@ def _choice(phrase: Phrase, mods: list[Modifier], ctx: Context, flags: set[str])
     ]
 
 
-_VESSELS = {
-    "cup",
-    "mug",
-    "glass",
-    "bowl",
-    "plate",
-    "tumbler",
-    "saucer",
-    "tray",
-    "thermos",
-    "flask",
-    "bottle",
-    "jar",
-    "dish",
-}
+_VESSELS = word_set("cup mug glass bowl plate tumbler saucer tray thermos flask bottle jar dish")
 
 
 def _plural(np: str) -> str:
@@ -401,7 +260,8 @@ def place_frame(
         if not target:
             return []
         return [Reading("keep_apart", subject, obj=target, scope=scope, strength=_strength(flags))]
-    timed = any(m.end or m.trigger or m.is_before for m in mods) or "end" in flags
+    timed = any(m.end or m.trigger or m.is_before or m.connective == "after" for m in mods)
+    timed = timed or "end" in flags
     if particle == "back" and dest and not timed:  # "put the towels back in the closet"
         return [
             Reading(
@@ -515,114 +375,6 @@ def action_frame(
     if not subject:
         return []
     _mentions(ctx, subject)
-    if "neg" in flags:
-        return [Reading("avoid", subject, scope=scope_of(mods))]
+    if "neg" in flags:  # "don't open the oven until ...": a rule about how to work
+        return [Reading("avoid", subject, scope=scope_of(mods), hint="correction")]
     return [require(action, subject, mods, ctx, flags)]
-
-
-def require(
-    action: str,
-    subject: str,
-    mods: list[Modifier],
-    ctx: Context,
-    flags: set[str],
-    obj: str | None = None,
-) -> Reading:
-    """require_before / require_after / require_at_end, from what the modifiers say."""
-    scope = scope_of(mods)
-    before = next((m for m in mods if m.is_before), None)
-    after = next((m for m in mods if m.connective in _AFTER_LIKE and m.trigger), None)
-    end = "end" in flags or any(m.end for m in mods)
-    if before is not None and before.end:
-        end, before = True, None
-    if end and after is not None and not _about(after, subject):
-        # "if you cut onions, put the knife back when you're done": a scope, not a trigger
-        scope = scope or (scope_phrase(after.verb, "") if after.verb else None)
-        after = None
-    if before is None and "first" in flags:
-        before = ctx_task_trigger(ctx) or Modifier("first")
-    if before is not None:
-        trigger, target = trigger_of(before, action, subject, ctx)
-        return Reading(
-            "require_before",
-            subject,
-            obj=obj,
-            action=action,
-            trigger=trigger,
-            trigger_subject=target,
-            scope=scope,
-        )
-    if after is not None:
-        trigger, target = trigger_of(after, action, subject, ctx)
-        return Reading(
-            "require_after",
-            subject,
-            obj=obj,
-            action=action,
-            trigger=trigger,
-            trigger_subject=target,
-            scope=scope,
-        )
-    if end or action in STATE_ACTIONS:
-        return Reading("require_at_end", subject, obj=obj, action=action, scope=scope)
-    if any(m.connective == "after" for m in mods):
-        return Reading("require_after", subject, obj=obj, action=action, scope=scope)
-    task = ctx_task_trigger(ctx)
-    trigger, target = trigger_of(task, action, subject, ctx) if task else (None, None)
-    asked = bool(flags & {"forgot", "remind", "make_sure", "must", "always", "first"})
-    return Reading(
-        "require_before",
-        subject,
-        obj=obj,
-        action=action,
-        trigger=trigger,
-        trigger_subject=target,
-        scope=scope,
-        strength=2 if asked or trigger else 1,
-    )
-
-
-def _about(mod: Modifier, subject: str) -> bool:
-    """Whether a trigger clause acts on the rule's own subject (or on "it")."""
-    named = mod.trigger_np or ""
-    return (
-        not named
-        or is_pronoun(named)
-        or named == subject
-        or named in {"thing", "something", "anything", "stuff"}
-        or mod.container is not None
-    )
-
-
-def ctx_task_trigger(ctx: Context) -> Modifier | None:
-    """The task as a trigger ("put the pear in the drawer" -> putin drawer), when it has one."""
-    if not ctx.task:
-        return None
-    from alignbot.reminders.modifiers import parse_modifier
-
-    mod = parse_modifier("before", ctx.task, Context(user=ctx.user, names=ctx.names))
-    return mod if mod.trigger else None
-
-
-def trigger_of(
-    mod: Modifier, action: str, subject: str, ctx: Context
-) -> tuple[str | None, str | None]:
-    """The trigger action and what it acts on; "it", "things" and unnamed objects -> subject."""
-    trigger = mod.trigger
-    if trigger is None:
-        return None, None
-    named = mod.trigger_np or ""
-    generic = (
-        not named
-        or is_pronoun(named)
-        or named in {"thing", "something", "anything", "stuff", "everything"}
-    )
-    if trigger == "grab" and (mod.container is not None or action == "close"):
-        # closing after taking something out: the rule is about having opened it
-        container = mod.container if mod.container and not is_pronoun(mod.container) else ""
-        if action in {"close", "open"} or (container and container == subject):
-            return "open", container or subject
-    if trigger in {"putin", "puton"}:
-        dest = mod.dest or ""
-        return trigger, dest if dest and not is_pronoun(dest) else subject
-    return trigger, subject if generic else named

@@ -25,7 +25,7 @@ _COMPLAINT = re.compile(
     r"\b(you (?:just |already |again |accidentally )?(?:put|gave|brought|used|grabbed|took|"
     r"opened|closed|moved|dropped|handed|served|poured|made|got|placed|stored|picked|keep|"
     r"kept|chose|set|threw|are always)|again|this time|next time|wrong|mistake|oops|"
-    r"stop \w+ing|quit \w+ing|not again|once more|twice)\b"
+    r"stop(?:ped)? \w+ing|quit \w+ing|not again|once more|twice)\b"
 )
 _PREFERENCE = re.compile(
     r"\b(i (?:really |also |only |usually |always |just |generally |would |do not |never |"
@@ -54,7 +54,7 @@ def _has_hazard(text: str) -> bool:
 
 _SAFETY = re.compile(
     r"\b(out of reach|reach of|for safety|to be safe|safely|children|kids|"
-    r"the baby|pets?|the dog|the cat|allerg\w*|burn|spill|can not have|"
+    r"the baby|allerg\w*|burn|spill|can not have|"
     r"can not eat|intolerant|gluten|celiac|coeliac)\b"
 )
 _POLITE = re.compile(
@@ -69,6 +69,9 @@ def detect_kind(
 ) -> ReminderKind:
     """The kind of a normalised reminder given the reading chosen for it (None if none)."""
     text = _POLITE.sub("", text)
+    text = re.sub(
+        r"\b(hate|do not like|dislike|love|like|prefer) (?:it )?(?:when|if) you\b", r"\1 that", text
+    )
     explicit = bool(_EXPLICIT_CORRECTION.search(text))
     complaint = explicit or bool(_COMPLAINT.search(text))
     preference = bool(_PREFERENCE.search(text)) or (
@@ -85,6 +88,8 @@ def detect_kind(
         hazard = reading is not None and _has_hazard(reading.subject) and safety
         if (context or hazard) and not preference and not explicit:
             return ReminderKind.CONTEXT
+        if reading is not None and reading.hint == "correction" and not preference:
+            return ReminderKind.CORRECTION
         if explicit or (complaint and not preference):
             return ReminderKind.CORRECTION
         return ReminderKind.PREFERENCE

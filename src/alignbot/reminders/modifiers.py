@@ -16,6 +16,7 @@ from alignbot.reminders.lexicon import (
     GIVE_VERBS,
     MEAL_NOUNS,
     PLACE_VERBS,
+    word_set,
 )
 from alignbot.reminders.morph import gerund, is_mass, lemma, pluralize
 from alignbot.reminders.nouns import affords, clean_np, head_noun
@@ -28,23 +29,10 @@ _FAMILY_OF: dict[str, str] = {
 _SCOPE_VERBS = (
     frozenset(_FAMILY_OF)
     | GIVE_VERBS
-    | {
-        "make",
-        "brew",
-        "prepare",
-        "put",
-        "store",
-        "tidy",
-        "clean",
-        "do",
-        "wash",
-        "unload",
-        "load",
-        "set",
-        "clear",
-        "water",
-        "feed",
-    }
+    | word_set(
+        "make brew prepare put store tidy clean do wash unload load set clear water feed "
+        "throw toss dump discard"
+    )
 )
 _KNOWN_VERBS = frozenset(ACTION_VERBS) | _SCOPE_VERBS | PLACE_VERBS | {"use", "remove", "try"}
 _CONNECTIVES = {
@@ -83,8 +71,8 @@ _WANT = re.compile(
 )
 _SUBJECTS = re.compile(
     r"^(?:you |we |someone |anyone |the robot |u )?(?:have |are |had |will |just |already |"
-    r"first |are about to |are going to |want to |try to |are trying to |trying to |start |"
-    r"start to |begin |go to |need to |have to |actually |finally |then |do )*"
+    r"first |are about to |are going to |want to |try to |are trying to |trying to |"
+    r"start to |begin to |go to |need to |have to |actually |finally |then |do )*"
 )
 
 
@@ -164,6 +152,12 @@ def parse_modifier(connective: str, text: str, ctx: Context) -> Modifier:
 def _read_task_words(text: str, mod: Modifier, ctx: Context) -> None:
     """A verb phrase: a trigger action, or a task family that scopes the rule."""
     words = _SUBJECTS.sub("", text, count=1).split()
+    if (
+        len(words) > 1
+        and words[0] in {"start", "starting", "begin", "beginning", "started"}
+        and words[1].endswith("ing")
+    ):
+        words = words[1:]  # "before you start cooking"
     for start, word in enumerate(words[:4]):
         verb = lemma(word, _KNOWN_VERBS)
         if verb is not None and not (verb == "do" and start + 1 < len(words)):
@@ -220,6 +214,8 @@ def _trigger_action(verb: str, particle: str, phrase: object) -> str | None:
     table = ACTION_VERBS.get(verb, {})
     if particle and particle in table:
         return table[particle]
+    if verb in {"throw", "toss", "dump", "discard"}:
+        return "putin"  # throwing something away: into the bin
     if verb in PLACE_VERBS or verb in {"put"}:
         pps = getattr(phrase, "pps", [])
         preps = {prep for prep, _ in pps}

@@ -7,6 +7,7 @@ sentences whose plurals read back to the same singular, so both directions live 
 from __future__ import annotations
 
 from alignbot.domain.matching import singular as _matching_singular
+from alignbot.reminders.lexicon import phrase_set, word_set
 
 _IRREGULAR_VERBS = {
     "gave": "give",
@@ -78,49 +79,16 @@ _IRREGULAR_VERBS = {
     "poured": "pour",
     "microwaved": "microwave",
 }
-_UNCHANGED_PAST = {"put", "cut", "set", "shut", "let", "hit", "split", "spread", "quit", "cost"}
-_PLURAL_ONLY = {
-    "scissors",
-    "clothes",
-    "pants",
-    "trousers",
-    "jeans",
-    "shorts",
-    "tongs",
-    "pliers",
-    "leftovers",
-    "groceries",
-    "dishes",
-    "glasses",
-    "sunglasses",
-    "headphones",
-    "earphones",
-    "chips",
-    "news",
-    "oats",
-    "noodles",
-    "cereal",
-    "sweets",
-    "greens",
-}
+_UNCHANGED_PAST = word_set("put cut set shut let hit split spread quit cost")
+_PLURAL_ONLY = word_set(
+    "scissors clothes pants trousers jeans shorts tongs pliers leftovers groceries dishes "
+    "glasses sunglasses headphones earphones chips news oats noodles cereal sweets greens"
+)
 # plural-only words the matching module singularises anyway; keep them as matching does
-_KEEP_PLURAL = {
-    "scissors",
-    "clothes",
-    "pants",
-    "trousers",
-    "jeans",
-    "shorts",
-    "tongs",
-    "pliers",
-    "news",
-    "headphones",
-    "earphones",
-    "sunglasses",
-    "oats",
-    "sweets",
-    "greens",
-}
+_KEEP_PLURAL = word_set(
+    "scissors clothes pants trousers jeans shorts tongs pliers news headphones earphones "
+    "sunglasses oats sweets greens"
+)
 _EXTRA_SINGULAR = {
     "matches": "match",
     "watches": "watch",
@@ -159,87 +127,16 @@ _EXTRA_SINGULAR = {
     "leftovers": "leftover",
     "groceries": "grocery",
 }
-_MASS = {
-    "water",
-    "milk",
-    "juice",
-    "tea",
-    "coffee",
-    "cola",
-    "soda",
-    "beer",
-    "wine",
-    "lemonade",
-    "fruit",
-    "food",
-    "bread",
-    "rice",
-    "salt",
-    "sugar",
-    "pepper",
-    "flour",
-    "cereal",
-    "yogurt",
-    "cheese",
-    "butter",
-    "meat",
-    "chicken",
-    "fish",
-    "pasta",
-    "soup",
-    "ice",
-    "decaf",
-    "alcohol",
-    "candy",
-    "chocolate",
-    "cutlery",
-    "silverware",
-    "laundry",
-    "trash",
-    "garbage",
-    "rubbish",
-    "bleach",
-    "detergent",
-    "soap",
-    "cleaner",
-    "vinegar",
-    "oil",
-    "honey",
-    "jam",
-    "popcorn",
-    "medicine",
-    "caffeine",
-    "dairy",
-    "produce",
-    "stuff",
-    "equipment",
-    "furniture",
-    "tableware",
-    "cookware",
-    "kitchenware",
-    "glassware",
-    "luggage",
-    "mail",
-    "paper",
-    "sauce",
-    "dessert",
-    "cream",
-    "espresso",
-    "smoothie",
-    "broccoli",
-    "lettuce",
-    "garlic",
-    "celery",
-    "metal",
-    "plastic",
-    "glass",
-    "poison",
-    "baking soda",
-    "tuna",
-    "salmon",
-    "pork",
-    "beef",
-}
+_MASS = phrase_set(
+    "water, milk, juice, tea, coffee, cola, soda, beer, wine, lemonade, fruit, food, bread, "
+    "rice, salt, sugar, pepper, flour, cereal, yogurt, cheese, butter, meat, chicken, fish, "
+    "pasta, soup, ice, decaf, alcohol, candy, chocolate, cutlery, silverware, laundry, trash, "
+    "garbage, rubbish, bleach, detergent, soap, cleaner, vinegar, oil, honey, jam, popcorn, "
+    "medicine, caffeine, dairy, produce, stuff, equipment, furniture, tableware, cookware, "
+    "kitchenware, glassware, luggage, mail, paper, sauce, dessert, cream, espresso, smoothie, "
+    "broccoli, lettuce, garlic, celery, metal, plastic, glass, poison, baking soda, tuna, "
+    "salmon, pork, beef"
+)
 
 
 def lemma(word: str, known: set[str] | frozenset[str]) -> str | None:

@@ -74,7 +74,7 @@ _NOISE = re.compile(
     r"for heaven's sake|seriously|honestly|really quickly|quickly)\b"
 )
 _LEAD_NOISE = re.compile(
-    r"^(?:(?:hey|hi|hello|yo|ok|okay|oh|um+|uh+|hmm+|so|well|alright|now|"
+    r"^(?:(?:hey|hi|hello|yo|ok|okay|oh|um+|uh+|hmm+|well|alright|now|"
     r"robot|buddy|again|also|and|btw|by the way|just so you know|fyi|note that|note|heads up|"
     r"careful|be careful|warning|one more thing|just a reminder|reminder|a reminder|"
     r"remember that|keep in mind that|keep in mind|be aware that|"
@@ -89,6 +89,7 @@ _ASK = re.compile(
 )
 _FILLER_SEGMENTS = frozenset(
     {
+        "so",
         "no",
         "yes",
         "ok",
@@ -124,19 +125,10 @@ SUBORDINATORS = (
     "during",
 )
 _REASONS = (
-    "because",
-    "since",
-    "cause",
-    "cuz",
-    "coz",
-    "as it",
-    "as they",
-    "as i",
-    "as that",
-    "as this",
-    "as these",
-    "as those",
-)
+    "because", "since", "cause", "cuz", "coz", "as it", "as they", "as i", "as that", "as this",
+    "as these", "as those", "otherwise", "or else", "so they", "so it", "so that", "so the",
+    "so she", "so he", "so nobody", "so no one",
+)  # fmt: skip
 _CONTRAST = (
     "not ",
     "instead of ",
@@ -191,6 +183,7 @@ class Segment:
     text: str
     role: str = "main"  # main | sub | reason
     sequence: bool = False  # began with "then": it comes after the clause before it
+    conclusion: bool = False  # began with "so": the instruction the clauses before explain
 
 
 @dataclass
@@ -293,7 +286,7 @@ def _split_segments(sentence: str) -> list[str]:
 def _split_conjunctions(chunk: str) -> list[str]:
     out: list[str] = []
     rest = chunk
-    pattern = re.compile(r" (and then|then|and|but|so|because|since|cause|cuz|coz) ")
+    pattern = re.compile(r" (and then|then|and|but|so|because|since|cause|cuz|coz|otherwise) ")
     while True:
         found = None
         for match in pattern.finditer(rest):
@@ -312,21 +305,28 @@ def _split_conjunctions(chunk: str) -> list[str]:
         out.append(before.strip())
         marker = "then " if word in {"then", "and then"} else ""
         marker = "because " if word in {"because", "since", "cause", "cuz", "coz"} else marker
-        rest = marker + rest[match.end() :]
+        marker = "otherwise " if word == "otherwise" else marker
+        after = rest[match.end() :]
+        if word == "so" and re.match(r"(?:they|it|that|the|she|he|nobody|no one) ", after):
+            marker = "so "  # "so they stay fresh": a reason, not an instruction
+        rest = marker + after
 
 
-def _role(text: str) -> tuple[str, str, bool]:
+def _role(text: str) -> Segment:
     for word in SUBORDINATORS:
         if text == word or text.startswith(word + " "):
-            return "sub", text, False
+            return Segment(text, "sub")
     for word in _REASONS:
         if text.startswith(word + " "):
-            return "reason", text.split(" ", 1)[1], False
+            skip = 2 if word in {"or else", "so that"} else 1
+            return Segment(text.split(" ", skip)[-1], "reason")
     if text.startswith("then "):
-        return "main", text[5:], True
-    if text.startswith(("so ", "but ", "and ")):
-        return "main", text.split(" ", 1)[1], False
-    return "main", text, False
+        return Segment(strip_noise(text[5:]), sequence=True)
+    if text.startswith("so "):
+        return Segment(strip_noise(text[3:]), conclusion=True)
+    if text.startswith(("but ", "and ")):
+        return Segment(strip_noise(text.split(" ", 1)[1]))
+    return Segment(strip_noise(text))
 
 
 def sentences(text: str) -> list[Sentence]:
@@ -340,10 +340,9 @@ def sentences(text: str) -> list[Sentence]:
             if sentence.segments and piece.startswith(_CONTRAST):
                 sentence.segments[-1].text += " " + piece  # "..., not in the cabinet"
                 continue
-            role, body, sequence = _role(piece)
-            body = strip_noise(body) if role == "main" else body
-            if body:
-                sentence.segments.append(Segment(body, role, sequence))
+            segment = _role(piece)
+            if segment.text:
+                sentence.segments.append(segment)
         if sentence.segments:
             result.append(sentence)
     return result

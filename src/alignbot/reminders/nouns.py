@@ -21,145 +21,35 @@ from alignbot.reminders.lexicon import (
     PRONOUNS,
     RECIPIENTS,
     STATE_ADJECTIVES,
+    phrase_set,
+    word_set,
 )
 from alignbot.reminders.morph import singular_word
 from alignbot.types import Scene, SceneObject
 
-_LEAD = {
-    "the",
-    "a",
-    "an",
-    "some",
-    "any",
-    "my",
-    "your",
-    "our",
-    "his",
-    "her",
-    "their",
-    "its",
-    "this",
-    "that",
-    "these",
-    "those",
-    "all",
-    "every",
-    "each",
-    "only",
-    "just",
-    "also",
-    "even",
-    "another",
-    "other",
-    "more",
-    "both",
-    "either",
-    "of",
-    "own",
-    "same",
-    "usual",
-    "whole",
-}
-_LEAD_PHRASES = (
-    "a few of",
-    "a few",
-    "a bit of",
-    "a little bit of",
-    "a little",
-    "a couple of",
-    "lots of",
-    "a lot of",
-    "plenty of",
-    "some of",
-    "one of",
-    "any of",
-    "all of",
-    "kind of",
-    "sort of",
-    "type of",
-    "the rest of",
-    "any kind of",
-    "any type of",
-    "a piece of",
-    "a glass of",
-    "a cup of",
-    "a mug of",
-    "a bottle of",
-    "a can of",
-    "a bowl of",
-    "a slice of",
-    "a bit",
+_LEAD = word_set(
+    "the a an some any my your our his her their its this that these those all every each only "
+    "just also even another other more both either of own same usual whole"
 )
-_TRAIL = (
-    "please",
-    "again",
-    "too",
-    "anymore",
-    "any more",
-    "ever",
-    "at all",
-    "for me",
-    "to me",
-    "for him",
-    "for her",
-    "for us",
-    "for them",
-    "thanks",
-    "now",
-    "today",
-    "tonight",
-    "right away",
-    "next time",
-    "from now on",
-    "in the future",
-    "in future",
-    "as well",
-    "either",
-    "yet",
-    "still",
-    "though",
-    "okay",
-    "ok",
-    "instead",
-    "all the time",
-    "every time",
-    "each time",
-    "always",
-    "then",
-    "afterwards",
-    "by mistake",
-    "by accident",
-    "here",
-    "first",
-    "anyway",
-    "in anything",
-    "at home",
-    "around",
-    "whatsoever",
-    "ever again",
-    "over there",
-    "or anything",
-    "or something",
-    "lying around",
-    "out",
-    "in general",
-    "for a change",
-    "if you can",
-    "please robot",
-    "robot",
-    "thank you",
-    "for good",
-    "in the morning",
-    "in the evening",
-    "at night",
-    "in the evenings",
-    "in the mornings",
-    "after dinner",
-    "after 6pm",
-    "every day",
-    "any longer",
-    "no matter what",
-    "under any circumstances",
+_LEAD_PHRASES = phrase_set(
+    "a few of, a few, a bit of, a little bit of, a little, a couple of, lots of, a lot of, "
+    "plenty of, some of, one of, any of, all of, kind of, sort of, type of, the rest of, "
+    "any kind of, any type of, a piece of, a glass of, a cup of, a mug of, a bottle of, "
+    "a can of, a bowl of, a slice of, a bit"
+)
+_TRAIL = phrase_set(
+    "please, again, too, anymore, any more, ever, at all, for me, to me, for him, for her, "
+    "for us, for them, thanks, now, today, tonight, right away, next time, from now on, "
+    "in the future, in future, as well, either, yet, still, though, okay, ok, instead, "
+    "all the time, every time, each time, always, then, afterwards, by mistake, by accident, "
+    "here, first, anyway, in anything, at home, around, whatsoever, ever again, over there, "
+    "or anything, or something, lying around, out, in general, for a change, if you can, "
+    "please robot, robot, thank you, for good, in the morning, in the evening, at night, "
+    "in the evenings, in the mornings, after dinner, after 6pm, every day, any longer, "
+    "no matter what, under any circumstances, with dinner, with lunch, with breakfast, "
+    "with meals, with food, at dinner, at lunch, at breakfast, for dinner, for lunch, "
+    "for breakfast, in the afternoon, in the afternoons, every morning, every evening, "
+    "every night"
 )
 _CUT = re.compile(
     r" (?:that|which|who|because|since|so|if|where|unless|whenever|when|while|"
@@ -169,26 +59,9 @@ _SOMETHING_TO = re.compile(
     r"^ (?:a |some )?(?:something|anything|thing) (?:cold |hot |nice )?to "
     r"(drink|eat|snack on|nibble on) $"
 )
-_CONTAINER_OF = {
-    "glass",
-    "cup",
-    "mug",
-    "bottle",
-    "can",
-    "jar",
-    "bowl",
-    "bag",
-    "box",
-    "piece",
-    "slice",
-    "bunch",
-    "carton",
-    "packet",
-    "pack",
-    "bar",
-    "tin",
-    "plate",
-}
+_CONTAINER_OF = word_set(
+    "glass cup mug bottle can jar bowl bag box piece slice bunch carton packet pack bar tin plate"
+)
 
 
 def clean_np(text: str | None) -> str:
@@ -212,23 +85,8 @@ def clean_np(text: str | None) -> str:
     return " ".join(_singular_heads(words))
 
 
-_POSITIONS = {"left", "right", "top", "bottom", "middle", "front", "back", "end", "side"}
-_WHERE = {
-    "on",
-    "in",
-    "under",
-    "by",
-    "near",
-    "behind",
-    "inside",
-    "beside",
-    "at",
-    "from",
-    "above",
-    "below",
-    "beneath",
-    "underneath",
-}
+_POSITIONS = word_set("left right top bottom middle front back end side")
+_WHERE = word_set("on in under by near behind inside beside at from above below beneath underneath")
 
 
 def _drop_location(words: list[str]) -> list[str]:
@@ -339,7 +197,8 @@ def is_category(np: str) -> bool:
 
 
 def derive_choice(subject: str) -> str | None:
-    """What a preference chooses among: "sugar-free drink" -> drink, "red mug" -> mug, tea -> drink."""
+    """What a preference chooses among: "sugar-free drink" -> drink, "red mug" -> mug,
+    tea -> drink."""
     head = head_noun(subject)
     if not head or head == "one":
         return None

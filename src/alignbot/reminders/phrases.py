@@ -7,6 +7,7 @@ phrases [("in", "the fridge"), ("not", "the cupboard")]. Contrast words ("not", 
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 from alignbot.reminders.lexicon import RECIPIENTS
@@ -236,7 +237,24 @@ def strip_recipient(words: list[str], names: frozenset[str]) -> tuple[list[str],
         return words, False
     if words[0] in RECIPIENTS or words[0] in names:
         return words[1:], True
-    if len(words) > 1 and words[0] in {"the", "my", "our", "your"} and words[1] in RECIPIENTS:
-        if len(words) > 2 and words[2] not in {"and", "or", "of", "in", "on"}:
-            return words[2:], True
+    owner = {"the", "my", "our", "your"}
+    if (
+        len(words) > 2
+        and words[0] in owner
+        and words[1] in RECIPIENTS
+        and words[2] not in {"and", "or", "of", "in", "on"}
+    ):
+        return words[2:], True
     return words, False
+
+
+def split_contrast(body: str) -> tuple[str, str | None]:
+    """ "tea over coffee", "tea rather than coffee" -> ("tea", "coffee")."""
+    match = re.match(
+        r"^(.+?) (?:over|to|rather than|instead of|more than|not|but not|than) "
+        r"(.+)$",
+        body,
+    )
+    if match and not body.startswith("to "):
+        return match.group(1), match.group(2)
+    return body, None

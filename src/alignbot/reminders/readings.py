@@ -9,8 +9,9 @@ other people's names, the task's nouns and the scene.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from typing import Any, cast
 
-from alignbot.types import Constraint, Scene
+from alignbot.types import Constraint, ConstraintType, Scene
 
 
 @dataclass
@@ -28,12 +29,12 @@ class Reading:
     explicit_obj: bool = False  # a preference whose choice set was named ("as a snack")
     reason: bool = False  # read from a "because ..." clause: never the main constraint
 
-    def with_(self, **changes: object) -> Reading:
-        return replace(self, **changes)  # type: ignore[arg-type]
+    def with_(self, **changes: Any) -> Reading:
+        return replace(self, **changes)
 
     def constraint(self) -> Constraint:
         return Constraint(
-            type=self.type,  # type: ignore[arg-type]
+            type=cast(ConstraintType, self.type),
             subject=self.subject,
             obj=self.obj or None,
             action=self.action,

@@ -13,32 +13,19 @@ from __future__ import annotations
 import re
 
 from alignbot.domain.matching import content_tokens
-from alignbot.reminders.lexicon import CATEGORY_OF, FAMILIES
+from alignbot.reminders.lexicon import CATEGORY_OF, FAMILIES, word_set
 from alignbot.reminders.morph import lemma, singular_word
 
 _FAMILY_WORDS: dict[str, set[str]] = {}
-for _family, (_phrase, _words) in FAMILIES.items():
-    for _word in _words:
+for _family, (_phrase, _members) in FAMILIES.items():
+    for _word in _members:
         _FAMILY_WORDS.setdefault(_word, set()).add(_family)
 _SINGLE = frozenset(w for w in _FAMILY_WORDS if " " not in w)
 _IMPLIES = {"coffee": {"cooking"}, "tea": {"cooking"}}  # making coffee is cooking, not the reverse
 _OBJECT_FAMILIES = {"giving", "storing"}
-_NOT_OBJECTS = {
-    "something",
-    "anything",
-    "thing",
-    "stuff",
-    "everything",
-    "me",
-    "up",
-    "away",
-    "things",
-    "it",
-    "them",
-    "some",
-    "to",
-    "please",
-}
+_NOT_OBJECTS = word_set(
+    "something anything thing stuff everything me up away things it them some to please"
+)
 
 
 def _words(text: str) -> list[str]:

@@ -55,8 +55,7 @@ class ImageBank:
             return relative, False
         if obs.scene is not None and drawable(obs.scene):
             relative = f"{IMAGES}/{obs.key}.png"
-            if self.renderer is not None and render(obs.scene, self.root / relative,
-                                                    self.renderer):
+            if self.renderer is not None and render(obs.scene, self.root / relative, self.renderer):
                 self.rendered += 1
                 return relative, True
             log.info("no scene renderer: scene %s has no picture", obs.key)

@@ -75,13 +75,21 @@ def _observation_images(
             continue
         pictures[key], drawn = found
         if obs.scene is not None:
-            rows += grounding_rows(key, obs.scene, pictures[key], bank, rng,
-                                   config.views_per_image, bank.renderer if drawn else None)
+            rows += grounding_rows(
+                key,
+                obs.scene,
+                pictures[key],
+                bank,
+                rng,
+                config.views_per_image,
+                bank.renderer if drawn else None,
+            )
     return pictures, rows
 
 
-def _cue_rows(groups: list[CueGroup], pictures: dict[str, str], bank: ImageBank,
-              config: BuildConfig) -> list[Sample]:
+def _cue_rows(
+    groups: list[CueGroup], pictures: dict[str, str], bank: ImageBank, config: BuildConfig
+) -> list[Sample]:
     rows: list[Sample] = []
     for group in groups:
         if not group.reminders:
@@ -90,15 +98,26 @@ def _cue_rows(groups: list[CueGroup], pictures: dict[str, str], bank: ImageBank,
         scenario = group.scenario if group.scenario in pictures else BLANK_KEY
         views = [(pictures.get(scenario) or bank.blank(), "original")]
         if scenario == BLANK_KEY:  # these cues hold whatever the robot sees
-            views += [(path, "unrelated") for path in
-                      bank.unrelated(config.unrelated_views, config.seed)]
+            views += [
+                (path, "unrelated") for path in bank.unrelated(config.unrelated_views, config.seed)
+            ]
         for think in (False, True) if config.think_variants else (False,):
             prompt = cue_prompt(group.user, group.task, think=think)
             for image, view in views:
-                rows.append(Sample(
-                    id=f"cues-{len(rows)}", phase="cues", scenario=scenario, image=image,
-                    prompt=prompt, answer=answer, kind="cues", view=view + ("+think" * think),
-                    user=group.user, task=group.task))
+                rows.append(
+                    Sample(
+                        id=f"cues-{len(rows)}",
+                        phase="cues",
+                        scenario=scenario,
+                        image=image,
+                        prompt=prompt,
+                        answer=answer,
+                        kind="cues",
+                        view=view + ("+think" * think),
+                        user=group.user,
+                        task=group.task,
+                    )
+                )
     return rows
 
 
@@ -112,15 +131,25 @@ def build_datasets(store: Store, out: Path, config: BuildConfig | None = None) -
     groups += unobserved_groups(store, groups)
     cues = _cue_rows(groups, pictures, bank, config)
     rows = grounding + cues
-    held_out = validation_scenarios((r.scenario for r in rows), config.validation_fraction,
-                                    config.seed)
+    held_out = validation_scenarios(
+        (r.scenario for r in rows), config.validation_fraction, config.seed
+    )
     rows = assign(rows, held_out)
     counts = export_all(out, rows)
-    report = BuildReport(out=out, counts=counts, scenarios=len({r.scenario for r in rows}),
-                         validation_scenarios=sorted(held_out), rendered=bank.rendered,
-                         groups=sum(1 for g in groups if g.reminders))
-    manifest = {**report.as_json(), "config": asdict(config), "phases": list(PHASES),
-                "splits": list(SPLITS)}
+    report = BuildReport(
+        out=out,
+        counts=counts,
+        scenarios=len({r.scenario for r in rows}),
+        validation_scenarios=sorted(held_out),
+        rendered=bank.rendered,
+        groups=sum(1 for g in groups if g.reminders),
+    )
+    manifest = {
+        **report.as_json(),
+        "config": asdict(config),
+        "phases": list(PHASES),
+        "splits": list(SPLITS),
+    }
     (out / MANIFEST).write_text(json.dumps(manifest, indent=2), encoding="utf-8")
     log.info("dataset written to %s: %s", out, counts)
     return report

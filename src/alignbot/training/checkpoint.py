@@ -23,15 +23,21 @@ def phase_dir(out: Path, phase: str) -> Path:
     return out / "phases" / phase
 
 
-def save_state(folder: Path, model: Any, optimizer: Any, scheduler: Any, *, epoch: int,
-               step: int) -> None:
+def save_state(
+    folder: Path, model: Any, optimizer: Any, scheduler: Any, *, epoch: int, step: int
+) -> None:
     """Write the adapter and the trainer state (call on the main process only)."""
     import torch
 
     folder.mkdir(parents=True, exist_ok=True)
     model.save_pretrained(folder)
-    state = {"epoch": epoch, "step": step, "optimizer": optimizer.state_dict(),
-             "scheduler": scheduler.state_dict(), "rng": torch.get_rng_state()}
+    state = {
+        "epoch": epoch,
+        "step": step,
+        "optimizer": optimizer.state_dict(),
+        "scheduler": scheduler.state_dict(),
+        "rng": torch.get_rng_state(),
+    }
     torch.save(state, folder / f"{STATE}.tmp")
     (folder / f"{STATE}.tmp").replace(folder / STATE)  # never a half-written state file
 

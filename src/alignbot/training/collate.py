@@ -34,12 +34,16 @@ class Encoded:
 
 
 def prompt_text(processor: Any, prompt: str) -> str:
-    return str(processor.apply_chat_template(user_turn(prompt), add_generation_prompt=True,
-                                             tokenize=False))
+    return str(
+        processor.apply_chat_template(user_turn(prompt), add_generation_prompt=True, tokenize=False)
+    )
 
 
 def full_text(processor: Any, prompt: str, answer: str) -> str:
-    turns = [*user_turn(prompt), {"role": "assistant", "content": [{"type": "text", "text": answer}]}]
+    turns = [
+        *user_turn(prompt),
+        {"role": "assistant", "content": [{"type": "text", "text": answer}]},
+    ]
     return str(processor.apply_chat_template(turns, tokenize=False))
 
 

@@ -46,11 +46,19 @@ def plot_losses(log_path: Path, png: Path) -> Path | None:
         steps = [r for r in records if r["phase"] == phase and "loss" in r]
         evals = [r for r in records if r["phase"] == phase and "val_loss" in r]
         if steps:
-            axes.plot([offset + r["step"] for r in steps], [r["loss"] for r in steps],
-                      label=f"{phase} train", linewidth=1)
+            axes.plot(
+                [offset + r["step"] for r in steps],
+                [r["loss"] for r in steps],
+                label=f"{phase} train",
+                linewidth=1,
+            )
         if evals:
-            axes.plot([offset + r["step"] for r in evals], [r["val_loss"] for r in evals],
-                      "o--", label=f"{phase} validation")
+            axes.plot(
+                [offset + r["step"] for r in evals],
+                [r["val_loss"] for r in evals],
+                "o--",
+                label=f"{phase} validation",
+            )
         offset += max((r["step"] for r in steps), default=0)
     axes.set_xlabel("optimiser step (phases in order)")
     axes.set_ylabel("cross-entropy on answer tokens")

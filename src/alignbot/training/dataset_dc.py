@@ -49,17 +49,19 @@ def _applies_untasked(reminder: Reminder, user: str, task: str, scene: Scene | N
     return bool(MemoryCueGenerator().generate(request))
 
 
+def _belongs(r: Reminder, turns: set[str], user: str, task: str, scene: Scene | None) -> bool:
+    """Given in the group's dialogues, or for its task, or task-less and applicable to it."""
+    if r.turn_id and r.turn_id in turns:
+        return True
+    if r.task:
+        return norm_task(r.task) == norm_task(task)
+    return not r.turn_id and _applies_untasked(r, user, task, scene)
+
+
 def _members(
     reminders: Sequence[Reminder], turns: set[str], user: str, task: str, scene: Scene | None
 ) -> list[Reminder]:
-    wanted = norm_task(task)
-    chosen = []
-    for r in reminders:
-        if (r.turn_id and r.turn_id in turns) or (r.task and norm_task(r.task) == wanted):
-            chosen.append(r)
-        elif not r.task and not r.turn_id and _applies_untasked(r, user, task, scene):
-            chosen.append(r)
-    return chosen
+    return [r for r in reminders if _belongs(r, turns, user, task, scene)]
 
 
 def observed_groups(store: Store, observations: Iterable[Observation]) -> list[CueGroup]:
@@ -96,8 +98,9 @@ def unobserved_groups(store: Store, covered: Iterable[CueGroup]) -> list[CueGrou
         active = store.reminders(group.user, include_shared=True)
         group.reminders = _members(active, set(), group.user, group.task, None)
     if skipped:
-        log.warning("%d reminder(s) have neither a task nor a dialogue: no D_c row asks for them",
-                    skipped)
+        log.warning(
+            "%d reminder(s) have neither a task nor a dialogue: no D_c row asks for them", skipped
+        )
     return list(groups.values())
 
 

@@ -27,11 +27,20 @@ from alignbot.training.samples import Sample
 from alignbot.types import Scene, SceneObject
 
 
-def _rows(scenario: str, image: str, view: str, questions: Sequence[Question],
-          start: int) -> list[Sample]:
+def _rows(
+    scenario: str, image: str, view: str, questions: Sequence[Question], start: int
+) -> list[Sample]:
     return [
-        Sample(id=f"grounding-{scenario}-{start + i}", phase="grounding", scenario=scenario,
-               image=image, prompt=q.prompt, answer=q.answer, kind=q.kind, view=view)
+        Sample(
+            id=f"grounding-{scenario}-{start + i}",
+            phase="grounding",
+            scenario=scenario,
+            image=image,
+            prompt=q.prompt,
+            answer=q.answer,
+            kind=q.kind,
+            view=view,
+        )
         for i, q in enumerate(questions)
     ]
 
@@ -40,9 +49,15 @@ def _view(image: Image.Image, box: Box, rng: random.Random, kind: str) -> Image.
     return crop_view(image, [box], rng) if kind == "crop" else occlusion_view(image, [box], rng)
 
 
-def augmented_rows(scenario: str, targets: Sequence[SceneObject], image: Image.Image,
-                   boxes: dict[str, Box], bank: ImageBank, rng: random.Random,
-                   start: int) -> list[Sample]:
+def augmented_rows(
+    scenario: str,
+    targets: Sequence[SceneObject],
+    image: Image.Image,
+    boxes: dict[str, Box],
+    bank: ImageBank,
+    rng: random.Random,
+    start: int,
+) -> list[Sample]:
     """One crop or occlusion per located target, asked about its look and states."""
     rows: list[Sample] = []
     for index, obj in enumerate(t for t in targets if t.name in boxes):
@@ -56,8 +71,15 @@ def augmented_rows(scenario: str, targets: Sequence[SceneObject], image: Image.I
     return rows
 
 
-def grounding_rows(scenario: str, scene: Scene, image_path: str, bank: ImageBank,
-                   rng: random.Random, views: int, renderer: Renderer | None) -> list[Sample]:
+def grounding_rows(
+    scenario: str,
+    scene: Scene,
+    image_path: str,
+    bank: ImageBank,
+    rng: random.Random,
+    views: int,
+    renderer: Renderer | None,
+) -> list[Sample]:
     """D_s rows of one observation; ``renderer``: the picture was drawn by it (else a photo)."""
     with Image.open(bank.absolute(image_path)) as opened:
         image = opened.convert("RGB")

@@ -50,8 +50,12 @@ def _info_entry(file_name: str) -> dict[str, Any]:
         "file_name": file_name,
         "formatting": "sharegpt",
         "columns": {"messages": "messages", "images": "images"},
-        "tags": {"role_tag": "role", "content_tag": "content",
-                 "user_tag": "user", "assistant_tag": "assistant"},
+        "tags": {
+            "role_tag": "role",
+            "content_tag": "content",
+            "user_tag": "user",
+            "assistant_tag": "assistant",
+        },
     }
 
 
@@ -92,8 +96,10 @@ def hf_dataset(root: str | Path, phase: Phase = "cues", *, images: bool = False)
         records = [json.loads(line) for line in path.read_text("utf-8").splitlines() if line]
         for record in records:
             record["image"] = str(root / record["image"])
-        part = Dataset.from_list(records) if records else Dataset.from_dict(
-            {key: [] for key in Sample.model_fields})
+        part = (
+            Dataset.from_list(records)
+            if records
+            else Dataset.from_dict({key: [] for key in Sample.model_fields})
+        )
         parts[split] = part.cast_column("image", Image()) if images else part
     return DatasetDict(parts)
-

@@ -12,8 +12,15 @@ from alignbot.training.collate import load_image, prompt_text
 from alignbot.training.samples import Sample
 
 
-def answer(model: Any, processor: Any, prompt: str, image: Image.Image, *,
-           max_new_tokens: int = 256, temperature: float = 0.0) -> str:
+def answer(
+    model: Any,
+    processor: Any,
+    prompt: str,
+    image: Image.Image,
+    *,
+    max_new_tokens: int = 256,
+    temperature: float = 0.0,
+) -> str:
     """The model's answer text to one question about one picture (greedy at temperature 0)."""
     import torch
 
@@ -28,19 +35,32 @@ def answer(model: Any, processor: Any, prompt: str, image: Image.Image, *,
         options["temperature"] = temperature
     tokenizer = processor.tokenizer
     with torch.no_grad():
-        output = model.generate(**enc, **options, pad_token_id=tokenizer.pad_token_id,
-                                eos_token_id=tokenizer.eos_token_id)
-    new_tokens = output[0, enc["input_ids"].shape[1]:]
+        output = model.generate(
+            **enc,
+            **options,
+            pad_token_id=tokenizer.pad_token_id,
+            eos_token_id=tokenizer.eos_token_id,
+        )
+    new_tokens = output[0, enc["input_ids"].shape[1] :]
     return str(tokenizer.decode(new_tokens, skip_special_tokens=True)).strip()
 
 
-def answer_rows(model: Any, processor: Any, rows: Sequence[Sample], root: Path,
-                max_new_tokens: int = 256) -> list[str]:
+def answer_rows(
+    model: Any, processor: Any, rows: Sequence[Sample], root: Path, max_new_tokens: int = 256
+) -> list[str]:
     """Answers to dataset rows (their prompt and picture), in order."""
     was_training = model.training
     model.eval()
     try:
-        return [answer(model, processor, row.prompt, load_image(root, row.image),
-                       max_new_tokens=max_new_tokens) for row in rows]
+        return [
+            answer(
+                model,
+                processor,
+                row.prompt,
+                load_image(root, row.image),
+                max_new_tokens=max_new_tokens,
+            )
+            for row in rows
+        ]
     finally:
         model.train(was_training)

@@ -60,9 +60,7 @@ def scene_questions(objects: list[SceneObject]) -> list[Question]:
         if obj.category:
             categories.setdefault(obj.category, []).append(obj.name)
     for category, members in categories.items():
-        questions.append(
-            _ask("category", tuple(members), category=category, names=_join(members))
-        )
+        questions.append(_ask("category", tuple(members), category=category, names=_join(members)))
     return questions
 
 
@@ -108,8 +106,13 @@ def position_question(name: str, box: Box, size: tuple[int, int]) -> Question:
     x = (box[0] + box[2]) / 2 / max(size[0], 1)
     y = (box[1] + box[3]) / 2 / max(size[1], 1)
     column, row = min(int(x * 3), 2), min(int(y * 3), 2)
-    return _ask("position", (name,), name=name, horizontal=thirds["horizontal"][column],
-                vertical=thirds["vertical"][row])
+    return _ask(
+        "position",
+        (name,),
+        name=name,
+        horizontal=thirds["horizontal"][column],
+        vertical=thirds["vertical"][row],
+    )
 
 
 def all_questions(

@@ -45,7 +45,7 @@ def find_renderer() -> Renderer | None:
             continue
         render = getattr(module, "render_scene", None)
         if callable(render):
-            return render  # type: ignore[no-any-return]
+            return render
     return None
 
 

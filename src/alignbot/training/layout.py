@@ -26,8 +26,9 @@ def _variants(obj: SceneObject) -> list[SceneObject]:
     variants = []
     if obj.attributes.get("color") or obj.attributes.get("shape"):
         for colour in _PROBE_COLOURS:
-            variants.append(obj.model_copy(
-                update={"attributes": {**obj.attributes, "color": colour}}))
+            variants.append(
+                obj.model_copy(update={"attributes": {**obj.attributes, "color": colour}})
+            )
     opposites: dict[str, str] = templates.data("grounding.yaml")["opposites"]
     for state in obj.states:
         other = opposites.get(state)
@@ -50,8 +51,9 @@ def _merge(a: Box | None, b: Box | None) -> Box | None:
     return min(a[0], b[0]), min(a[1], b[1]), max(a[2], b[2]), max(a[3], b[3])
 
 
-def probe_boxes(scene: Scene, renderer: Renderer,
-                names: Collection[str] | None = None) -> dict[str, Box]:
+def probe_boxes(
+    scene: Scene, renderer: Renderer, names: Collection[str] | None = None
+) -> dict[str, Box]:
     """Object name -> the box of pixels that show it, for the visible ones of ``names`` (all)."""
     boxes: dict[str, Box] = {}
     with tempfile.TemporaryDirectory() as scratch:

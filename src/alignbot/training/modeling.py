@@ -49,19 +49,22 @@ def _quantization(config: TrainConfig) -> Any:
     if not torch.cuda.is_available():
         raise InputError("--load-in-4bit (QLoRA) needs a CUDA GPU: drop the flag on this machine")
     try:
-        from transformers import BitsAndBytesConfig
         import bitsandbytes  # noqa: F401
+        from transformers import BitsAndBytesConfig
     except ImportError as exc:
         raise BackendError("--load-in-4bit needs bitsandbytes: pip install bitsandbytes") from exc
     return BitsAndBytesConfig(
-        load_in_4bit=True, bnb_4bit_quant_type="nf4", bnb_4bit_use_double_quant=True,
+        load_in_4bit=True,
+        bnb_4bit_quant_type="nf4",
+        bnb_4bit_use_double_quant=True,
         bnb_4bit_compute_dtype=torch.bfloat16,
         llm_int8_skip_modules=["vision_tower", "multi_modal_projector", "lm_head"],
     )
 
 
-def load_model(folder: Path, *, dtype: Any = None, quantization: Any = None,
-               device_map: Any = None) -> Any:
+def load_model(
+    folder: Path, *, dtype: Any = None, quantization: Any = None, device_map: Any = None
+) -> Any:
     from transformers import AutoModelForImageTextToText
 
     options: dict[str, Any] = {}
@@ -74,8 +77,9 @@ def load_model(folder: Path, *, dtype: Any = None, quantization: Any = None,
     return AutoModelForImageTextToText.from_pretrained(folder, **options)
 
 
-def base_for_training(config: TrainConfig, texts: Iterable[str], dtype: Any = None,
-                      device_map: Any = None) -> tuple[Any, Any, Path]:
+def base_for_training(
+    config: TrainConfig, texts: Iterable[str], dtype: Any = None, device_map: Any = None
+) -> tuple[Any, Any, Path]:
     """(model, processor, base folder); the tiny base is built once and saved to OUT/base."""
     if config.tiny:
         folder = config.out / TINY_BASE
@@ -96,14 +100,21 @@ def add_lora(model: Any, config: TrainConfig) -> Any:
     if config.load_in_4bit:
         model = prepare_model_for_kbit_training(model)
     lora = LoraConfig(
-        r=config.lora_r, lora_alpha=config.lora_alpha, lora_dropout=config.lora_dropout,
-        target_modules=config.target_modules, modules_to_save=config.to_save(),
+        r=config.lora_r,
+        lora_alpha=config.lora_alpha,
+        lora_dropout=config.lora_dropout,
+        target_modules=config.target_modules,
+        modules_to_save=config.to_save(),
         task_type="CAUSAL_LM",
     )
     peft_model = get_peft_model(model, lora)
     trainable, total = peft_model.get_nb_trainable_parameters()
-    log.info("LoRA: %d of %d parameters trainable (%.2f%%)", trainable, total,
-             100 * trainable / max(total, 1))
+    log.info(
+        "LoRA: %d of %d parameters trainable (%.2f%%)",
+        trainable,
+        total,
+        100 * trainable / max(total, 1),
+    )
     return peft_model
 
 
@@ -134,17 +145,19 @@ def resolve_base(adapter: Path, base_model: str | None) -> Path:
     raise InputError(f"cannot tell which base model {adapter} belongs to: pass base_model")
 
 
-def load_adapter(adapter: Path, base_model: str | None = None, *, dtype: Any = None,
-                 device_map: Any = None) -> tuple[Any, Any]:
+def load_adapter(
+    adapter: Path, base_model: str | None = None, *, dtype: Any = None, device_map: Any = None
+) -> tuple[Any, Any]:
     """(model with the adapter, processor) ready for generation."""
     from peft import PeftModel
 
     if not (adapter / "adapter_config.json").exists():
-        raise InputError(f"{adapter} holds no PEFT adapter (adapter_config.json): train one with "
-                         "`alignbot train --data DIR --out ADAPTER`")
+        raise InputError(
+            f"{adapter} holds no PEFT adapter (adapter_config.json): train one with "
+            "`alignbot train --data DIR --out ADAPTER`"
+        )
     base = resolve_base(adapter, base_model)
-    model = PeftModel.from_pretrained(load_model(base, dtype=dtype, device_map=device_map),
-                                      adapter)
+    model = PeftModel.from_pretrained(load_model(base, dtype=dtype, device_map=device_map), adapter)
     processor_dir = adapter if (adapter / "processor_config.json").exists() else base
     model.eval()
     return model, load_processor(processor_dir)
@@ -156,6 +169,5 @@ def merge_adapter(adapter: Path, out: Path, base_model: str | None = None) -> Pa
     merged = model.merge_and_unload()
     merged.save_pretrained(out)
     processor.save_pretrained(out)
-    write_manifest(out, {**read_manifest(adapter), "merged_from": str(adapter),
-                         "base_model": None})
+    write_manifest(out, {**read_manifest(adapter), "merged_from": str(adapter), "base_model": None})
     return out

@@ -57,29 +57,40 @@ def tiny_processor(texts: Iterable[str], shape: TinyShape = TinyShape()) -> Llav
     )
 
 
-def tiny_model(processor: LlavaProcessor, shape: TinyShape = TinyShape(),
-               seed: int = 0) -> LlavaForConditionalGeneration:
+def tiny_model(
+    processor: LlavaProcessor, shape: TinyShape = TinyShape(), seed: int = 0
+) -> LlavaForConditionalGeneration:
     import torch
     from transformers import CLIPVisionConfig, LlamaConfig, LlavaConfig
     from transformers import LlavaForConditionalGeneration as Llava
 
     tokenizer = processor.tokenizer
     vision = CLIPVisionConfig(
-        hidden_size=shape.vision_hidden, intermediate_size=2 * shape.vision_hidden,
-        num_hidden_layers=shape.vision_layers, num_attention_heads=shape.vision_heads,
-        image_size=shape.image_size, patch_size=shape.patch_size,
+        hidden_size=shape.vision_hidden,
+        intermediate_size=2 * shape.vision_hidden,
+        num_hidden_layers=shape.vision_layers,
+        num_attention_heads=shape.vision_heads,
+        image_size=shape.image_size,
+        patch_size=shape.patch_size,
     )
     text = LlamaConfig(
-        vocab_size=len(tokenizer), hidden_size=shape.text_hidden,
-        intermediate_size=shape.text_intermediate, num_hidden_layers=shape.text_layers,
-        num_attention_heads=shape.text_heads, num_key_value_heads=shape.text_heads,
-        max_position_embeddings=shape.max_positions, pad_token_id=tokenizer.pad_token_id,
-        bos_token_id=tokenizer.bos_token_id, eos_token_id=tokenizer.eos_token_id,
+        vocab_size=len(tokenizer),
+        hidden_size=shape.text_hidden,
+        intermediate_size=shape.text_intermediate,
+        num_hidden_layers=shape.text_layers,
+        num_attention_heads=shape.text_heads,
+        num_key_value_heads=shape.text_heads,
+        max_position_embeddings=shape.max_positions,
+        pad_token_id=tokenizer.pad_token_id,
+        bos_token_id=tokenizer.bos_token_id,
+        eos_token_id=tokenizer.eos_token_id,
     )
     config = LlavaConfig(
-        vision_config=vision, text_config=text,
+        vision_config=vision,
+        text_config=text,
         image_token_index=tokenizer.convert_tokens_to_ids(IMAGE_TOKEN),
-        image_seq_length=shape.image_tokens, vision_feature_layer=-2,
+        image_seq_length=shape.image_tokens,
+        vision_feature_layer=-2,
         vision_feature_select_strategy="default",
     )
     torch.manual_seed(seed)

@@ -69,8 +69,9 @@ class TrainReport:
 
     def as_json(self) -> dict[str, Any]:
         data = asdict(self)
-        return {key: str(value) if isinstance(value, Path) else value
-                for key, value in data.items()}
+        return {
+            key: str(value) if isinstance(value, Path) else value for key, value in data.items()
+        }
 
 
 class EncodedRows:
@@ -85,8 +86,9 @@ class EncodedRows:
 
     def __getitem__(self, index: int) -> Encoded:
         if index not in self._cache:
-            self._cache[index] = encode(self.processor, self.rows[index], self.root,
-                                        self.max_length)
+            self._cache[index] = encode(
+                self.processor, self.rows[index], self.root, self.max_length
+            )
         return self._cache[index]
 
 
@@ -150,16 +152,24 @@ def train(config: TrainConfig, progress: Progress | None = None) -> TrainReport:
     rows = {phase: load_phase(config.data, phase, "train") for phase in config.phases}
     held = {phase: load_phase(config.data, phase, "validation") for phase in config.phases}
     if not any(rows.values()):
-        raise InputError(f"{config.data} has no training rows for {', '.join(config.phases)}: "
-                         "run `alignbot dataset build --out DIR` after storing some reminders")
+        raise InputError(
+            f"{config.data} has no training rows for {', '.join(config.phases)}: "
+            "run `alignbot dataset build --out DIR` after storing some reminders"
+        )
     config.out.mkdir(parents=True, exist_ok=True)
     accelerator = _accelerator(config)
     set_seed(config.seed)
     all_rows = [row for part in rows.values() for row in part]
     model, processor, base = _load_base(config, all_rows, accelerator)
     model = accelerator.prepare(add_lora(model, config))
-    run = _Run(config, accelerator, model, processor,
-               LossLog(config.out / LOSS_LOG, enabled=accelerator.is_main_process), progress)
+    run = _Run(
+        config,
+        accelerator,
+        model,
+        processor,
+        LossLog(config.out / LOSS_LOG, enabled=accelerator.is_main_process),
+        progress,
+    )
     results = [_phase(run, phase, rows[phase], held[phase]) for phase in config.phases]
     return _finish(run, base, results)
 
@@ -168,7 +178,8 @@ def _phase(run: _Run, phase: Phase, rows: list[Sample], held: list[Sample]) -> P
     config = run.config
     done = ckpt.done_summary(ckpt.phase_dir(config.out, phase)) if config.resume else None
     if done is not None:
-        ckpt.load_weights(run.accelerator.unwrap_model(run.model), ckpt.phase_dir(config.out, phase))
+        folder = ckpt.phase_dir(config.out, phase)
+        ckpt.load_weights(run.accelerator.unwrap_model(run.model), folder)
         return PhaseResult(**{**done, "status": "resumed"})
     if not rows:
         log.info("no %s rows in %s: phase skipped", phase, config.data)
@@ -191,8 +202,12 @@ def _loader(run: _Run, rows: list[Sample], shuffle: bool) -> Any:
 
     data = EncodedRows(run.processor, rows, run.config.data, run.config.max_length)
     pad = run.processor.tokenizer.pad_token_id or 0
-    loader = DataLoader(data, batch_size=run.config.batch_size, shuffle=shuffle,  # type: ignore[arg-type]
-                        collate_fn=partial(collate, pad_id=pad))
+    loader: Any = DataLoader(
+        data,  # type: ignore[arg-type]  # any object with __len__ and __getitem__ will do
+        batch_size=run.config.batch_size,
+        shuffle=shuffle,
+        collate_fn=partial(collate, pad_id=pad),
+    )
     return run.accelerator.prepare(loader)
 
 
@@ -201,16 +216,16 @@ def _optimiser(run: _Run, steps: int) -> tuple[Any, Any]:
     from transformers import get_cosine_schedule_with_warmup
 
     params = [p for p in run.model.parameters() if p.requires_grad]
-    optimizer = torch.optim.AdamW(params, lr=run.config.learning_rate(),
-                                  weight_decay=run.config.weight_decay)
+    optimizer = torch.optim.AdamW(
+        params, lr=run.config.learning_rate(), weight_decay=run.config.weight_decay
+    )
     warmup = math.ceil(run.config.warmup_ratio * steps)
     scheduler = get_cosine_schedule_with_warmup(optimizer, warmup, steps)
     prepared = run.accelerator.prepare(optimizer, scheduler)
     return prepared[0], prepared[1]
 
 
-def _train_phase(run: _Run, phase: Phase, rows: list[Sample],
-                 held: list[Sample]) -> PhaseResult:
+def _train_phase(run: _Run, phase: Phase, rows: list[Sample], held: list[Sample]) -> PhaseResult:
     config, accelerator = run.config, run.accelerator
     epochs = config.epochs_for(len(rows))
     loader = _loader(run, rows, shuffle=True)
@@ -219,8 +234,9 @@ def _train_phase(run: _Run, phase: Phase, rows: list[Sample],
     optimizer, scheduler = _optimiser(run, per_epoch * epochs)
     result = PhaseResult(phase=phase, rows=len(rows), validation_rows=len(held), epochs=epochs)
     start = _resume(run, phase, optimizer, scheduler, result)
-    log.info("phase %s: %d rows, %d epochs, lr %g", phase, len(rows), epochs,
-             config.learning_rate())
+    log.info(
+        "phase %s: %d rows, %d epochs, lr %g", phase, len(rows), epochs, config.learning_rate()
+    )
     if run.progress:
         run.progress.start(phase, per_epoch * epochs, result.steps)
     for epoch in range(start, epochs):
@@ -230,12 +246,18 @@ def _train_phase(run: _Run, phase: Phase, rows: list[Sample],
         if (epoch + 1) % config.save_every == 0 or last:
             if val_loader is not None:
                 result.val_loss = _validate(run, val_loader)
-                run.losses.write(phase=phase, epoch=epoch + 1, step=result.steps,
-                                 val_loss=result.val_loss)
+                run.losses.write(
+                    phase=phase, epoch=epoch + 1, step=result.steps, val_loss=result.val_loss
+                )
             if accelerator.is_main_process and not last:
-                ckpt.save_state(ckpt.checkpoint_dir(config.out, phase),
-                                accelerator.unwrap_model(run.model), optimizer, scheduler,
-                                epoch=epoch + 1, step=result.steps)
+                ckpt.save_state(
+                    ckpt.checkpoint_dir(config.out, phase),
+                    accelerator.unwrap_model(run.model),
+                    optimizer,
+                    scheduler,
+                    epoch=epoch + 1,
+                    step=result.steps,
+                )
     if run.progress:
         run.progress.finish()
     return result
@@ -255,8 +277,15 @@ def _resume(run: _Run, phase: str, optimizer: Any, scheduler: Any, result: Phase
     return int(state["epoch"])
 
 
-def _epoch(run: _Run, phase: str, loader: Any, optimizer: Any, scheduler: Any, epoch: int,
-           result: PhaseResult) -> None:
+def _epoch(
+    run: _Run,
+    phase: str,
+    loader: Any,
+    optimizer: Any,
+    scheduler: Any,
+    epoch: int,
+    result: PhaseResult,
+) -> None:
     accelerator, model = run.accelerator, run.model
     model.train()
     for batch in loader:
@@ -271,8 +300,13 @@ def _epoch(run: _Run, phase: str, loader: Any, optimizer: Any, scheduler: Any, e
         if accelerator.sync_gradients:
             result.steps += 1
             result.loss = float(accelerator.gather(loss.detach()).mean().item())
-            run.losses.write(phase=phase, epoch=epoch + 1, step=result.steps, loss=result.loss,
-                             lr=scheduler.get_last_lr()[0])
+            run.losses.write(
+                phase=phase,
+                epoch=epoch + 1,
+                step=result.steps,
+                loss=result.loss,
+                lr=scheduler.get_last_lr()[0],
+            )
             if run.progress:
                 run.progress.advance(result.loss)
 
@@ -294,19 +328,32 @@ def _validate(run: _Run, loader: Any) -> float:
 
 def _finish(run: _Run, base: Path, results: list[PhaseResult]) -> TrainReport:
     config = run.config
-    report = TrainReport(adapter=config.out, lr=config.learning_rate(), phases=results,
-                         base_model=TINY if config.tiny else str(base.resolve()))
+    report = TrainReport(
+        adapter=config.out,
+        lr=config.learning_rate(),
+        phases=results,
+        base_model=TINY if config.tiny else str(base.resolve()),
+    )
     if run.accelerator.is_main_process:
         run.accelerator.unwrap_model(run.model).save_pretrained(config.out)
         run.processor.save_pretrained(config.out)
-        write_manifest(config.out, {
-            "base_model": TINY if config.tiny else str(base.resolve()),
-            "phases": [asdict(r) for r in results], "lr": config.learning_rate(),
-            "lora": {"r": config.lora_r, "alpha": config.lora_alpha,
-                     "dropout": config.lora_dropout, "targets": config.target_modules,
-                     "modules_to_save": config.to_save()},
-            "data": str(config.data.resolve()), "think_trained": _think_trained(config.data),
-        })
+        write_manifest(
+            config.out,
+            {
+                "base_model": TINY if config.tiny else str(base.resolve()),
+                "phases": [asdict(r) for r in results],
+                "lr": config.learning_rate(),
+                "lora": {
+                    "r": config.lora_r,
+                    "alpha": config.lora_alpha,
+                    "dropout": config.lora_dropout,
+                    "targets": config.target_modules,
+                    "modules_to_save": config.to_save(),
+                },
+                "data": str(config.data.resolve()),
+                "think_trained": _think_trained(config.data),
+            },
+        )
         report.loss_plot = plot_losses(config.out / LOSS_LOG, config.out / LOSS_PLOT)
         if config.merge:
             report.merged = merge_adapter(config.out, config.out / "merged")

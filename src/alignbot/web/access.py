@@ -57,13 +57,16 @@ def visible_reminder(store: Store, roles: Roles, member: Member, reminder_id: st
 def editable_reminder(store: Store, roles: Roles, member: Member, reminder_id: str) -> Reminder:
     reminder = visible_reminder(store, roles, member, reminder_id)
     if not can_edit_reminder(roles, member, reminder):
-        raise Forbidden(f"reminder {reminder_id} belongs to {reminder.user}; only they or an "
-                        "annotator can edit it")
+        raise Forbidden(
+            f"reminder {reminder_id} belongs to {reminder.user}; only they or an "
+            "annotator can edit it"
+        )
     return reminder
 
 
-def visible_reminders(store: Store, roles: Roles, member: Member, *,
-                      active_only: bool = True) -> list[Reminder]:
+def visible_reminders(
+    store: Store, roles: Roles, member: Member, *, active_only: bool = True
+) -> list[Reminder]:
     """What the member may review, oldest first: the household's, for an annotator."""
     if not roles.is_annotator(member.name):
         return store.reminders(member.name, include_shared=True, active_only=active_only)

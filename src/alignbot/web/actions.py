@@ -21,9 +21,14 @@ if TYPE_CHECKING:
 
 # the fields each constraint type needs to be enforceable (types.ConstraintType explains them)
 REQUIRED_FIELDS: dict[str, tuple[str, ...]] = {
-    "prefer": ("obj",), "avoid": (), "place": ("obj",), "identify": ("obj",),
-    "keep_apart": ("obj",), "require_before": ("action", "trigger"),
-    "require_after": ("action", "trigger"), "require_at_end": ("action",),
+    "prefer": ("obj",),
+    "avoid": (),
+    "place": ("obj",),
+    "identify": ("obj",),
+    "keep_apart": ("obj",),
+    "require_before": ("action", "trigger"),
+    "require_after": ("action", "trigger"),
+    "require_at_end": ("action",),
 }
 
 
@@ -37,8 +42,9 @@ def _limit(text: str, most: int, what: str) -> str:
     return text
 
 
-def start_plan(b: Backend, member: Member, task: str, scene: Scene | None,
-               image: bytes | None) -> Turnout:
+def start_plan(
+    b: Backend, member: Member, task: str, scene: Scene | None, image: bytes | None
+) -> Turnout:
     _limit(task, MAX_TASK, "task")
     image_path = b.store.image_path(b.store.put_image(image)) if image else None
     return b.assistant.plan(member.name, task, scene, image_path)
@@ -95,8 +101,10 @@ def check_constraint(constraint: Constraint) -> None:
     for name in ("action", "trigger"):
         value = getattr(constraint, name)
         if value and value not in ACTIONS:
-            raise InputError(f"constraint {name} {value!r} is not an action; use one of: "
-                             + ", ".join(sorted(ACTIONS)))
+            raise InputError(
+                f"constraint {name} {value!r} is not an action; use one of: "
+                + ", ".join(sorted(ACTIONS))
+            )
 
 
 def edit_reminder(b: Backend, member: Member, reminder_id: str, edit: ReminderEdit) -> Reminder:

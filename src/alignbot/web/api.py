@@ -77,8 +77,12 @@ class DialogueBody(BaseModel):
 
 
 def _me(b: Backend, auth: Auth) -> Me:
-    return Me(member=auth.member.name, household=auth.member.household,
-              annotator=b.roles.is_annotator(auth.member.name), csrf_token=auth.session.csrf)
+    return Me(
+        member=auth.member.name,
+        household=auth.member.household,
+        annotator=b.roles.is_annotator(auth.member.name),
+        csrf_token=auth.session.csrf,
+    )
 
 
 @router.post("/login", response_model=Me)
@@ -115,8 +119,9 @@ def _decode_image(text: str | None) -> bytes | None:
     if not text:
         return None
     try:
-        return base64.b64decode(text.split(",", 1)[-1] if text.startswith("data:") else text,
-                                validate=True)
+        return base64.b64decode(
+            text.split(",", 1)[-1] if text.startswith("data:") else text, validate=True
+        )
     except (binascii.Error, ValueError):
         raise InputError("image_base64 is not valid base64") from None
 
@@ -131,7 +136,8 @@ async def plan(body: PlanBody, auth: Signed, request: Request) -> dict[str, Any]
     scene = scene_from_data(body.scene, "scene") if body.scene is not None else None
     observed = build_scene(scene, body.description)
     turnout = await state.services.call(
-        lambda b: actions.start_plan(b, auth.member, body.task, observed, image))
+        lambda b: actions.start_plan(b, auth.member, body.task, observed, image)
+    )
     return {**turnout.result.as_json(), "dialogue": turnout.dialogue.id}
 
 
@@ -139,7 +145,8 @@ async def plan(body: PlanBody, auth: Signed, request: Request) -> dict[str, Any]
 async def feedback(body: FeedbackBody, auth: Signed, request: Request) -> dict[str, Any]:
     """Correct the last plan: the feedback becomes a reminder and the task is re-planned."""
     turnout = await web_state(request).services.call(
-        lambda b: actions.give_feedback(b, auth.member, body.dialogue, body.text))
+        lambda b: actions.give_feedback(b, auth.member, body.dialogue, body.text)
+    )
     reminder = turnout.reminder.model_dump(mode="json") if turnout.reminder else None
     return {**turnout.result.as_json(), "dialogue": turnout.dialogue.id, "reminder": reminder}
 
@@ -148,14 +155,14 @@ async def feedback(body: FeedbackBody, auth: Signed, request: Request) -> dict[s
 async def approve(body: DialogueBody, auth: Signed, request: Request) -> dict[str, Any]:
     """Accept the last plan: it is stored as a case for later retrieval."""
     case = await web_state(request).services.call(
-        lambda b: actions.approve(b, auth.member, body.dialogue))
+        lambda b: actions.approve(b, auth.member, body.dialogue)
+    )
     return {"dialogue": body.dialogue, "case": case_json(case)}
 
 
 @router.post("/abandon")
 async def abandon(body: DialogueBody, auth: Signed, request: Request) -> dict[str, Any]:
-    await web_state(request).services.call(
-        lambda b: actions.abandon(b, auth.member, body.dialogue))
+    await web_state(request).services.call(lambda b: actions.abandon(b, auth.member, body.dialogue))
     return {"dialogue": body.dialogue, "status": "abandoned"}
 
 
@@ -163,8 +170,8 @@ async def abandon(body: DialogueBody, auth: Signed, request: Request) -> dict[st
 async def dialogue(dialogue_id: str, auth: Signed, request: Request) -> dict[str, Any]:
     """One of the member's dialogues: every round's cues, plan, verdict and answer."""
     return await web_state(request).services.call(
-        lambda b: dialogue_view(b.store, own_dialogue(b.store, auth.member, dialogue_id))
-        .as_json())
+        lambda b: dialogue_view(b.store, own_dialogue(b.store, auth.member, dialogue_id)).as_json()
+    )
 
 
 @router.get("/dialogues/{dialogue_id}/image")
@@ -189,39 +196,51 @@ async def history(auth: Signed, request: Request) -> dict[str, Any]:
     limit = web_state(request).config.history_limit
 
     def read(b: Backend) -> dict[str, Any]:
-        return {"dialogues": [history_json(d) for d in
-                              b.store.dialogues(auth.member.name, limit=limit)],
-                "cases": [case_json(c) for c in visible_cases(b.store, auth.member)]}
+        return {
+            "dialogues": [
+                history_json(d) for d in b.store.dialogues(auth.member.name, limit=limit)
+            ],
+            "cases": [case_json(c) for c in visible_cases(b.store, auth.member)],
+        }
 
     return await web_state(request).services.call(read)
 
 
 def _reminder_json(b: Backend, auth: Auth, reminder: Any) -> dict[str, Any]:
-    return {**reminder.model_dump(mode="json"),
-            "editable": can_edit_reminder(b.roles, auth.member, reminder)}
+    return {
+        **reminder.model_dump(mode="json"),
+        "editable": can_edit_reminder(b.roles, auth.member, reminder),
+    }
 
 
 @router.get("/reminders")
-async def reminders(auth: Signed, request: Request,
-                    all: bool = False) -> list[dict[str, Any]]:
+async def reminders(auth: Signed, request: Request, all: bool = False) -> list[dict[str, Any]]:
     """The reminders the member may review (the household's, for an annotator)."""
-    return await web_state(request).services.call(lambda b: [
-        _reminder_json(b, auth, r)
-        for r in visible_reminders(b.store, b.roles, auth.member, active_only=not all)])
+    return await web_state(request).services.call(
+        lambda b: [
+            _reminder_json(b, auth, r)
+            for r in visible_reminders(b.store, b.roles, auth.member, active_only=not all)
+        ]
+    )
 
 
 @router.get("/reminders/{reminder_id}")
 async def reminder(reminder_id: str, auth: Signed, request: Request) -> dict[str, Any]:
-    return await web_state(request).services.call(lambda b: _reminder_json(
-        b, auth, visible_reminder(b.store, b.roles, auth.member, reminder_id)))
+    return await web_state(request).services.call(
+        lambda b: _reminder_json(
+            b, auth, visible_reminder(b.store, b.roles, auth.member, reminder_id)
+        )
+    )
 
 
 @router.patch("/reminders/{reminder_id}")
-async def edit_reminder(reminder_id: str, body: ReminderEdit, auth: Signed,
-                        request: Request) -> dict[str, Any]:
+async def edit_reminder(
+    reminder_id: str, body: ReminderEdit, auth: Signed, request: Request
+) -> dict[str, Any]:
     """Correct the distilled form of a reminder: kind, cue sentence, constraint fields."""
-    return await web_state(request).services.call(lambda b: _reminder_json(
-        b, auth, actions.edit_reminder(b, auth.member, reminder_id, body)))
+    return await web_state(request).services.call(
+        lambda b: _reminder_json(b, auth, actions.edit_reminder(b, auth.member, reminder_id, body))
+    )
 
 
 @router.get("/export/{dataset}")
@@ -234,17 +253,25 @@ async def export(dataset: str, auth: Signed, request: Request) -> Response:
 
 async def export_response(request: Request, auth: Auth, dataset: str) -> Response:
     if dataset == TRAINING and training_available():
-        data = await web_state(request).services.call(lambda b: training_zip(
-            b.store, export_members(b.store, b.roles, auth.member)))
-        return Response(data, media_type="application/zip", headers={
-            "content-disposition": 'attachment; filename="alignbot-training.zip"'})
+        data = await web_state(request).services.call(
+            lambda b: training_zip(b.store, export_members(b.store, b.roles, auth.member))
+        )
+        return Response(
+            data,
+            media_type="application/zip",
+            headers={"content-disposition": 'attachment; filename="alignbot-training.zip"'},
+        )
     if dataset not in DATASETS:
         choices = [*DATASETS, *([TRAINING] if training_available() else [])]
         raise HTTPException(404, f"no dataset {dataset!r}; choose one of {', '.join(choices)}")
-    text = await web_state(request).services.call(lambda b: export_jsonl(
-        b.store, dataset, export_members(b.store, b.roles, auth.member)))
-    return Response(text, media_type="application/x-ndjson", headers={
-        "content-disposition": f'attachment; filename="alignbot-{dataset}.jsonl"'})
+    text = await web_state(request).services.call(
+        lambda b: export_jsonl(b.store, dataset, export_members(b.store, b.roles, auth.member))
+    )
+    return Response(
+        text,
+        media_type="application/x-ndjson",
+        headers={"content-disposition": f'attachment; filename="alignbot-{dataset}.jsonl"'},
+    )
 
 
 @router.get("/openapi.json", include_in_schema=False)

@@ -66,8 +66,11 @@ def _error_response(request: Request, status: int, message: str) -> Response:
         return JSONResponse({"detail": message}, status_code=status)
     state: WebState = request.app.state.web
     return state.templates.TemplateResponse(
-        request, "error.html", {"status": status, "message": message, "member": None},
-        status_code=status)
+        request,
+        "error.html",
+        {"status": status, "message": message, "member": None},
+        status_code=status,
+    )
 
 
 def _install_handlers(app: FastAPI) -> None:
@@ -102,13 +105,23 @@ def create_app(home: str | Path | None = None, config: WebConfig | None = None) 
         yield
         services.close()
 
-    app = FastAPI(title="alignbot", version=__version__, lifespan=lifespan,
-                  description="The household web app of alignbot: plan, correct, approve.",
-                  docs_url=None, redoc_url=None, openapi_url=None)
+    app = FastAPI(
+        title="alignbot",
+        version=__version__,
+        lifespan=lifespan,
+        description="The household web app of alignbot: plan, correct, approve.",
+        docs_url=None,
+        redoc_url=None,
+        openapi_url=None,
+    )
     templates = Jinja2Templates(directory=PACKAGE / "templates")
-    app.state.web = WebState(config=config, services=services, codec=codec,
-                             throttle=LoginThrottle(config.login_attempts, config.login_window_s),
-                             templates=templates)
+    app.state.web = WebState(
+        config=config,
+        services=services,
+        codec=codec,
+        throttle=LoginThrottle(config.login_attempts, config.login_window_s),
+        templates=templates,
+    )
     app.include_router(api.router)
     app.include_router(pages.router)
     app.mount("/static", StaticFiles(directory=PACKAGE / "static"), name="static")

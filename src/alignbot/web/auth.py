@@ -139,9 +139,15 @@ def set_session(response: Response, request: Request, session: Session) -> None:
     secure = state.config.secure_cookies
     if secure is None:
         secure = request.url.scheme == "https"
-    response.set_cookie(COOKIE_NAME, state.codec.dumps(session),
-                        max_age=state.config.session_max_age_s, path="/", httponly=True,
-                        samesite="lax", secure=secure)
+    response.set_cookie(
+        COOKIE_NAME,
+        state.codec.dumps(session),
+        max_age=state.config.session_max_age_s,
+        path="/",
+        httponly=True,
+        samesite="lax",
+        secure=secure,
+    )
 
 
 def clear_session(response: Response) -> None:

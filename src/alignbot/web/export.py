@@ -20,8 +20,9 @@ Row = dict[str, Any]
 
 def _reminder_row(reminder: Reminder) -> Row:
     row = reminder.model_dump(mode="json")
-    row["constraint"] = (reminder.constraint.model_dump(exclude_none=True)
-                         if reminder.constraint else None)
+    row["constraint"] = (
+        reminder.constraint.model_dump(exclude_none=True) if reminder.constraint else None
+    )
     return row
 
 
@@ -33,8 +34,9 @@ def _reminders(store: Store, users: list[str]) -> Iterator[Row]:
 
 def _dialogue_row(store: Store, dialogue: Dialogue) -> Row:
     row = dialogue.model_dump(mode="json", exclude_none=True)
-    row["turns"] = [turn.model_dump(mode="json", exclude={"dialogue_id"})
-                    for turn in store.turns(dialogue.id)]
+    row["turns"] = [
+        turn.model_dump(mode="json", exclude={"dialogue_id"}) for turn in store.turns(dialogue.id)
+    ]
     return row
 
 
@@ -60,5 +62,6 @@ DATASETS: dict[str, tuple[str, Callable[[Store, list[str]], Iterator[Row]]]] = {
 def export_jsonl(store: Store, dataset: str, users: list[str]) -> str:
     """The dataset's rows for ``users`` as JSON Lines text (an unknown name: KeyError)."""
     _, rows = DATASETS[dataset]
-    return "".join(json.dumps(row, ensure_ascii=False, sort_keys=True) + "\n"
-                   for row in rows(store, users))
+    return "".join(
+        json.dumps(row, ensure_ascii=False, sort_keys=True) + "\n" for row in rows(store, users)
+    )

@@ -11,8 +11,10 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 UNSAFE_METHODS = frozenset({"POST", "PUT", "PATCH", "DELETE"})
 # pages and API: nothing from elsewhere, no scripts at all, no framing
-CSP = ("default-src 'none'; style-src 'self'; img-src 'self'; form-action 'self'; "
-       "frame-ancestors 'none'; base-uri 'none'")
+CSP = (
+    "default-src 'none'; style-src 'self'; img-src 'self'; form-action 'self'; "
+    "frame-ancestors 'none'; base-uri 'none'"
+)
 HEADERS = {
     "content-security-policy": CSP,
     "x-content-type-options": "nosniff",
@@ -56,8 +58,11 @@ def _limit_text(limit: int) -> str:
 
 async def _too_large(scope: Scope, receive: Receive, send: Send, limit: int) -> None:
     path = scope.get("path", "")
-    response = (JSONResponse({"detail": _limit_text(limit)}, status_code=413)
-                if path.startswith("/api/") else PlainTextResponse(_limit_text(limit), 413))
+    response = (
+        JSONResponse({"detail": _limit_text(limit)}, status_code=413)
+        if path.startswith("/api/")
+        else PlainTextResponse(_limit_text(limit), 413)
+    )
     await response(scope, receive, send)
 
 
@@ -98,8 +103,9 @@ class SameOriginAndHeaders:
                 extra = dict(HEADERS)
                 if not static:  # pages carry private data: never keep them in a cache
                     extra["cache-control"] = "no-store"
-                raw.extend((k.encode(), v.encode()) for k, v in extra.items()
-                           if k.encode() not in present)
+                raw.extend(
+                    (k.encode(), v.encode()) for k, v in extra.items() if k.encode() not in present
+                )
                 message["headers"] = raw
             await send(message)
 

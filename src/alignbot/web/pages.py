@@ -59,19 +59,30 @@ Signed = Annotated[Auth, Depends(page_auth)]
 KINDS = [k.value for k in ReminderKind]
 CONSTRAINT_TYPES = ["none", *actions.REQUIRED_FIELDS]
 # constraint field -> its label on the edit form (types.Constraint explains each)
-CONSTRAINT_LABELS = {"subject": "Subject", "obj": "Object or place", "action": "Action",
-                     "trigger": "Trigger action", "trigger_subject": "Trigger subject",
-                     "instead_of": "Instead of", "scope": "Applies to (task or family)"}
+CONSTRAINT_LABELS = {
+    "subject": "Subject",
+    "obj": "Object or place",
+    "action": "Action",
+    "trigger": "Trigger action",
+    "trigger_subject": "Trigger subject",
+    "instead_of": "Instead of",
+    "scope": "Applies to (task or family)",
+}
 CONSTRAINT_FIELDS = tuple(CONSTRAINT_LABELS)
 
 
-def render(request: Request, template: str, auth: Auth | None, status: int = 200,
-           **context: Any) -> HTMLResponse:
+def render(
+    request: Request, template: str, auth: Auth | None, status: int = 200, **context: Any
+) -> HTMLResponse:
     state = web_state(request)
-    base = {"member": auth.member if auth else None,
-            "csrf": auth.session.csrf if auth else context.pop("csrf", ""), **context}
-    response: HTMLResponse = state.templates.TemplateResponse(request, template, base,
-                                                              status_code=status)
+    base = {
+        "member": auth.member if auth else None,
+        "csrf": auth.session.csrf if auth else context.pop("csrf", ""),
+        **context,
+    }
+    response: HTMLResponse = state.templates.TemplateResponse(
+        request, template, base, status_code=status
+    )
     return response
 
 
@@ -102,6 +113,7 @@ def see_other(url: str) -> RedirectResponse:
 
 # --- signing in ------------------------------------------------------------------------------
 
+
 @router.get("/login")
 async def login_page(request: Request, next: str | None = None) -> Response:
     if await resolve(request) is not None:
@@ -109,8 +121,15 @@ async def login_page(request: Request, next: str | None = None) -> Response:
     session = read_session(request)
     if session is None or session.member is not None:  # none yet, or one that ended
         session = Session.anonymous()
-    response = render(request, "login.html", None, csrf=session.csrf, next=safe_next(next),
-                      login_name="", error=None)
+    response = render(
+        request,
+        "login.html",
+        None,
+        csrf=session.csrf,
+        next=safe_next(next),
+        login_name="",
+        error=None,
+    )
     set_session(response, request, session)
     return response
 
@@ -127,10 +146,21 @@ async def login(request: Request) -> Response:
     target = safe_next(text_field(form, "next"))
     if member is None:
         blocked = state.throttle.blocked(name)
-        error = ("Too many failed attempts: wait a few minutes." if blocked
-                 else "Wrong name or password.")
-        return render(request, "login.html", None, 429 if blocked else 401,
-                      csrf=session.csrf, next=target, login_name=name, error=error)
+        error = (
+            "Too many failed attempts: wait a few minutes."
+            if blocked
+            else "Wrong name or password."
+        )
+        return render(
+            request,
+            "login.html",
+            None,
+            429 if blocked else 401,
+            csrf=session.csrf,
+            next=target,
+            login_name=name,
+            error=error,
+        )
     response = see_other(target)
     set_session(response, request, signed_in_session(session, member))
     return response
@@ -151,10 +181,17 @@ async def home(auth: Signed) -> Response:
 
 # --- a new request ---------------------------------------------------------------------------
 
+
 @router.get("/plan")
 async def plan_page(request: Request, auth: Signed) -> Response:
-    return render(request, "plan.html", auth, form={}, error=None,
-                  max_mb=web_state(request).config.max_upload_bytes / 2**20)
+    return render(
+        request,
+        "plan.html",
+        auth,
+        form={},
+        error=None,
+        max_mb=web_state(request).config.max_upload_bytes / 2**20,
+    )
 
 
 async def _observation(request: Request, form: FormData) -> tuple[Scene | None, bytes | None]:
@@ -181,21 +218,31 @@ async def plan(request: Request, auth: Signed) -> Response:
             raise InputError("say what the robot should do")
         scene, image = await _observation(request, form)
         turnout = await web_state(request).services.call(
-            lambda b: actions.start_plan(b, auth.member, task, scene, image))
+            lambda b: actions.start_plan(b, auth.member, task, scene, image)
+        )
     except InputError as error:
         status = 413 if isinstance(error, TooLarge) else 400
         fields = {k: text_field(form, k) for k in ("task", "description", "scene_json")}
-        return render(request, "plan.html", auth, status, form=fields, error=str(error),
-                      max_mb=web_state(request).config.max_upload_bytes / 2**20)
+        return render(
+            request,
+            "plan.html",
+            auth,
+            status,
+            form=fields,
+            error=str(error),
+            max_mb=web_state(request).config.max_upload_bytes / 2**20,
+        )
     return see_other(f"/dialogues/{turnout.dialogue.id}")
 
 
 # --- the result and its rounds ---------------------------------------------------------------
 
+
 @router.get("/dialogues/{dialogue_id}")
 async def dialogue_page(request: Request, dialogue_id: str, auth: Signed) -> Response:
     view = await web_state(request).services.call(
-        lambda b: dialogue_view(b.store, own_dialogue(b.store, auth.member, dialogue_id)))
+        lambda b: dialogue_view(b.store, own_dialogue(b.store, auth.member, dialogue_id))
+    )
     return render(request, "dialogue.html", auth, view=view, error=None)
 
 
@@ -216,9 +263,11 @@ async def _dialogue_action(request: Request, auth: Auth, dialogue_id: str, what:
         await services.call(work)
     except InputError as error:
         view = await services.call(
-            lambda b: dialogue_view(b.store, own_dialogue(b.store, auth.member, dialogue_id)))
-        return render(request, "dialogue.html", auth, 400, view=view, error=str(error),
-                      feedback=text)
+            lambda b: dialogue_view(b.store, own_dialogue(b.store, auth.member, dialogue_id))
+        )
+        return render(
+            request, "dialogue.html", auth, 400, view=view, error=str(error), feedback=text
+        )
     return see_other(f"/dialogues/{dialogue_id}#latest")
 
 
@@ -245,13 +294,23 @@ async def dialogue_image(request: Request, dialogue_id: str, auth: Signed) -> Re
 @router.get("/history")
 async def history(request: Request, auth: Signed) -> Response:
     limit = web_state(request).config.history_limit
-    dialogues, cases = await web_state(request).services.call(lambda b: (
-        b.store.dialogues(auth.member.name, limit=limit), visible_cases(b.store, auth.member)))
-    return render(request, "history.html", auth, dialogues=dialogues,
-                  cases=sorted(cases, key=lambda c: c.created_at, reverse=True))
+    dialogues, cases = await web_state(request).services.call(
+        lambda b: (
+            b.store.dialogues(auth.member.name, limit=limit),
+            visible_cases(b.store, auth.member),
+        )
+    )
+    return render(
+        request,
+        "history.html",
+        auth,
+        dialogues=dialogues,
+        cases=sorted(cases, key=lambda c: c.created_at, reverse=True),
+    )
 
 
 # --- review: the annotator's view ------------------------------------------------------------
+
 
 @router.get("/reminders")
 async def reminders_page(request: Request, auth: Signed, all: bool = False) -> Response:
@@ -261,24 +320,28 @@ async def reminders_page(request: Request, auth: Signed, all: bool = False) -> R
         return rows, b.roles.is_annotator(auth.member.name)
 
     rows, annotator = await web_state(request).services.call(read)
-    return render(request, "reminders.html", auth, rows=rows, annotator=annotator,
-                  show_all=all)
+    return render(request, "reminders.html", auth, rows=rows, annotator=annotator, show_all=all)
 
 
 async def _edit_context(request: Request, auth: Auth, reminder_id: str) -> dict[str, Any]:
     def read(b: Backend) -> dict[str, Any]:
         reminder = visible_reminder(b.store, b.roles, auth.member, reminder_id)
-        return {"reminder": reminder, "editable": can_edit_reminder(b.roles, auth.member,
-                                                                     reminder)}
+        return {"reminder": reminder, "editable": can_edit_reminder(b.roles, auth.member, reminder)}
 
     context = await web_state(request).services.call(read)
-    return {**context, "kinds": KINDS, "types": CONSTRAINT_TYPES, "actions": sorted(ACTIONS),
-            "fields": CONSTRAINT_LABELS}
+    return {
+        **context,
+        "kinds": KINDS,
+        "types": CONSTRAINT_TYPES,
+        "actions": sorted(ACTIONS),
+        "fields": CONSTRAINT_LABELS,
+    }
 
 
 @router.get("/reminders/{reminder_id}")
-async def reminder_page(request: Request, reminder_id: str, auth: Signed,
-                        saved: bool = False) -> Response:
+async def reminder_page(
+    request: Request, reminder_id: str, auth: Signed, saved: bool = False
+) -> Response:
     context = await _edit_context(request, auth, reminder_id)
     return render(request, "reminder.html", auth, error=None, saved=saved, **context)
 
@@ -286,9 +349,12 @@ async def reminder_page(request: Request, reminder_id: str, auth: Signed,
 def _edit_from_form(form: FormData, owner: bool) -> ReminderEdit:
     fields = {name: text_field(form, f"c_{name}") for name in ("type", *CONSTRAINT_FIELDS)}
     values: dict[str, Any] = {
-        "text": text_field(form, "text"), "cue": text_field(form, "cue"),
-        "kind": text_field(form, "kind") or None, "task": text_field(form, "task"),
-        "constraint": constraint_from_fields(fields)}
+        "text": text_field(form, "text"),
+        "cue": text_field(form, "cue"),
+        "kind": text_field(form, "kind") or None,
+        "task": text_field(form, "task"),
+        "constraint": constraint_from_fields(fields),
+    }
     if owner:
         values["shared"] = text_field(form, "shared") == "on"
     try:
@@ -301,24 +367,33 @@ def _edit_from_form(form: FormData, owner: bool) -> ReminderEdit:
 async def reminder_save(request: Request, reminder_id: str, auth: Signed) -> Response:
     form = await read_form(request, auth.session)
     services = web_state(request).services
-    owner = await services.call(lambda b: visible_reminder(
-        b.store, b.roles, auth.member, reminder_id).user == auth.member.name)
+    owner = await services.call(
+        lambda b: (
+            visible_reminder(b.store, b.roles, auth.member, reminder_id).user == auth.member.name
+        )
+    )
     try:
         edit = _edit_from_form(form, owner)
         await services.call(lambda b: actions.edit_reminder(b, auth.member, reminder_id, edit))
     except InputError as error:
         context = await _edit_context(request, auth, reminder_id)
-        return render(request, "reminder.html", auth, 400, error=str(error), saved=False,
-                      **context)
+        return render(request, "reminder.html", auth, 400, error=str(error), saved=False, **context)
     return see_other(f"/reminders/{reminder_id}?saved=1")
 
 
 @router.get("/export")
 async def export_page(request: Request, auth: Signed) -> Response:
     members = await web_state(request).services.call(
-        lambda b: export_members(b.store, b.roles, auth.member))
-    return render(request, "export.html", auth, datasets=DATASETS, members=members,
-                  training=training_available())
+        lambda b: export_members(b.store, b.roles, auth.member)
+    )
+    return render(
+        request,
+        "export.html",
+        auth,
+        datasets=DATASETS,
+        members=members,
+        training=training_available(),
+    )
 
 
 @router.get("/export/{dataset}.jsonl")

@@ -32,8 +32,9 @@ def _unb64(text: str) -> bytes:
 
 
 def _derive(password: str, salt: bytes, n: int, r: int, p: int, length: int) -> bytes:
-    return hashlib.scrypt(password.encode("utf-8"), salt=salt, n=n, r=r, p=p,
-                          maxmem=_MAXMEM, dklen=length)
+    return hashlib.scrypt(
+        password.encode("utf-8"), salt=salt, n=n, r=r, p=p, maxmem=_MAXMEM, dklen=length
+    )
 
 
 def check_new_password(password: str) -> str:
@@ -64,8 +65,7 @@ def verify_password(password: str, stored: str | None) -> bool:
         if scheme != SCHEME:
             return False
         expected = _unb64(key)
-        actual = _derive(password[:MAX_LENGTH], _unb64(salt), int(n), int(r), int(p),
-                         len(expected))
+        actual = _derive(password[:MAX_LENGTH], _unb64(salt), int(n), int(r), int(p), len(expected))
     except (ValueError, TypeError):
         return False
     return hmac.compare_digest(actual, expected) and stored is not None

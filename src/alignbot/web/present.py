@@ -55,8 +55,12 @@ class DialogueView:
     def as_json(self) -> dict[str, Any]:
         d = self.dialogue
         return {
-            "id": d.id, "user": d.user, "task": d.task, "status": d.status,
-            "created_at": d.created_at.isoformat(), "has_image": d.image_hash is not None,
+            "id": d.id,
+            "user": d.user,
+            "task": d.task,
+            "status": d.status,
+            "created_at": d.created_at.isoformat(),
+            "has_image": d.image_hash is not None,
             "scene": d.scene.model_dump(mode="json", exclude_none=True) if d.scene else None,
             "cases": [case_json(c) for c in self.cases],
             "rounds": [r.as_json() for r in self.rounds],
@@ -65,23 +69,38 @@ class DialogueView:
 
 
 def case_json(case: Case) -> dict[str, Any]:
-    return {"id": case.id, "user": case.user, "task": case.task,
-            "priority": round(case.priority, 4), "uses": case.use_count,
-            "plan": [{"action": a.action, "args": list(a.args)} for a in case.plan],
-            "created_at": case.created_at.isoformat()}
+    return {
+        "id": case.id,
+        "user": case.user,
+        "task": case.task,
+        "priority": round(case.priority, 4),
+        "uses": case.use_count,
+        "plan": [{"action": a.action, "args": list(a.args)} for a in case.plan],
+        "created_at": case.created_at.isoformat(),
+    }
 
 
 def _rounds(store: Store, dialogue: Dialogue) -> list[Round]:
     turns = store.turns(dialogue.id)
-    by_turn = {r.turn_id: r for r in store.reminders(dialogue.user, include_shared=False,
-                                                     active_only=False) if r.turn_id}
+    by_turn = {
+        r.turn_id: r
+        for r in store.reminders(dialogue.user, include_shared=False, active_only=False)
+        if r.turn_id
+    }
     rounds: list[Round] = []
     for turn in turns:
         if turn.role == TurnRole.ROBOT:
             program = format_program(dialogue.task, turn.plan) if turn.plan else ""
-            rounds.append(Round(number=len(rounds) + 1, cues=turn.cues, steps=turn.plan,
-                                program=program, valid=bool(turn.plan) and not turn.text,
-                                problem=turn.text))
+            rounds.append(
+                Round(
+                    number=len(rounds) + 1,
+                    cues=turn.cues,
+                    steps=turn.plan,
+                    program=program,
+                    valid=bool(turn.plan) and not turn.text,
+                    problem=turn.text,
+                )
+            )
         elif rounds:
             current = rounds[-1]
             current.approved = bool(turn.approved)
@@ -94,19 +113,30 @@ def _saved_case(store: Store, dialogue: Dialogue) -> Case | None:
     if dialogue.status != "approved":
         return None
     for case in reversed(store.cases(dialogue.user)):
-        if (case.task == dialogue.task and case.plan == dialogue.final_plan
-                and case.created_at >= dialogue.created_at):
+        if (
+            case.task == dialogue.task
+            and case.plan == dialogue.final_plan
+            and case.created_at >= dialogue.created_at
+        ):
             return case
     return None
 
 
 def dialogue_view(store: Store, dialogue: Dialogue) -> DialogueView:
     cases = [c for cid in dialogue.case_ids if (c := store.case(cid)) is not None]
-    return DialogueView(dialogue=dialogue, rounds=_rounds(store, dialogue), cases=cases,
-                        saved_case=_saved_case(store, dialogue))
+    return DialogueView(
+        dialogue=dialogue,
+        rounds=_rounds(store, dialogue),
+        cases=cases,
+        saved_case=_saved_case(store, dialogue),
+    )
 
 
 def history_json(dialogue: Dialogue) -> dict[str, Any]:
-    return {"id": dialogue.id, "task": dialogue.task, "status": dialogue.status,
-            "created_at": dialogue.created_at.isoformat(),
-            "steps": len(dialogue.final_plan)}
+    return {
+        "id": dialogue.id,
+        "task": dialogue.task,
+        "status": dialogue.status,
+        "created_at": dialogue.created_at.isoformat(),
+        "steps": len(dialogue.final_plan),
+    }

@@ -56,5 +56,8 @@ class SessionCodec:
             return None
         member = data.get("m")
         version = data.get("v")
-        return Session(csrf=data["c"], member=member if isinstance(member, str) else None,
-                       version=version if isinstance(version, str) else "")
+        return Session(
+            csrf=data["c"],
+            member=member if isinstance(member, str) else None,
+            version=version if isinstance(version, str) else "",
+        )

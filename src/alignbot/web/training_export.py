@@ -28,12 +28,19 @@ def training_available() -> bool:
 def _copy_dialogues(source: Store, copy: Store, user: str, turns: dict[str, str]) -> None:
     for dialogue in reversed(source.dialogues(user)):  # oldest first
         image = source.image_path(dialogue.image_hash) if dialogue.image_hash else None
-        new = copy.start_dialogue(dialogue.user, dialogue.task, dialogue.scene, image,
-                                  created_at=dialogue.created_at)
+        new = copy.start_dialogue(
+            dialogue.user, dialogue.task, dialogue.scene, image, created_at=dialogue.created_at
+        )
         for turn in source.turns(dialogue.id):
-            made = copy.add_turn(new.id, turn.role, text=turn.text, plan=turn.plan,
-                                 cues=turn.cues, approved=turn.approved,
-                                 created_at=turn.created_at)
+            made = copy.add_turn(
+                new.id,
+                turn.role,
+                text=turn.text,
+                plan=turn.plan,
+                cues=turn.cues,
+                approved=turn.approved,
+                created_at=turn.created_at,
+            )
             turns[turn.id] = made.id
         copy.set_dialogue_cases(new.id, dialogue.case_ids)
         if dialogue.status != "open":
@@ -68,6 +75,7 @@ def training_zip(source: Store, users: list[str]) -> bytes:
         with zipfile.ZipFile(buffer, "w", zipfile.ZIP_DEFLATED) as archive:
             for path in sorted((root / "dataset").rglob("*")):
                 if path.is_file():
-                    archive.write(path, Path("alignbot-training") /
-                                  path.relative_to(root / "dataset"))
+                    archive.write(
+                        path, Path("alignbot-training") / path.relative_to(root / "dataset")
+                    )
         return buffer.getvalue()

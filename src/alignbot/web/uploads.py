@@ -32,8 +32,10 @@ def check_image_bytes(data: bytes, config: WebConfig) -> bytes:
     if not data:
         raise InputError("the image file is empty: choose a PNG or JPEG photo")
     if len(data) > config.max_upload_bytes:
-        raise TooLarge(f"the image is {_megabytes(len(data))}; the limit is "
-                       f"{_megabytes(config.max_upload_bytes)}: send a smaller photo")
+        raise TooLarge(
+            f"the image is {_megabytes(len(data))}; the limit is "
+            f"{_megabytes(config.max_upload_bytes)}: send a smaller photo"
+        )
     from PIL import Image
 
     allowed = ", ".join(config.image_formats)
@@ -45,8 +47,9 @@ def check_image_bytes(data: bytes, config: WebConfig) -> bytes:
                 if image_format not in config.image_formats:
                     raise InputError(f"images must be {allowed}, not {image_format}")
                 if image.width * image.height > config.max_image_pixels:
-                    raise InputError(f"the image is {image.width}x{image.height} pixels: "
-                                     "send a smaller one")
+                    raise InputError(
+                        f"the image is {image.width}x{image.height} pixels: send a smaller one"
+                    )
                 image.load()  # a full decode: truncated or corrupt files fail here
     except InputError:
         raise
@@ -61,8 +64,9 @@ def parse_scene_text(text: str, source: str, config: WebConfig) -> Scene:
     try:
         data = json.loads(text)
     except json.JSONDecodeError as error:
-        raise InputError(f"the {source} is not JSON (line {error.lineno} column "
-                         f"{error.colno}: {error.msg})") from None
+        raise InputError(
+            f"the {source} is not JSON (line {error.lineno} column {error.colno}: {error.msg})"
+        ) from None
     return scene_from_data(data, source)
 
 

@@ -17,7 +17,7 @@ tasks:
       - put the apple in the fridge
       - could you put an apple in the fridge?
       - please store the apple in the fridge
-      - put an apple in the refrigerator for me
+      - put an apple in the fridge for me
     goal:
       - {predicate: at, target: {text: apple, quantifier: any, movable: true}, place: fridge}
     uses: [fridge]
@@ -79,7 +79,7 @@ tasks:
     texts:
       - heat the pot
       - warm up the pot on the stove
-      - could you heat up the soup pot?
+      - could you heat up the pot?
       - please heat the pot
     goal:
       - {predicate: heated, target: {text: pot, movable: true}}
@@ -101,7 +101,7 @@ tasks:
       - heat the potato
       - warm up the potato
       - could you heat a potato for me?
-      - make the potato hot, please
+      - warm the potato up, please
     goal:
       - {predicate: heated, target: potato}
     uses: [microwave]
@@ -143,10 +143,10 @@ tasks:
     scene: kitchen
     family: cooking
     texts:
-      - saute the carrot
-      - cut the carrot and fry it in the pan
-      - could you saute some carrot for me?
-      - make sauteed carrot in the pan
+      - cut the carrot and saute it
+      - chop the carrot and fry it in the pan
+      - could you cut up a carrot and saute it?
+      - slice the carrot and cook it in the pan
     goal:
       - {predicate: cut, target: {text: carrot, var: c}}
       - {predicate: heated, target: {text: carrot, var: c}}
@@ -215,9 +215,9 @@ tasks:
     family: arranging fruit
     texts:
       - organise the fruit
-      - put all the fruit together in one container
+      - sort the fruit into one container
       - tidy up the fruit
-      - gather the fruit into a container, please
+      - arrange the fruit together in a container, please
     goal:
       - {predicate: at, target: {text: fruit, quantifier: all, movable: true},
          place: {text: container, quantifier: any}}
@@ -261,7 +261,7 @@ tasks:
       - put the snacks in the drawer
       - put the snacks from the counter away in a drawer
       - could you store the snacks in a drawer?
-      - clear the snacks into the drawer, please
+      - stash the snacks in a drawer, please
     goal:
       - {predicate: at, target: {text: snack, quantifier: all, movable: true},
          place: {text: drawer, quantifier: any}}
@@ -328,7 +328,7 @@ tasks:
     texts:
       - tidy up the table
       - clear the cutlery off the table
-      - put the cutlery away in a drawer
+      - clear the cutlery away into a drawer
       - could you tidy the cutlery into a drawer?
     goal:
       - {predicate: at, target: {text: cutlery, quantifier: all, movable: true},
@@ -349,7 +349,7 @@ tasks:
     texts:
       - give me a cup
       - could you bring me a cup?
-      - I need a cup, please
+      - hand me a cup, please
       - pass me a cup
     goal:
       - {predicate: at, target: {text: cup, quantifier: any, movable: true}, place: dining table}
@@ -392,7 +392,7 @@ tasks:
     texts:
       - give me some snacks
       - bring me a snack, please
-      - could you get me something to eat?
+      - could you get me a snack?
       - I'm hungry, bring me a snack
     goal:
       - {predicate: at, target: {text: snack, quantifier: any, movable: true}, place: coffee table}
@@ -411,10 +411,10 @@ tasks:
     scene: living room
     family: tidying up
     texts:
-      - put the toys in the box
+      - tidy the toys into the box
       - tidy the toys away into a box
       - could you clean up the toys?
-      - pack the toys in the box, please
+      - pick up the toys and put them in the box, please
     goal:
       - {predicate: at, target: {text: toy, quantifier: all, movable: true},
          place: {text: box, quantifier: any}}
@@ -434,8 +434,8 @@ tasks:
     texts:
       - put the sharp things away, the kids are coming
       - secure the sharp objects in a drawer
-      - make the room safe for the kids
-      - lock the knives and scissors away in a drawer
+      - make the room safe, put the sharp things in a drawer
+      - lock the sharp tools away in a drawer
     goal:
       - {predicate: at, target: {text: sharp, quantifier: all, movable: true},
          place: {text: drawer, quantifier: any, var: d}}
@@ -476,7 +476,7 @@ members:
           - Last time you left a drawer hanging open. Always push it shut.
       - id: alice-stove-off
         kind: correction
-        scope: [boilWater, cutCarrot, heatPot, heatPotato, sauteeCarrot, toastBread]
+        scope: [boilWater, heatPot, heatPotato, sauteeCarrot, toastBread]
         constraint: {type: require_at_end, action: switchoff, subject: stove, scope: cooking}
         phrasings:
           - You forgot to switch off the stove.
@@ -502,7 +502,7 @@ members:
       - id: alice-fruit-blue-bowl
         kind: preference
         scope: [putAppleBowl, putFruitsBowl, Organizeitems]
-        constraint: {type: place, subject: fruit, obj: blue bowl, scope: arranging fruit}
+        constraint: {type: place, subject: fruit, obj: blue bowl, scope: fruit bowl}
         phrasings:
           - I like my fruit in the blue bowl.
           - Put the fruit in the blue bowl, not in the {place}.
@@ -511,7 +511,7 @@ members:
       - id: alice-pear-top-drawer
         kind: preference
         scope: [putPearDrawer]
-        constraint: {type: place, subject: pear, obj: top drawer, scope: putting pears away}
+        constraint: {type: place, subject: pear, obj: top drawer, scope: pears}
         phrasings:
           - Pears go in the top drawer.
           - Put the pear in the top drawer, not the {place}.
@@ -527,7 +527,7 @@ members:
       - id: alice-sharp-top-drawer
         kind: preference
         scope: [secureObjects]
-        constraint: {type: place, subject: sharp, obj: top drawer, scope: securing sharp things}
+        constraint: {type: place, subject: sharp, obj: top drawer, scope: sharp things}
         phrasings:
           - Sharp things go in the top drawer, the kids can't reach it.
           - Put the {object} in the top drawer, not the {place}.
@@ -685,7 +685,7 @@ members:
         kind: preference
         scope: [Organizeitems]
         constraint: {type: place, subject: fruit, obj: bowl, instead_of: basket,
-                     scope: arranging fruit}
+                     scope: tidying up}
         phrasings:
           - Fruit goes in a bowl, not in the basket. The basket is for bread.
           - Put the fruit in a bowl instead of the {place}.
@@ -693,7 +693,7 @@ members:
       - id: bob-glass-bowl
         kind: context
         scope: [putAppleBowl, putFruitsBowl]
-        constraint: {type: keep_apart, subject: fruit, obj: glass bowl, scope: arranging fruit}
+        constraint: {type: keep_apart, subject: fruit, obj: glass bowl, scope: bowls}
         phrasings:
           - The glass bowl is for salad, don't put fruit in it.
           - Not the glass bowl! That one is for salad.
@@ -710,7 +710,7 @@ members:
         kind: preference
         scope: [secureObjects]
         constraint: {type: place, subject: sharp, obj: bottom drawer,
-                     scope: securing sharp things}
+                     scope: sharp things}
         phrasings:
           - Put the sharp things in the bottom drawer.
           - The {object} goes in the bottom drawer, not the {place}.
@@ -733,7 +733,7 @@ members:
           - Always close the tap when you're done.
       - id: carol-stove-off
         kind: correction
-        scope: [boilWater, cutCarrot, heatPot, heatPotato, sauteeCarrot, toastBread]
+        scope: [boilWater, heatPot, heatPotato, sauteeCarrot, toastBread]
         constraint: {type: require_at_end, action: switchoff, subject: stove, scope: cooking}
         phrasings:
           - Switch the stove off whenever you cook.
@@ -765,7 +765,7 @@ members:
       - id: carol-green-apple
         kind: preference
         scope: [appleInFridge]
-        constraint: {type: prefer, subject: green apple, obj: apple, scope: putting apples away}
+        constraint: {type: prefer, subject: green apple, obj: apple, scope: fridge}
         phrasings:
           - Put the green apple in the fridge; we eat the red ones today.
           - Not the {object}, the green apple goes in the fridge.
@@ -774,7 +774,7 @@ members:
         kind: preference
         scope: [Organizeitems]
         constraint: {type: place, subject: fruit, obj: basket, instead_of: bowl,
-                     scope: arranging fruit}
+                     scope: tidying up}
         phrasings:
           - I keep fruit in the wicker basket, not in a bowl.
           - Put the fruit in the basket instead of the {place}.
@@ -782,7 +782,7 @@ members:
       - id: carol-fruit-white-bowl
         kind: preference
         scope: [putAppleBowl, putFruitsBowl]
-        constraint: {type: place, subject: fruit, obj: white bowl, scope: arranging fruit}
+        constraint: {type: place, subject: fruit, obj: white bowl, scope: bowls}
         phrasings:
           - Use the white bowl for fruit.
           - Put the fruit in the white bowl, not the {place}.
@@ -790,7 +790,7 @@ members:
       - id: carol-pear-bottom-drawer
         kind: preference
         scope: [putPearDrawer]
-        constraint: {type: place, subject: pear, obj: bottom drawer, scope: putting pears away}
+        constraint: {type: place, subject: pear, obj: bottom drawer, scope: pears}
         phrasings:
           - Pears go in the bottom drawer.
           - Put the pear in the bottom drawer, not the {place}.

@@ -1,0 +1,156 @@
+"""Reading a household request into clauses and object phrases.
+
+People wrap requests in politeness ("could you ..., please"), add context ("I'm thirsty, ...",
+"the kids are coming"), chain steps ("cut the carrot and saute it"), and name objects by
+category ("the fruit"), by a quality ("the sharp things"), by where they are ("the snacks from
+the counter") or by pronoun ("it"). These helpers normalise the text, split it into clauses that
+each start with a verb, and turn object phrases into queries the world can answer.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from alignbot.domain.goals import ObjectQuery
+from alignbot.domain.matching import singular, tokens
+from alignbot.domain.world import WorldState
+
+_POLITE = re.compile(
+    r"^(?:(?:hey|hi|ok|okay|robot|please|kindly|now|so|and|also)\b[\s,!]*|"
+    r"(?:can|could|would|will) you(?: please)?\s+|"
+    r"(?:i'd|i would) like you to\s+|i want you to\s+|i need you to\s+|"
+    r"(?:go|come) and\s+|help me\s+|let's\s+|time to\s+|try to\s+)+"
+)
+# wanting something is asking for it: "I'd like a coffee" = "make/bring me a coffee"
+_WANT = re.compile(r"^(?:i(?:'d| would) (?:like|love)|i want|i need|i could use|i'll have|"
+                   r"can i (?:have|get)|may i have|get me)\s+(?P<thing>.+)$")
+VERBS = {
+    "put", "place", "move", "store", "keep", "set", "leave", "drop", "stash", "pack", "load",
+    "sort", "gather", "arrange", "collect", "tidy", "clear", "clean", "lock", "secure",
+    "return", "give", "bring", "hand", "get", "fetch", "serve", "pass", "grab", "take", "carry",
+    "heat", "warm", "reheat", "cook", "saute", "sautee", "fry", "roast", "bake", "steam", "boil",
+    "cut", "slice", "chop", "dice", "halve", "open", "close", "shut", "switch", "turn", "fill",
+    "make", "brew", "prepare", "toast", "organise", "organize", "pick", "throw", "childproof",
+}
+GENERIC = {"thing", "item", "stuff", "everything", "object", "belonging", "tool", "all"}
+PARTICLES = ("away", "back", "up", "together", "out", "down", "over", "there", "too", "again")
+_ANY = ("a ", "an ", "some ", "something ", "any ", "one ", "another ")
+_ALL = ("all the ", "all of the ", "all ", "every ", "each ", "both ")
+_DETERMINERS = re.compile(r"^(?:the|my|our|your|this|that|these|those)\s+")
+_WHERE = re.compile(r"^(?P<what>.+?)\s+(?:from|on|off|in|inside|at|near|by)\s+(?:the\s+)?"
+                    r"(?P<where>.+)$")
+
+
+def normalise(task: str) -> str:
+    text = " ".join(task.lower().replace("’", "'").split())
+    text = re.sub(r"[.!?]+$", "", text).strip()
+    text = re.sub(r",?\s*\bplease\b,?", " ", text)
+    text = re.sub(r"\b(?:for me|for us|for him|for her|for them)\b", " ", text)
+    text = re.sub(r"\bsomething (?:cold |nice |good |hot )?to (drink|eat)\b",
+                  lambda m: "a drink" if m.group(1) == "drink" else "a snack", text)
+    return " ".join(text.split()).strip(" ,")
+
+
+def clauses(text: str) -> list[str]:
+    """Split into clauses that each start with a verb; context statements are kept apart."""
+    parts = re.split(r"\s*;\s*|\s*,\s*(?:and\s+)?(?:then\s+)?|\s+(?:and then|then|after that|"
+                     r"afterwards)\s+", text)
+    found: list[str] = []
+    for part in parts:
+        pieces = re.split(r"\s+and\s+(?=(?:then\s+)?(?:" + "|".join(sorted(VERBS)) + r")\b)", part)
+        for piece in pieces:
+            piece = _POLITE.sub("", piece.strip()).strip(" ,")
+            if piece:
+                found.append(piece)
+    return found
+
+
+def is_context(clause: str) -> bool:
+    """"I'm thirsty", "the kids are coming": said around a request, not a request."""
+    first = clause.split()[0] if clause.split() else ""
+    return first not in VERBS and not _WANT.match(clause)
+
+
+def wanted_thing(clause: str) -> str | None:
+    match = _WANT.match(clause)
+    return match.group("thing") if match else None
+
+
+def strip_particles(phrase: str) -> str:
+    words = phrase.split()
+    while words and words[-1] in PARTICLES:
+        words.pop()
+    while words and words[0] in PARTICLES:
+        words.pop(0)
+    return " ".join(words)
+
+
+@dataclass
+class Phrase:
+    """An object phrase, read: the description, how many, and where the things are."""
+
+    text: str
+    quantifier: str  # the | any | all
+    source: str | None = None  # "the snacks from the counter": counter
+
+
+def resolve_place(world: WorldState, text: str) -> str | None:
+    """The one fixed object or place a phrase like "the table" names, if it names one."""
+    query = ObjectQuery(text=_DETERMINERS.sub("", strip_particles(text.strip())))
+    from alignbot.domain.goals import candidates
+
+    found = [n for n in candidates(world, query) if "movable" not in world.objects[n].affordances]
+    return found[0] if found else None
+
+
+def read_phrase(phrase: str, world: WorldState) -> Phrase:
+    phrase = strip_particles(phrase.strip())
+    source = None
+    match = _WHERE.match(phrase)
+    if match and (where := resolve_place(world, match.group("where"))) is not None:
+        phrase, source = match.group("what"), where
+    phrase = strip_particles(phrase)
+    phrase = re.sub(r"^(?:a |some )?(?:slice|piece|cup|glass|bottle|can) of ", "", phrase)
+    for prefix in _ALL:
+        if phrase.startswith(prefix):
+            return Phrase(_DETERMINERS.sub("", phrase[len(prefix):]), "all", source)
+    for prefix in _ANY:
+        if phrase.startswith(prefix):
+            return Phrase(re.sub(r"^something ", "", phrase[len(prefix):]), "any", source)
+    bare = _DETERMINERS.sub("", phrase)
+    words = bare.split()
+    plural = bool(words) and singular(words[-1]) != words[-1] and not words[-1].endswith("ss")
+    return Phrase(bare, "all" if plural else "the", source)
+
+
+def names_a_category(world: WorldState, text: str) -> bool:
+    """"the fruit", "the cutlery": a word for several objects, not the name of one."""
+    wanted = set(tokens(text))
+    if not wanted:
+        return False
+    named = [n for n in world.objects if wanted <= set(tokens(n))]
+    matching = [n for n in world.objects if wanted <= world.tokens_of(n)]
+    return len(matching) >= 2 and len(named) < len(matching) and not named
+
+
+def generic_items(phrase: Phrase, world: WorldState, exclude: str | None) -> list[str] | None:
+    """"the sharp things (on the table)": the movable objects with those qualities; None if
+    the phrase names something specific."""
+    words = [singular(w) for w in re.findall(r"[a-z]+", phrase.text)]
+    if not words or words[-1] not in GENERIC:
+        return None
+    qualities = set(tokens(" ".join(words[:-1])))
+    found = []
+    for name, obj in world.objects.items():
+        if "movable" not in obj.affordances or name == exclude:
+            continue
+        if phrase.source is not None and world.place_of(name) != phrase.source:
+            continue
+        if qualities <= world.tokens_of(name):
+            found.append(name)
+    return sorted(found)
+
+
+def to_query(phrase: Phrase, movable: bool) -> ObjectQuery:
+    return ObjectQuery(text=phrase.text, quantifier=phrase.quantifier, movable=movable)  # type: ignore[arg-type]
