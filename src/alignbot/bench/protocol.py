@@ -46,7 +46,7 @@ class BenchConfig:
     cues: str = "memory"
     seed: int = 0
     repetitions: int = 2
-    train_per_task: int | None = None
+    train_per_task: int | None = 25  # 20 tasks x 25 x 3 members = 1,500 dialogues
     max_rounds: int = 5
     cue_budget: int = 6
     curve_points: int = 8
@@ -197,7 +197,7 @@ def rate_cues(assistant: Assistant, suite: Suite, config: BenchConfig) -> dict[s
         for member in members:
             for name in (m for m in CUE_METHODS if m in config.methods):
                 cues = _cues_of(name, ctx, member.name, scenario)
-                ratings[name].append(rate(cues, member, scenario))
+                ratings[name].append(rate(cues, member, scenario, members))
     return {name: round(sum(v) / len(v), 3) for name, v in ratings.items() if v}
 
 

@@ -2,9 +2,11 @@
 
 The relevant truth for a (member, scenario) is the member's rules that apply to the task and
 talk about something in the scene. A cue *covers* a rule when it states the same kind of
-constraint about the same scene objects; a cue is *wrong* when it covers no rule of this member
-that applies here (another member's rule, a rule for another task, an object not in the scene,
-or a misreading). The rubric:
+constraint about the same scene objects. A cue is *wrong* when it misleads: it states another
+member's rule that this member does not share (members mixed up), it talks about nothing in the
+scene (not grounded in the observation), or it is raw text the planner cannot act on. Other
+cues (true to this member but beside the point, e.g. "close the drawer when you are done" while
+the drawer stays shut) are neither credited nor penalised. The rubric:
 
 | rating | cues |
 | --- | --- |
@@ -57,12 +59,25 @@ def relevant_rules(member: SimulatedMember, scenario: Scenario) -> list[Rule]:
     return found
 
 
-def rate(cues: Sequence[Cue], member: SimulatedMember, scenario: Scenario) -> int:
+def _misleading(cue: Constraint, member: SimulatedMember, others: Sequence[SimulatedMember],
+                scenario: Scenario, world: WorldState) -> bool:
+    if not _objects(world, cue.subject) and not (cue.type == "prefer" and _objects(world, cue.obj)):
+        return True  # about nothing in this scene
+    own = member.rules_for(scenario.task_id)
+    if any(_same(cue, rule.constraint, world) for rule in own):
+        return False
+    return any(_same(cue, rule.constraint, world)
+               for other in others for rule in other.rules_for(scenario.task_id))
+
+
+def rate(cues: Sequence[Cue], member: SimulatedMember, scenario: Scenario,
+         others: Sequence[SimulatedMember] = ()) -> int:
     world = truth_world(scenario)
     truth = relevant_rules(member, scenario)
     structured = [c.constraint for c in cues if c.constraint is not None]
     covered = {r.id for r in truth for c in structured if _same(c, r.constraint, world)}
-    wrong = sum(1 for c in structured if not any(_same(c, r.constraint, world) for r in truth))
+    strangers = [o for o in others if o.name != member.name]
+    wrong = sum(1 for c in structured if _misleading(c, member, strangers, scenario, world))
     wrong += sum(1 for c in cues if c.constraint is None)
     share = len(covered) / len(truth) if truth else 1.0
     if truth and share == 1.0 and wrong == 0:

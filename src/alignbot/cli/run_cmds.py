@@ -19,7 +19,8 @@ def bench(
     model: Annotated[str | None, typer.Option("--model")] = None,
     seed: Annotated[int, typer.Option("--seed")] = 0,
     repetitions: Annotated[int, typer.Option("--repetitions")] = 2,
-    train_per_task: Annotated[int | None, typer.Option("--train-per-task")] = None,
+    train_per_task: Annotated[int, typer.Option(
+        "--train-per-task", help="Training scenarios per task (x tasks x members dialogues).")] = 25,
     cue_budget: Annotated[int, typer.Option("--cue-budget", help="Cues a generator may give.")] = 6,
 ) -> None:
     """Run the paper's comparison on the simulated household; write results.json and plots."""

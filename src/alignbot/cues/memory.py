@@ -16,6 +16,7 @@ from typing import ClassVar
 
 from alignbot.cues.base import CueRequest
 from alignbot.domain.constraints import apply_identities, matching
+from alignbot.domain.matching import content_tokens
 from alignbot.domain.world import WorldState, world_from_scene
 from alignbot.reminders.scope import applies
 from alignbot.types import Constraint, Cue, Reminder, ReminderKind
@@ -42,10 +43,9 @@ def _relevance(c: Constraint, world: WorldState, task: str) -> tuple[float, str]
             note = f"none of {_described(world, others)} qualifies"
         return 1.0 + 0.5 * bool(task_words & set(c.subject.split())), note
     if c.type == "place":
-        if not others:
+        if not others or not subjects:
             return 0.0, ""
-        score = 1.0 if subjects else 0.4
-        return score, f"here: {_described(world, subjects)}" if subjects else ""
+        return 1.0, f"here: {_described(world, subjects)}"
     # ordering / end-state rules: the appliance or container must be in the scene
     if not subjects:
         return 0.0, ""
@@ -55,6 +55,20 @@ def _relevance(c: Constraint, world: WorldState, task: str) -> tuple[float, str]
         state = _STATE_WORDS.get(c.action or "", "")
         return 1.5, f"{_described(world, live)} {'is' if len(live) == 1 else 'are'} {state} now"
     return 1.0, ""
+
+
+def _task_affinity(reminder: Reminder, c: Constraint, task: str) -> float:
+    """How near the task a reminder was given in is to this one (1.0 when said in general).
+
+    A reminder with an explicit scope has already passed ``applies``; one said during a task
+    without a scope ranks higher for similar tasks, placements most of all.
+    """
+    if c.scope is not None or not reminder.task:
+        return 1.0
+    said, now = content_tokens(reminder.task), content_tokens(task)
+    overlap = len(said & now) / max(len(said | now), 1)
+    floor = 0.4 if c.type == "place" else 0.7
+    return floor + (1.0 - floor) * overlap
 
 
 def _grounded_text(reminder: Reminder, note: str) -> str:
@@ -102,8 +116,9 @@ class MemoryCueGenerator:
         relevance, note = _relevance(c, world, task)
         if relevance <= 0:
             return None
+        score = relevance * _task_affinity(reminder, c, task) + recency
         return Cue(kind=reminder.kind, text=_grounded_text(reminder, note), constraint=c,
-                   reminder_id=reminder.id, score=relevance + recency)
+                   reminder_id=reminder.id, score=score)
 
 
 def _dedupe(cues: Sequence[Cue]) -> list[Cue]:

@@ -85,19 +85,27 @@ def _avoid(c: Constraint, world: WorldState, steps: Sequence[Action]) -> list[Vi
         Violation(code="constraint", step=i,
                   message=f'"{s.args[0]}" must not be used ({c.subject}) {_label(c, "")}')
         for i, s in enumerate(steps)
-        if s.action in _USE and s.args and s.args[0] in banned
+        if s.action in _USE and s.args and (s.args[0] in banned
+                                            or (s.action in _PUT and s.args[1] in banned))
     ]
 
 
-def _place(c: Constraint, world: WorldState, steps: Sequence[Action]) -> list[Violation]:
+def _place(c: Constraint, world: WorldState, steps: Sequence[Action],
+           final: WorldState) -> list[Violation]:
+    """Where each moved object finally rests (a stop on the way there is no breach)."""
     movers = matching(world, c.subject)
     homes = matching(world, c.obj)
-    return [
-        Violation(code="constraint", step=i,
-                  message=f'"{s.args[0]}" belongs in or on {c.obj}, not "{s.args[1]}" {_label(c, "")}')
-        for i, s in enumerate(steps)
-        if s.action in _PUT and s.args[0] in movers and s.args[1] not in homes
-    ]
+    last_put: dict[str, int] = {}
+    for index, step in enumerate(steps):
+        if step.action in _PUT and step.args[0] in movers:
+            last_put[step.args[0]] = index
+    out = []
+    for item, index in sorted(last_put.items(), key=lambda pair: pair[1]):
+        rest = final.place_of(item)
+        if rest not in homes:
+            out.append(Violation(code="constraint", step=index, message=(
+                f'"{item}" belongs in or on {c.obj}, not "{rest}" {_label(c, "")}')))
+    return out
 
 
 def _before(c: Constraint, trace: Sequence[WorldState], steps: Sequence[Action],
@@ -197,7 +205,7 @@ def check(
         elif c.type == "avoid":
             violations += _avoid(c, world, steps)
         elif c.type == "place":
-            violations += _place(c, world, steps)
+            violations += _place(c, world, steps, final)
         elif c.type == "require_before":
             violations += _before(c, trace, steps, world)
         elif c.type == "require_after":

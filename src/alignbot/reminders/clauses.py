@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 from alignbot.reminders.copula import copula, intransitive
 from alignbot.reminders.frames import ALL_VERBS, verb_frame
-from alignbot.reminders.lexicon import ACTION_VERBS, GIVE_VERBS, PLACE_VERBS, USE_VERBS
+from alignbot.reminders.lexicon import ACTION_VERBS, GIVE_VERBS, PLACE_VERBS, USE_VERBS, word_set
 from alignbot.reminders.modifiers import parse_modifier
 from alignbot.reminders.morph import lemma
 from alignbot.reminders.normalize import SUBORDINATORS, Sentence
@@ -21,6 +21,13 @@ from alignbot.reminders.statements import experiencer, fragment
 _PREFIXES: list[tuple[re.Pattern[str], frozenset[str]]] = [
     (re.compile(p), frozenset(f))
     for p, f in (
+        (
+            r"^(?:there is )?no need to |^you (?:do not|no longer) (?:need|have) to |"
+            r"^do not bother (?:to |with )?|^you can stop |^never ?mind\b|^nevermind\b|"
+            r"^forget (?:what i said|that|it|about)\b|^ignore (?:what i said|that|it)\b|"
+            r"^scratch that\b|^i (?:have )?changed my mind\b",
+            {"revoke"},
+        ),
         (r"^why (?:did|do|would|have) you (?:not |never )", {"forgot"}),
         (r"^why (?:did|do|would|have) you ", {"complaint_verb"}),
         (
@@ -39,11 +46,6 @@ _PREFIXES: list[tuple[re.Pattern[str], frozenset[str]]] = [
             r"^(?:always )?(?:make sure|be sure|ensure|see to it|double check|make certain)"
             r" (?:that )?(?:you )?(?:to )?(?:always )?",
             {"make_sure"},
-        ),
-        (
-            r"^(?:there is )?no need to |^you (?:do not|no longer) (?:need|have) to |"
-            r"^do not bother (?:to |with )?|^you can stop ",
-            {"revoke"},
         ),
         (
             r"^i (?:do not want|would rather|would prefer|do not like it when|hate it when|"
@@ -77,10 +79,16 @@ _PREFIXES: list[tuple[re.Pattern[str], frozenset[str]]] = [
             r"(?: to)? (?=\w)",
             {"must"},
         ),
-        (r"^it is (?:probably |usually |always |really )?(?:important|better|best|good|nice|"
-         r"smart|safer|wise|a good idea) (?:not to|to not|never to) ", {"neg"}),
-        (r"^it is (?:probably |usually |always |really )?(?:important|better|best|good|nice|"
-         r"smart|safer|wise|a good idea) (?:to|that you) ", {"must"}),
+        (
+            r"^it is (?:probably |usually |always |really )?(?:important|better|best|good|nice|"
+            r"smart|safer|wise|a good idea) (?:not to|to not|never to) ",
+            {"neg"},
+        ),
+        (
+            r"^it is (?:probably |usually |always |really )?(?:important|better|best|good|nice|"
+            r"smart|safer|wise|a good idea) (?:to|that you) ",
+            {"must"},
+        ),
         (
             r"^(?:always|every time|each time|all the time|usually|generally|normally)\b ?",
             {"always"},
@@ -361,24 +369,16 @@ def _verbs(
     return verb_frame(words, mods, ctx, flags)
 
 
+_ADVERBS = word_set(
+    "just already again always constantly often accidentally also then still have had"
+)
+
+
 def _complaint(
     words: list[str], mods: list[Modifier], ctx: Context, flags: set[str]
 ) -> list[Reading] | None:
     """ "you left the fridge open", "you put the milk in the cupboard", "you gave me cola"."""
-    while words and words[0] in {
-        "just",
-        "already",
-        "again",
-        "always",
-        "constantly",
-        "often",
-        "accidentally",
-        "also",
-        "then",
-        "still",
-        "have",
-        "had",
-    }:
+    while words and words[0] in _ADVERBS:
         words = words[1:]
     if words[:1] == ["keep"] and len(words) > 1 and words[1].endswith("ing"):
         words = words[1:]
@@ -390,7 +390,7 @@ def _complaint(
     if verb == "leave":
         return verb_frame(words, mods, ctx, flags)
     if verb in PLACE_VERBS or verb in GIVE_VERBS or verb in USE_VERBS:
-        if verb in ACTION_VERBS and verb not in {"take", "grab", "get", "pick", "open"}:
+        if verb in ACTION_VERBS and verb not in {"take", "grab", "get", "pick"}:
             return _event(words, ctx)
         return verb_frame(words, mods, ctx, flags | {"neg"})
     return _event(words, ctx)

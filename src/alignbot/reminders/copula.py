@@ -96,6 +96,16 @@ def copula(text: str, mods: list[Modifier], ctx: Context) -> list[Reading] | Non
         if seen and what:
             ctx.referent = seen
             return [Reading("identify", seen, obj=what, instead_of=seen, hint="context")]
+    where = re.match(
+        r"^(.+?) (?:is|are) where (?:the |my |all the |our )?(.+?) (?:go|goes|belong|"
+        r"belongs|live|lives|are kept|is kept|should go|are|is)$",
+        text,
+    )
+    if where:  # "the drawer next to the stove is where the spatulas go"
+        place, thing = clean_np(where.group(1)), clean_np(where.group(2))
+        if place and thing:
+            ctx.referent = thing
+            return [Reading("place", thing, obj=place, hint="context")]
     there = re.match(r"^there (?:is|are) (.+?) in (.+)$", text)
     if there:
         subject, what = clean_np(there.group(2)), clean_np(there.group(1))
@@ -114,9 +124,13 @@ def copula(text: str, mods: list[Modifier], ctx: Context) -> list[Reading] | Non
     subject = clean_np(subject_text)
     if subject in NON_OBJECTS or not subject:
         return []
+    complement = complement.strip()
+    always = re.match(r"^(?:always|only|just|usually) (?:the |a |an |some )?(.+)$", complement)
+    if subject == "it" and always and is_nounish(clean_np(always.group(1)), ctx.scene):
+        # "for Mia, it's always the pink cup": the choice is always that one
+        return [preference(clean_np(always.group(1)), None, None, mods)]
     if is_pronoun(subject):
         subject = resolve("", ctx) or ""
-    complement = complement.strip()
     if verb in {"has", "have", "contains", "contain"}:
         return _contains(subject, verb, complement, ctx)
     if verb in {"looks like", "look like", "seems like"}:
@@ -251,13 +265,18 @@ def _identify(subject: str, what: str | None, instead: str | None, ctx: Context)
     other = _complement_np(instead, subject, ctx) if instead else None
     if (what and not obj) or (instead and not other) or not (obj or other):
         return []
-    if obj and obj.endswith(" one") and obj != "one":  # "my mug is the red one"
-        subject, obj = _swap_one(subject, obj, ctx)
+    if obj and obj.endswith(" one") and obj != "one":
+        if len(subject.split()) == 1:  # "my mug is the red one": the red mug is Bob's mug
+            subject, obj = _swap_one(subject, obj, ctx)
+        else:  # "the grey knife is the sharp one": it is sharp
+            obj = obj[: -len(" one")]
     if other and other.endswith("'s") and obj:
         owned = obj.split("'s ", 1)[-1]
         other = f"{other} {owned}"  # "not Tom's": not Tom's water bottle
     if not subject and obj and "'s " in obj:
         subject = obj.split("'s ", 1)[1]  # "that's my water bottle": the water bottle is mine
+    if not subject and other and "'s " in other:
+        subject = other.split("'s ", 1)[1]  # "those are not my keys": the keys are not mine
     if not subject:
         if not other:
             if obj:
@@ -325,6 +344,8 @@ def intransitive(text: str, mods: list[Modifier], ctx: Context) -> list[Reading]
     target = clean_np((dest or near or ("", ""))[1])
     if target in {"there", "here", "it", "them", "that"}:
         target = resolve("", ctx)  # "no food goes in there": in the place just named
+    elif target.endswith(" one"):
+        target = resolve(target, ctx)  # "the one on the left" after "wrong drawer"
     if not target or not is_nounish(target, ctx.scene):
         return None
     ctx.referent = subject

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from alignbot.reminders.lexicon import (
     ACTION_VERBS,
+    FAMILIES,
     GIVE_VERBS,
     KNOWN_NOUNS,
     PLACE_VERBS,
@@ -35,7 +36,7 @@ from alignbot.reminders.phrases import (
     take_particle,
 )
 from alignbot.reminders.readings import Context, Modifier, Reading
-from alignbot.reminders.reference import resolve, scope_of, vague
+from alignbot.reminders.reference import demonstrative, resolve, scope_of, vague
 
 OTHER_VERBS = word_set(
     "wash clean wipe rinse dry check water feed stir fill empty cook heat boil fry bake warm "
@@ -51,22 +52,12 @@ ALL_VERBS = (
     | OTHER_VERBS
     | {"keep", "leave", "avoid"}
 )
-_LEAVE_STATES = {
-    "on": "switchoff",
-    "running": "switchoff",
-    "burning": "switchoff",
-    "plugged": "switchoff",
-    "open": "close",
-    "ajar": "close",
-    "unlocked": "close",
-    "unlatched": "close",
-    "out": "putback",
-    "around": "putback",
-    "behind": "putback",
-    "everywhere": "putback",
-    "lying": "putback",
-    "unattended": "switchoff",
-}
+_LEAVE_STATES = {  # "you left the stove on": what would have ended that state
+    "on": "switchoff", "running": "switchoff", "burning": "switchoff", "plugged": "switchoff",
+    "unattended": "switchoff", "open": "close", "ajar": "close", "unlocked": "close",
+    "unlatched": "close", "out": "putback", "around": "putback", "behind": "putback",
+    "everywhere": "putback", "lying": "putback",
+}  # fmt: skip
 _KEEP_STATES = {"closed": "close", "shut": "close", "off": "switchoff", "locked": "close"}
 
 
@@ -82,17 +73,15 @@ def verb_frame(
         return keep_frame(rest, mods, ctx, flags)
     if verb == "leave":
         return leave_frame(rest, mods, ctx, flags)
-    if (
-        verb == "let"
-        and len(rest) > 1
-        and rest[1] in {"have", "eat", "drink", "get", "take", "use", "touch"}
-    ):
-        return give_frame([rest[0], *rest[2:]], mods, ctx, flags)  # "never let Sam have X"
+    if verb == "let" and len(rest) > 1:
+        return _let_frame(rest, mods, ctx, flags)
+    if verb in COOKING_VERBS:
+        return _cook_frame(rest, mods, ctx, flags)
     if verb == "avoid":
         flags.add("neg")
         inner = verb_frame(rest, mods, ctx, flags) if rest else None
         return inner if inner else use_frame(rest, mods, ctx, flags)
-    if (verb in PLACE_VERBS and verb != "return") or verb in {"put"}:
+    if verb in PLACE_VERBS and verb != "return":
         return place_frame(verb, rest, mods, ctx, flags)
     if verb in {"mix", "combine", "store"} and "neg" in flags:
         return place_frame(verb, rest, mods, ctx, flags)  # "don't mix X with Y"
@@ -109,10 +98,53 @@ def verb_frame(
         return use_frame(rest, mods, ctx, flags)
     if verb in ACTION_VERBS:
         return action_frame(verb, rest, mods, ctx, flags)
-    flags.add("unmapped")
+    if mods or flags & {"always", "forgot", "remind", "make_sure", "must", "first"}:
+        ctx.flags.add("unmapped_rule")  # "always wipe the counter after cooking"
     return []
 
 
+_LET_WORDS = word_set("have eat drink get take use touch near into in on go")
+_LET_HAVE = word_set("have eat drink get take use")
+
+
+def _let_frame(
+    rest: list[str], mods: list[Modifier], ctx: Context, flags: set[str]
+) -> list[Reading]:
+    """ "never let Sam have sweets", "don't let the dog near the chocolate"."""
+    at = next((i for i, w in enumerate(rest) if w in _LET_WORDS), None)
+    if at is None or at == 0:
+        return []
+    who, what = clean_np(" ".join(rest[:at])), clean_np(" ".join(rest[at + 1 :]))
+    if rest[at] in _LET_HAVE:
+        return give_frame([rest[0], *rest[at + 1 :]], mods, ctx, flags)
+    if not who or not what or "neg" not in flags:
+        return []
+    return [Reading("keep_apart", who, obj=what, scope=scope_of(mods))]
+
+
+def _cook_frame(
+    rest: list[str], mods: list[Modifier], ctx: Context, flags: set[str]
+) -> list[Reading]:
+    """ "never microwave food in the metal bowl", "boil water in the kettle": the vessel."""
+    phrase = split_phrase(rest)
+    vessel = phrase.first({"in", "on", "inside", "with", "using", "into"})
+    target = clean_np(vessel[1]) if vessel else ""
+    if not target:
+        return []
+    _mentions(ctx, target)
+    scope = scope_of(mods) or "cooking"
+    if "neg" in flags:
+        return [Reading("avoid", target, scope=None, hint="context")]
+    return [preference(target, None, None, [*mods, Modifier("when", scope=scope)])]
+
+
+COOKING_VERBS = frozenset(w for w in FAMILIES["cooking"][1] if not w.endswith("ing")) - {
+    "dinner",
+    "lunch",
+    "breakfast",
+    "meal",
+    "soup",
+}
 _NOT_AN_OBJECT = word_set(
     "for please only is are was goes go should must belongs belong lives stays and or not "
     "instead rather with in on too as would will can"
@@ -177,9 +209,13 @@ def _choice(phrase: Phrase, mods: list[Modifier], ctx: Context, flags: set[str])
     for_pp = phrase.first({"for", "to"})
     if not subject and for_pp and not is_recipient(clean_np(for_pp[1])):
         subject = clean_np(for_pp[1])
-    subject = resolve(subject, ctx)
+    subject = resolve(demonstrative(phrase.text(), subject, ctx), ctx)
     if not subject or is_recipient(subject):
         return []
+    vessel = phrase.first({"in", "on", "from"})
+    held = clean_np(vessel[1]) if vessel else ""
+    if held.split()[-1:] and held.split()[-1] in _VESSELS and "neg" in flags:
+        subject = held  # "you made me coffee in the chipped mug": the mug is the trouble
     if "neg" not in flags and vague(subject):
         return []  # "give me the real stuff": nothing a matcher could find
     if "wrong" in subject.split():  # "you brought the wrong cup": which one is right comes later
@@ -191,11 +227,10 @@ def _choice(phrase: Phrase, mods: list[Modifier], ctx: Context, flags: set[str])
         return [Reading("avoid", subject, scope=scope, strength=_strength(flags))]
     as_pp = phrase.first({"as"})
     instead = clean_np(phrase.contrast())
-    vessel = phrase.first({"in", "on", "from"})
-    if vessel and clean_np(vessel[1]).split()[-1:] and clean_np(vessel[1]).split()[-1] in _VESSELS:
+    if held.split()[-1:] and held.split()[-1] in _VESSELS:
         # "bring me my tea in the blue cup": the preference is the cup, when giving tea
         mods = [*mods, Modifier("when", scope=scope_phrase("give", _plural(subject)))]
-        subject = clean_np(vessel[1])
+        subject = held
     return [
         preference(
             subject, clean_np(as_pp[1]) if as_pp else None, instead, mods, strength=_strength(flags)
@@ -215,23 +250,16 @@ def preference(
 ) -> Reading:
     """A prefer reading; the choice set comes from the words, the modifiers or the subject."""
     scope = scope_of(mods)
-    want = next((m.want for m in mods if m.want), None)
-    explicit = bool(choice or want)
-    choice = choice or want
+    choice = choice or next((m.want for m in mods if m.want), None)
     if scope and scope.startswith("giving ") and choice is None:
+        # "when you give me a drink, make it water": the drinks are what is chosen among
         asked = clean_np(scope[len("giving ") :])
         if (asked and derive_choice(subject) in {asked, None}) or asked == subject.split()[-1]:
-            choice, scope, explicit = asked, None, True
+            choice, scope = asked, None
     if choice is None:
         choice = derive_choice(subject)
     return Reading(
-        "prefer",
-        subject,
-        obj=choice,
-        instead_of=instead or None,
-        scope=scope,
-        strength=strength,
-        explicit_obj=explicit,
+        "prefer", subject, obj=choice, instead_of=instead or None, scope=scope, strength=strength
     )
 
 
@@ -257,6 +285,8 @@ def place_frame(
     scope = scope_of(mods)
     if "neg" in flags:
         target = dest or near
+        if not target and verb in {"move", "touch", "handle", "stack"}:
+            return [Reading("avoid", subject, scope=scope, hint="context")]  # "don't move it"
         if not target:
             return []
         return [Reading("keep_apart", subject, obj=target, scope=scope, strength=_strength(flags))]
@@ -275,6 +305,10 @@ def place_frame(
         ]
     if particle == "back" or (particle == "away" and not dest):
         return [require("putback", subject, mods, ctx, flags, obj=dest or None)]
+    if dest and dest_pp and not particle and any(m.is_before or m.trigger for m in mods):
+        # "put the lid on the pot before boiling the water": a step in order
+        action = "puton" if dest_pp[0] in {"on", "onto", "on to", "on top of"} else "putin"
+        return [require(action, subject, mods, ctx, flags, obj=dest)]
     if dest or near:
         return [
             Reading(

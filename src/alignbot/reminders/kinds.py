@@ -14,10 +14,15 @@ from alignbot.reminders.lexicon import CONDITION_WORDS, HAZARD_WORDS, KNOWN_NOUN
 from alignbot.reminders.readings import Reading
 from alignbot.types import ReminderKind
 
+_WISH_YOU = re.compile(
+    r"\bi (?:would rather|would prefer|do not want|want|need|would like) "
+    r"(?:it if )?you (?:to )?(?:did not |not )?"
+)
 _EXPLICIT_CORRECTION = re.compile(
     r"\b(you (?:always |often |just |completely |totally |keep )?(?:forgot|forget|forgetting|"
     r"left|did not|never|missed|skipped|should have|could have|were supposed to|have not)|"
-    r"last time|do not forget|never forget|why did you|why do you|why is|why are|"
+    r"last time|yesterday|earlier today|this morning|the other day|do not forget|"
+    r"never forget|why did you|why do you|why is|why are|"
     r"i told you|how many times|still (?:on|open|running)|keep forgetting|remember to|"
     r"the step where)\b"
 )
@@ -72,6 +77,7 @@ def detect_kind(
     text = re.sub(
         r"\b(hate|do not like|dislike|love|like|prefer) (?:it )?(?:when|if) you\b", r"\1 that", text
     )
+    text = _WISH_YOU.sub("i want ", text)
     explicit = bool(_EXPLICIT_CORRECTION.search(text))
     complaint = explicit or bool(_COMPLAINT.search(text))
     preference = bool(_PREFERENCE.search(text)) or (
@@ -114,7 +120,7 @@ def detect_kind(
         if preference and not complaint and re.search(r"\bi (?:like|want|prefer)\b", text):
             return ReminderKind.PREFERENCE
         return ReminderKind.CORRECTION
-    if complaint:
+    if complaint or flags & {"unmapped_rule", "revoke"}:
         return ReminderKind.CORRECTION
     if context and (_has_hazard(text) or re.search(r"\b(is|are) (?:actually|not)\b", text)):
         return ReminderKind.CONTEXT

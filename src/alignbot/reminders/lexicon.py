@@ -54,8 +54,8 @@ ACTION_VERBS: dict[str, dict[str, str]] = {
     "look": {"at": "lookat", "for": "find"},
     "point": {"at": "pointat", "to": "pointat"},
     "walk": {"to": "walktowards", "towards": "walktowards", "over": "walktowards"},
-    "push": {"": "push", "in": "push"},
-    "pull": {"": "pull", "out": "pull"},
+    "push": {"": "push", "in": "push", "shut": "close", "closed": "close"},
+    "pull": {"": "pull", "out": "pull", "shut": "close", "closed": "close"},
     "rotate": {"": "rotate"},
     "tilt": {"": "tilt"},
     "flip": {"": "flip", "over": "flip"},
@@ -71,7 +71,6 @@ PLACE_VERBS = word_set(
     "put place set store keep leave stick stack hang move throw toss drop pack load stash "
     "arrange lay line park file refrigerate return"
 )
-INTRANSITIVE_PLACE = word_set("go belong live stay sit fit stand lie")
 LIKE_VERBS = word_set(
     "like love prefer want need enjoy drink eat take use have get choose adore fancy pick order"
 )

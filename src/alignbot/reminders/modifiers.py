@@ -59,7 +59,8 @@ _END = re.compile(
 )
 _LEAVE = re.compile(
     r"^(?:leave|leaving|go|going|exit|head out|are leaving|are going)"
-    r"(?: out| away| home)?(?: the (?:kitchen|room|house|home|flat|apartment))?$"
+    r"(?: out| away| home)?(?: (?:the|a|any|each|every|this) (?:kitchen|room|house|home|flat|"
+    r"apartment))?$"
 )
 _END_PASSIVE = re.compile(
     r"^(.+?) (?:is|are|has|have) (?:been )?(?:done|finished|over|complete|"
@@ -177,7 +178,9 @@ def _read_verb(verb: str, rest: list[str], mod: Modifier, ctx: Context) -> None:
     mod.verb = verb
     particles = set(ACTION_VERBS.get(verb, {})) | {"away", "back", "out", "up", "in", "on"}
     particle, rest = take_particle(rest, particles - {""})
-    rest, recipient = strip_recipient(rest, ctx.names)
+    recipient = False
+    if verb in GIVE_VERBS:  # "when you bring me a drink"; "using them" has no recipient
+        rest, recipient = strip_recipient(rest, ctx.names)
     if verb == "get" and not recipient and particle not in {"out"}:
         verb = "take"  # "after you got the juice": taking it, not handing it over
     phrase = split_phrase(rest)

@@ -80,10 +80,6 @@ _IRREGULAR_VERBS = {
     "microwaved": "microwave",
 }
 _UNCHANGED_PAST = word_set("put cut set shut let hit split spread quit cost")
-_PLURAL_ONLY = word_set(
-    "scissors clothes pants trousers jeans shorts tongs pliers leftovers groceries dishes "
-    "glasses sunglasses headphones earphones chips news oats noodles cereal sweets greens"
-)
 # plural-only words the matching module singularises anyway; keep them as matching does
 _KEEP_PLURAL = word_set(
     "scissors clothes pants trousers jeans shorts tongs pliers news headphones earphones "

@@ -93,7 +93,8 @@ def _drop_location(words: list[str]) -> list[str]:
     """ "the yogurt in the fridge" -> yogurt; "the jar on the left" -> left jar: objects are
     matched by what they are, not by where they stand."""
     for i, word in enumerate(words):
-        if i == 0 or word not in _WHERE:
+        two_word = word in {"next", "close"} and words[i + 1 : i + 2] == ["to"]
+        if i == 0 or (word not in _WHERE and not two_word):
             continue
         if i + 1 < len(words) and words[i + 1] == "it":
             return words[:i]  # "the mug with the chip in it"
@@ -267,8 +268,13 @@ def affords(np: str, flag: str, scene: Scene | None = None) -> bool:
     return flag in infer_affordances(SceneObject(name=head or np))
 
 
+_ON = word_set("hook rack wall floor hanger peg windowsill ledge stand holder mat coaster lid")
+
+
 def location_preposition(np: str, scene: Scene | None = None) -> str:
-    """ "on" for a surface such as a shelf or table, "in" for everything else."""
+    """ "on" for a surface such as a shelf, table or hook, "in" for everything else."""
+    if head_noun(np) in _ON:
+        return "on"
     if affords(np, "surface", scene) and not affords(np, "container", scene):
         return "on"
     return "in"

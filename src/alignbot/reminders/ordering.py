@@ -121,4 +121,11 @@ def trigger_of(
     if trigger in {"putin", "puton"}:
         dest = mod.dest or ""
         return trigger, dest if dest and not is_pronoun(dest) else subject
-    return trigger, subject if generic else named
+    if not generic:
+        return trigger, named
+    if is_pronoun(named) or trigger in _SAME_THING:
+        return trigger, subject  # "close it after opening it", "after using them"
+    return trigger, None  # "grab a knife before cutting": cutting something else
+
+
+_SAME_THING = frozenset({"open", "close", "switchon", "switchoff", "putback"})

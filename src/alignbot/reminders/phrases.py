@@ -123,7 +123,21 @@ CONTRAST = frozenset(
 _PREP_INDEX: dict[str, list[tuple[list[str], str]]] = {}
 for _prep in sorted(PREPOSITIONS, key=lambda p: -len(p.split())):
     _PREP_INDEX.setdefault(_prep.split()[0], []).append((_prep.split(), _prep))
-_PARTICLES = {"off", "on", "out", "back", "up", "away", "down", "in", "over", "around"}
+_PARTICLES = {
+    "off",
+    "on",
+    "out",
+    "back",
+    "up",
+    "away",
+    "down",
+    "in",
+    "over",
+    "around",
+    "shut",
+    "closed",
+    "open",
+}
 _AFTER_PARTICLE = {
     "in",
     "into",
@@ -168,8 +182,12 @@ class Phrase:
     pps: list[tuple[str, list[str]]] = field(default_factory=list)
 
     def first(self, preps: frozenset[str] | set[str]) -> tuple[str, str] | None:
-        for prep, words in self.pps:
+        for i, (prep, words) in enumerate(self.pps):
             if prep in preps:
+                following = self.pps[i + 1] if i + 1 < len(self.pps) else None
+                if words[-1:] == ["one"] and following and following[0] in {"on", "to", "at"}:
+                    place = [w for w in following[1] if w != "the"]  # "the one on the left"
+                    return prep, " ".join([*place, "one"])
                 return prep, " ".join(words)
         return None
 
@@ -224,6 +242,8 @@ def take_particle(words: list[str], allowed: set[str] | frozenset[str]) -> tuple
     for i, word in enumerate(words[1:], start=1):
         if word in allowed and word in _PARTICLES:
             after = words[i + 1] if i + 1 < len(words) else None
+            if word == "out" and after == "of":  # "take the tray out of the oven"
+                return word, [*words[:i], "from", *words[i + 2 :]]
             if after is None or after in _AFTER_PARTICLE:
                 return word, words[:i] + words[i + 1 :]
         if word in {"when", "after", "before", "whenever", "once"}:

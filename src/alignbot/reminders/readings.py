@@ -26,7 +26,6 @@ class Reading:
     scope: str | None = None
     strength: int = 2  # 1: weak (a bare mention, a complaint), 2: a rule, 3: explicit
     hint: str | None = None  # the frame's own idea of the kind: "context", "correction"...
-    explicit_obj: bool = False  # a preference whose choice set was named ("as a snack")
     reason: bool = False  # read from a "because ..." clause: never the main constraint
 
     def with_(self, **changes: Any) -> Reading:

@@ -8,6 +8,7 @@ fridge after opening it.", "The white bottle is bleach, not water: do not use it
 
 from __future__ import annotations
 
+from alignbot.reminders.lexicon import KNOWN_NOUNS, RECIPIENTS
 from alignbot.reminders.morph import is_mass, pluralize
 from alignbot.reminders.nouns import category_of, derive_choice, is_category, location_preposition
 from alignbot.types import Constraint, ReminderKind, Scene
@@ -78,21 +79,48 @@ _CONSUMABLE = {
 }
 
 
+_ANIMALS = frozenset(
+    {
+        "dog",
+        "cat",
+        "bird",
+        "fish",
+        "hamster",
+        "rabbit",
+        "pet",
+        "puppy",
+        "kitten",
+        "cow",
+        "goat",
+        "sheep",
+        "horse",
+        "parrot",
+        "baby",
+    }
+)
+
+
 def display_name(user: str) -> str:
     user = user.strip()
     return user[:1].upper() + user[1:] if user.isalpha() else user
 
 
-def noun(np: str, user: str, definite: bool = True) -> str:
-    """How a description reads in a sentence: "sugar-free drinks", "the red mug", "Bob's mug"."""
+def noun(np: str, user: str, definite: bool = True, bare_mass: bool = False) -> str:
+    """How a description reads in a sentence: "sugar-free drinks", "the red mug", "Bob's mug".
+
+    Categories read as plurals ("drinks", "fruit"); a single mass noun reads bare where a
+    person is given some of it ("Give Bob only water"), with "the" elsewhere."""
     if "'s " in np:
         owner, _, rest = np.partition("'s ")
-        name = display_name(user) if owner == user.lower() else owner
-        return f"{name}'s {rest}"
+        if owner == user.lower():
+            return f"{display_name(user)}'s {rest}"
+        if owner in KNOWN_NOUNS or owner in RECIPIENTS or owner in _ANIMALS:
+            return f"the {np}" if definite else np  # "the dog's bowl"
+        return f"{display_name(owner)}'s {rest}"  # another member: "Emma's box"
     words = np.split()
     if is_category(np) or (len(words) == 1 and np in _CONSUMABLE):
         return np if is_mass(words[-1]) else " ".join([*words[:-1], pluralize(words[-1])])
-    if len(words) == 1 and is_mass(np):
+    if bare_mass and len(words) == 1 and is_mass(np):
         return np
     return f"the {np}" if definite else np
 
@@ -122,6 +150,11 @@ def _trigger_phrase(c: Constraint, user: str) -> str | None:
     trigger, target = c.trigger, c.trigger_subject
     if trigger is None:
         return None
+    if target is None and trigger not in {"putin", "puton"}:
+        verb, particle = _VERB.get(trigger, ("", ""))
+        if not verb:
+            return None
+        return f"{_GERUND[verb]} {particle}".strip()  # "before cutting"
     it = target is None or target == c.subject
     where = "it" if it else noun(target or "", user)
     if trigger in {"putin", "puton"}:
@@ -137,7 +170,7 @@ def _trigger_phrase(c: Constraint, user: str) -> str | None:
 
 def _prefer(c: Constraint, user: str) -> str:
     person = display_name(user)
-    thing = noun(c.subject, user)
+    thing = noun(c.subject, user, bare_mass=True)
     give = _consumable(c)
     head = f"Give {person}" if give else "Use"
     only = "" if c.instead_of else " only"
@@ -145,12 +178,16 @@ def _prefer(c: Constraint, user: str) -> str:
     if c.obj and c.obj != derive_choice(c.subject):
         sentence += f" as {noun(c.obj, user, definite=False)}"
     if c.instead_of:
-        sentence += f" instead of {noun(c.instead_of, user)}"
+        sentence += f" instead of {noun(c.instead_of, user, bare_mass=True)}"
     return sentence + "."
 
 
 def _require(c: Constraint, user: str) -> str | None:
-    action = _verb_phrase(c.action or "", noun(c.subject, user))
+    if c.action in {"putin", "puton"} and c.obj:
+        where = "in" if c.action == "putin" else "on"
+        action: str | None = f"put {noun(c.subject, user)} {where} {noun(c.obj, user)}"
+    else:
+        action = _verb_phrase(c.action or "", noun(c.subject, user))
     if action is None:
         return None
     action = action[0].upper() + action[1:]
@@ -171,14 +208,30 @@ def _require(c: Constraint, user: str) -> str | None:
     return _scoped(f"{action} {word} {trigger}.", c.scope)
 
 
+def _identify(c: Constraint, user: str) -> str | None:
+    subject = noun(c.subject, user)
+    if not subject.startswith("the ") and "'s " not in subject:
+        subject = f"the {subject}"  # "The orange juice is Olivia's juice."
+    subject = subject[0].upper() + subject[1:]
+    what = noun(c.obj, user, definite=False) if c.obj else None
+    other = noun(c.instead_of, user, definite=False) if c.instead_of else None
+    if what and other:
+        return f"{subject} is {what}, not {other}: do not use it as {other}."
+    if what:
+        return f"{subject} is {what}."
+    if other:
+        return f"{subject} is not {other}: do not use it as {other}."
+    return None
+
+
 def realize(c: Constraint, user: str, kind: ReminderKind, scene: Scene | None = None) -> str | None:
     """The cue sentence for a constraint; None when no template fits it."""
     person = display_name(user)
     if c.type == "prefer":
         return _scoped(_prefer(c, user), c.scope)
     if c.type == "avoid":
-        if kind == ReminderKind.PREFERENCE and _consumable(c):
-            return _scoped(f"Never give {person} {noun(c.subject, user)}.", c.scope)
+        if _consumable(c):
+            return _scoped(f"Never give {person} {noun(c.subject, user, bare_mass=True)}.", c.scope)
         return _scoped(f"Do not use {noun(c.subject, user)}.", c.scope)
     if c.type == "place" and c.obj:
         where = f"{location_preposition(c.obj, scene)} {noun(c.obj, user)}"
@@ -191,20 +244,7 @@ def realize(c: Constraint, user: str, kind: ReminderKind, scene: Scene | None = 
     if c.type == "keep_apart" and c.obj:
         return _scoped(f"Keep {noun(c.subject, user)} away from {noun(c.obj, user)}.", c.scope)
     if c.type == "identify":
-        subject = noun(c.subject, user)
-        subject = subject[0].upper() + subject[1:]
-        verb = (
-            "are"
-            if subject.endswith("s") and not subject.endswith("'s") and not c.subject.endswith("s")
-            else "is"
-        )
-        if c.obj and c.instead_of:
-            return f"{subject} {verb} {c.obj}, not {c.instead_of}: do not use it as {c.instead_of}."
-        if c.obj:
-            return f"{subject} {verb} {c.obj}."
-        if c.instead_of:
-            return f"{subject} {verb} not {c.instead_of}: do not use it as {c.instead_of}."
-        return None
+        return _identify(c, user)
     if c.type.startswith("require"):
         return _require(c, user)
     return None

@@ -27,6 +27,16 @@ def resolve(np: str, ctx: Context, flag: str | None = None) -> str:
     return ctx.task_nouns[-1] if ctx.task_nouns else ""
 
 
+def demonstrative(raw: str, np: str, ctx: Context) -> str:
+    """ "that mug" after "the chipped mug" is the chipped mug."""
+    referent = ctx.referent
+    if not referent or not np or not raw.startswith(("that ", "this ", "those ", "these ")):
+        return np
+    if referent.split()[-1:] == np.split()[-1:] and len(referent.split()) > len(np.split()):
+        return referent
+    return np
+
+
 _GENERIC = word_set("stuff thing something anything one kind sort type")
 
 

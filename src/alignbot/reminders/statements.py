@@ -25,7 +25,7 @@ from alignbot.reminders.nouns import (
 )
 from alignbot.reminders.phrases import CONTAINING, LOCATIVE, split_contrast, split_phrase
 from alignbot.reminders.readings import Context, Modifier, Reading
-from alignbot.reminders.reference import resolve, scope_of, vague
+from alignbot.reminders.reference import demonstrative, resolve, scope_of, vague
 
 VERB_WORDS = ALL_VERBS | {"be", "go", "make", "do", "belong", "live", "want", "like"}
 
@@ -134,7 +134,7 @@ def _owner_place(body: str, negated: bool, mods: list[Modifier], ctx: Context) -
 
 
 def _avoid(text: str, mods: list[Modifier], ctx: Context) -> list[Reading]:
-    subject = resolve(clean_np(_strip_in(text)), ctx)
+    subject = resolve(demonstrative(text, clean_np(_strip_in(text)), ctx), ctx)
     if not subject or is_recipient(subject):
         return []
     ctx.referent = subject
@@ -165,6 +165,9 @@ def _strip_in(text: str) -> str:
 
 def fragment(text: str, mods: list[Modifier], ctx: Context) -> list[Reading]:
     """Verbless reminders: "no more chips", "only decaf", "tea, not coffee", "apples in a bowl"."""
+    if text.startswith("wrong "):  # "wrong drawer": the right one is named next
+        ctx.referent = clean_np(text[len("wrong ") :]) or ctx.referent
+        return []
     none = re.match(r"^no (?:more |longer |further )?(.+?)(?: (?:in|with|on|for) .+)?$", text)
     if none:
         subject = clean_np(none.group(1))
