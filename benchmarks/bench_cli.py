@@ -29,11 +29,24 @@ def timed(args: list[str], home: str) -> float:
 
 
 def torch_imported(home: str) -> bool:
-    probe = ("import sys, runpy; sys.argv=['alignbot','--home',%r,'plan','--user','bob','--task',"
-             "'give me something to drink','--scene',%r,'--json'];\n"
-             "try:\n    runpy.run_module('alignbot.cli.main', run_name='__main__')\n"
-             "except SystemExit:\n    pass\nprint('torch' in sys.modules, file=sys.stderr)"
-             % (home, str(SCENE)))
+    argv = [
+        "alignbot",
+        "--home",
+        home,
+        "plan",
+        "--user",
+        "bob",
+        "--task",
+        "give me something to drink",
+        "--scene",
+        str(SCENE),
+        "--json",
+    ]
+    probe = (
+        f"import sys, runpy; sys.argv={argv!r}\n"
+        "try:\n    runpy.run_module('alignbot.cli.main', run_name='__main__')\n"
+        "except SystemExit:\n    pass\nprint('torch' in sys.modules, file=sys.stderr)"
+    )
     out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
     return out.stderr.strip().endswith("True")
 
@@ -43,13 +56,31 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=7)
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as home:
-        subprocess.run([*CLI, "--home", home, "remind", "--user", "bob",
-                        "I'm diabetic, only sugar-free drinks for me"], check=True,
-                       capture_output=True)
+        subprocess.run(
+            [
+                *CLI,
+                "--home",
+                home,
+                "remind",
+                "--user",
+                "bob",
+                "I'm diabetic, only sugar-free drinks for me",
+            ],
+            check=True,
+            capture_output=True,
+        )
         commands = {
             "--help": ["--help"],
-            "plan": ["plan", "--user", "bob", "--task", "give me something to drink",
-                     "--scene", str(SCENE), "--json"],
+            "plan": [
+                "plan",
+                "--user",
+                "bob",
+                "--task",
+                "give me something to drink",
+                "--scene",
+                str(SCENE),
+                "--json",
+            ],
         }
         print(f"{'command':>8} {'median s':>9} {'max s':>7}")
         for label, command in commands.items():

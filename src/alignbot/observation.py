@@ -25,7 +25,7 @@ def _first_error(error: ValidationError) -> str:
 
 def scene_from_data(data: Any, source: str = "scene") -> Scene:
     if not isinstance(data, dict):
-        raise InputError(f"{source}: a scene must be a JSON object with an \"objects\" list")
+        raise InputError(f'{source}: a scene must be a JSON object with an "objects" list')
     objects = data.get("objects", [])
     if not isinstance(objects, list):
         raise InputError(f'{source}: "objects" must be a list')
@@ -56,7 +56,9 @@ def load_scene(path: str | Path) -> Scene:
     try:
         data = json.loads(file.read_text(encoding="utf-8"))
     except json.JSONDecodeError as error:
-        raise InputError(f"{file}: bad JSON at line {error.lineno} column {error.colno}: {error.msg}") from None
+        raise InputError(
+            f"{file}: bad JSON at line {error.lineno} column {error.colno}: {error.msg}"
+        ) from None
     except UnicodeDecodeError:
         raise InputError(f"{file}: not a UTF-8 text file") from None
     scene = scene_from_data(data, str(file))

@@ -56,8 +56,13 @@ def test_reminders_reach_only_their_member(cli) -> None:  # type: ignore[no-unty
 def test_correction_adds_the_close_step_from_then_on(cli) -> None:  # type: ignore[no-untyped-def]
     first = plan_json(cli, "bob", "bring me the cola")
     assert "close fridge" not in actions(first)
-    out = cli("feedback", "--user", "bob", "--json",
-              "you left the fridge open, close it after taking something out")
+    out = cli(
+        "feedback",
+        "--user",
+        "bob",
+        "--json",
+        "you left the fridge open, close it after taking something out",
+    )
     replanned = json.loads(out)
     assert "close fridge" in actions(replanned)
     cli("approve", "--user", "bob")
@@ -83,37 +88,68 @@ def test_stove_off_whenever_cooking(cli) -> None:  # type: ignore[no-untyped-def
 def test_batch_requests_one_answer_per_line(cli, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     requests = tmp_path / "requests.jsonl"
     scene = json.loads((EXAMPLES / "kitchen.json").read_text())
-    requests.write_text("\n".join([
-        json.dumps({"user": "bob", "task": "give me something to drink", "scene": SCENE,
-                    "remind": ["only sugar-free drinks for me"]}),
-        json.dumps({"user": "alice", "task": "put the red apple in the blue bowl", "scene": scene}),
-        "{not json",
-        json.dumps({"user": "alice"}),
-    ]) + "\n")
+    requests.write_text(
+        "\n".join(
+            [
+                json.dumps(
+                    {
+                        "user": "bob",
+                        "task": "give me something to drink",
+                        "scene": SCENE,
+                        "remind": ["only sugar-free drinks for me"],
+                    }
+                ),
+                json.dumps(
+                    {"user": "alice", "task": "put the red apple in the blue bowl", "scene": scene}
+                ),
+                "{not json",
+                json.dumps({"user": "alice"}),
+            ]
+        )
+        + "\n"
+    )
     out = cli("plan", "--requests", str(requests), code=1).strip().splitlines()
     answers = [json.loads(line) for line in out]
     assert len(answers) == 4
     assert "grab sugar-free cola" in actions(answers[0])
     assert answers[1]["valid"] is True
-    assert answers[2] == {"line": 3, "error": answers[2]["error"]} and "bad JSON" in answers[2]["error"]
+    assert (
+        answers[2] == {"line": 3, "error": answers[2]["error"]}
+        and "bad JSON" in answers[2]["error"]
+    )
     assert 'no "task"' in answers[3]["error"]
 
 
-@pytest.mark.parametrize("content, message", [
-    (None, "does not exist"),
-    ("{bad", "bad JSON at line 1"),
-    ('{"objects": [{"category": "fruit"}]}', 'object 1 has no "name"'),
-    ('{"objects": [{"name": "cup"}, {"name": "Cup"}]}', 'two objects are named "Cup"'),
-    ('{"objects": [{"name": "cup"}], "image": "missing.png"}', "does not exist"),
-    ('{"objects": [{"name": "cup"}], "image": "bad.png"}', "is not a readable image"),
-])
+@pytest.mark.parametrize(
+    "content, message",
+    [
+        (None, "does not exist"),
+        ("{bad", "bad JSON at line 1"),
+        ('{"objects": [{"category": "fruit"}]}', 'object 1 has no "name"'),
+        ('{"objects": [{"name": "cup"}, {"name": "Cup"}]}', 'two objects are named "Cup"'),
+        ('{"objects": [{"name": "cup"}], "image": "missing.png"}', "does not exist"),
+        ('{"objects": [{"name": "cup"}], "image": "bad.png"}', "is not a readable image"),
+    ],
+)
 def test_bad_scene_is_one_line_error(tmp_path: Path, content: str | None, message: str) -> None:
     scene = tmp_path / "scene.json"
     if content is not None:
         scene.write_text(content)
     (tmp_path / "bad.png").write_bytes(b"not an image")
-    result = CliRunner().invoke(app, ["--home", str(tmp_path / "h"), "plan", "--user", "u",
-                                      "--task", "open the fridge", "--scene", str(scene)])
+    result = CliRunner().invoke(
+        app,
+        [
+            "--home",
+            str(tmp_path / "h"),
+            "plan",
+            "--user",
+            "u",
+            "--task",
+            "open the fridge",
+            "--scene",
+            str(scene),
+        ],
+    )
     assert result.exit_code != 0
     assert isinstance(result.exception, Exception) and message in str(result.exception)
     assert "\n" not in str(result.exception)

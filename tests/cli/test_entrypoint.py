@@ -8,8 +8,12 @@ from pathlib import Path
 
 
 def run(*args: str, home: Path) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "alignbot.cli.main", "--home", str(home), *args],
-                          capture_output=True, text=True, timeout=60)
+    return subprocess.run(
+        [sys.executable, "-m", "alignbot.cli.main", "--home", str(home), *args],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
 
 
 def test_help(tmp_path: Path) -> None:
@@ -18,8 +22,16 @@ def test_help(tmp_path: Path) -> None:
 
 
 def test_user_error_is_one_line_without_traceback(tmp_path: Path) -> None:
-    result = run("plan", "--user", "bob", "--task", "x", "--scene", str(tmp_path / "nope.json"),
-                 home=tmp_path)
+    result = run(
+        "plan",
+        "--user",
+        "bob",
+        "--task",
+        "x",
+        "--scene",
+        str(tmp_path / "nope.json"),
+        home=tmp_path,
+    )
     assert result.returncode == 2
     assert result.stderr.strip().count("\n") == 0
     assert "Traceback" not in result.stderr and "does not exist" in result.stderr

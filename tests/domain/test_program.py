@@ -33,21 +33,26 @@ def test_round_trip_json() -> None:
     assert actions_from_json(actions_to_json(PLAN)) == PLAN
 
 
-@pytest.mark.parametrize("text", [
-    # code fence and prose around it
-    'Sure! Here is the plan:\n```python\ndef t():\n    find("red apple")\n    grab("red apple")\n'
-    '    putin("red apple", "blue bowl")\n    wait(5)\n    done()\n```\nLet me know.',
-    # numbered lines, single quotes, capitalised actions
-    "1. Find('red apple')\n2. GRAB('red apple')\n3. PutIn('red apple', 'blue bowl')\n"
-    "4. wait('5 minutes')\n5. done()",
-    # bullets, no quotes, several calls on one line
-    "- find (red apple); grab (red apple)\n- putin (red apple, blue bowl)\n- wait (5)\n- done()",
-    # bare words
-    "find red apple\ngrab red apple\nputin red apple into blue bowl\nwait 5\ndone",
-    # curly quotes and a trailing comment
-    "find (\u201cred apple\u201d)  # look for it\ngrab (\u201cred apple\u201d)\n"
-    "putin (\u201cred apple\u201d, \u201cblue bowl\u201d)\nwait (5)\ndone()",
-])
+@pytest.mark.parametrize(
+    "text",
+    [
+        # code fence and prose around it
+        'Sure! Here is the plan:\n```python\ndef t():\n    find("red apple")\n'
+        '    grab("red apple")\n    putin("red apple", "blue bowl")\n    wait(5)\n'
+        "    done()\n```\nLet me know.",
+        # numbered lines, single quotes, capitalised actions
+        "1. Find('red apple')\n2. GRAB('red apple')\n3. PutIn('red apple', 'blue bowl')\n"
+        "4. wait('5 minutes')\n5. done()",
+        # bullets, no quotes, several calls on one line
+        "- find (red apple); grab (red apple)\n- putin (red apple, blue bowl)\n"
+        "- wait (5)\n- done()",
+        # bare words
+        "find red apple\ngrab red apple\nputin red apple into blue bowl\nwait 5\ndone",
+        # curly quotes and a trailing comment
+        "find (\u201cred apple\u201d)  # look for it\ngrab (\u201cred apple\u201d)\n"
+        "putin (\u201cred apple\u201d, \u201cblue bowl\u201d)\nwait (5)\ndone()",
+    ],
+)
 def test_tolerant_parsing(text: str) -> None:
     parsed = parse_program(text)
     assert parsed.actions == PLAN, parsed.problems

@@ -5,19 +5,25 @@ from alignbot.domain.program import parse_program
 from alignbot.domain.validator import validate
 from alignbot.types import Action, Constraint, Scene
 
-DRINK = Goal(literals=[GoalLiteral(predicate="at", target=q("drink", "any", movable=True),
-                                   place=q("dining table"))])
+DRINK = Goal(
+    literals=[
+        GoalLiteral(predicate="at", target=q("drink", "any", movable=True), place=q("dining table"))
+    ]
+)
 SUGAR_FREE = Constraint(type="prefer", subject="sugar-free drink", obj="drink")
-CLOSE_FRIDGE = Constraint(type="require_after", action="close", subject="fridge", trigger="open",
-                          trigger_subject="fridge")
+CLOSE_FRIDGE = Constraint(
+    type="require_after", action="close", subject="fridge", trigger="open", trigger_subject="fridge"
+)
 
 
 def steps(text: str):  # type: ignore[no-untyped-def]
     return parse_program(text).actions
 
 
-GOOD = steps('find("fridge")\nopen("fridge")\nfind("sugar-free cola")\ngrab("sugar-free cola")\n'
-             'close("fridge")\nfind("dining table")\nputon("sugar-free cola", "dining table")\ndone()')
+GOOD = steps(
+    'find("fridge")\nopen("fridge")\nfind("sugar-free cola")\ngrab("sugar-free cola")\n'
+    'close("fridge")\nfind("dining table")\nputon("sugar-free cola", "dining table")\ndone()'
+)
 
 
 def test_good_plan(kitchen: Scene) -> None:
@@ -27,8 +33,11 @@ def test_good_plan(kitchen: Scene) -> None:
 
 
 def test_unknown_action_and_object(kitchen: Scene) -> None:
-    plan = [Action(action="find", args=("purple cup",)), Action(action="wash", args=("cola",)),
-            Action(action="done")]
+    plan = [
+        Action(action="find", args=("purple cup",)),
+        Action(action="wash", args=("cola",)),
+        Action(action="done"),
+    ]
     report = validate(plan, kitchen)
     codes = [v.code for v in report.violations]
     assert codes == ["unknown_object", "unknown_action"]
@@ -38,7 +47,10 @@ def test_unknown_action_and_object(kitchen: Scene) -> None:
 def test_violated_precondition_names_the_step(kitchen: Scene) -> None:
     report = validate(steps('find("cola")\ngrab("cola")\ndone()'), kitchen)
     assert not report.executable
-    assert str(report.violations[0]) == 'step 2: "cola" is inside the closed "fridge": open ("fridge") first'
+    assert (
+        str(report.violations[0])
+        == 'step 2: "cola" is inside the closed "fridge": open ("fridge") first'
+    )
 
 
 def test_unmet_goal(kitchen: Scene) -> None:
@@ -48,8 +60,10 @@ def test_unmet_goal(kitchen: Scene) -> None:
 
 
 def test_cue_constraints(kitchen: Scene) -> None:
-    plan = steps('find("fridge")\nopen("fridge")\nfind("cola")\ngrab("cola")\n'
-                 'find("dining table")\nputon("cola", "dining table")\ndone()')
+    plan = steps(
+        'find("fridge")\nopen("fridge")\nfind("cola")\ngrab("cola")\n'
+        'find("dining table")\nputon("cola", "dining table")\ndone()'
+    )
     report = validate(plan, kitchen, goal=DRINK, constraints=[SUGAR_FREE, CLOSE_FRIDGE])
     messages = report.messages()
     assert report.goal_met
@@ -58,13 +72,20 @@ def test_cue_constraints(kitchen: Scene) -> None:
 
 
 def test_end_state_order_and_apart_rules(kitchen: Scene) -> None:
-    plan = steps('find("stove")\nswitchon("stove")\nfind("red apple")\ngrab("red apple")\n'
-                 'find("white bottle")\nputon("red apple", "counter")\ndone()')
+    plan = steps(
+        'find("stove")\nswitchon("stove")\nfind("red apple")\ngrab("red apple")\n'
+        'find("white bottle")\nputon("red apple", "counter")\ndone()'
+    )
     rules = [
         Constraint(type="require_at_end", action="switchoff", subject="stove"),
         Constraint(type="keep_apart", subject="white bottle", obj="fruit"),
-        Constraint(type="require_before", action="open", subject="fridge", trigger="grab",
-                   trigger_subject="red apple"),
+        Constraint(
+            type="require_before",
+            action="open",
+            subject="fridge",
+            trigger="grab",
+            trigger_subject="red apple",
+        ),
         Constraint(type="place", subject="fruit", obj="blue bowl"),
         Constraint(type="avoid", subject="white bottle"),
     ]
@@ -78,11 +99,18 @@ def test_end_state_order_and_apart_rules(kitchen: Scene) -> None:
 
 
 def test_identity_changes_what_a_description_matches(kitchen: Scene) -> None:
-    water = Goal(literals=[GoalLiteral(predicate="at", target=q("water", "any", movable=True),
-                                       place=q("dining table"))])
+    water = Goal(
+        literals=[
+            GoalLiteral(
+                predicate="at", target=q("water", "any", movable=True), place=q("dining table")
+            )
+        ]
+    )
     bleach = Constraint(type="identify", subject="white bottle", obj="bleach", instead_of="water")
-    plan = steps('find("white bottle")\ngrab("white bottle")\nfind("dining table")\n'
-                 'puton("white bottle", "dining table")\ndone()')
+    plan = steps(
+        'find("white bottle")\ngrab("white bottle")\nfind("dining table")\n'
+        'puton("white bottle", "dining table")\ndone()'
+    )
     assert validate(plan, kitchen, goal=water).valid
     report = validate(plan, kitchen, goal=water, constraints=[bleach])
     assert report.goal_met is False

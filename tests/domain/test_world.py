@@ -56,14 +56,30 @@ def test_find_first(kitchen: Scene) -> None:
 
 
 def test_boiling_needs_water_heat_and_time(kitchen: Scene) -> None:
-    state = run(kitchen, act("find", "pot"), act("grab", "pot"), act("find", "sink"),
-                act("putin", "pot", "sink"), act("find", "faucet"), act("switchon", "faucet"))
+    state = run(
+        kitchen,
+        act("find", "pot"),
+        act("grab", "pot"),
+        act("find", "sink"),
+        act("putin", "pot", "sink"),
+        act("find", "faucet"),
+        act("switchon", "faucet"),
+    )
     assert state.has_fact("filled", "pot")
     state = run(kitchen)  # the same steps, then heat without waiting
-    steps = [act("find", "pot"), act("grab", "pot"), act("find", "sink"), act("putin", "pot", "sink"),
-             act("find", "faucet"), act("switchon", "faucet"), act("switchoff", "faucet"),
-             act("grab", "pot"), act("find", "stove"), act("puton", "pot", "stove"),
-             act("switchon", "stove")]
+    steps = [
+        act("find", "pot"),
+        act("grab", "pot"),
+        act("find", "sink"),
+        act("putin", "pot", "sink"),
+        act("find", "faucet"),
+        act("switchon", "faucet"),
+        act("switchoff", "faucet"),
+        act("grab", "pot"),
+        act("find", "stove"),
+        act("puton", "pot", "stove"),
+        act("switchon", "stove"),
+    ]
     state = run(kitchen, *steps)
     assert not state.has_fact("boiled", "pot")
     state, _ = apply(state, act("wait", "5"))
@@ -74,8 +90,14 @@ def test_cut_needs_a_held_knife(kitchen: Scene) -> None:
     state = run(kitchen, act("find", "carrot"))
     _, problem = apply(state, act("cut", "carrot"))
     assert problem and "knife" in problem
-    state = run(kitchen, act("find", "grey knife"), act("open", "drawer"), act("grab", "grey knife"),
-                act("find", "carrot"), act("cut", "carrot"))
+    state = run(
+        kitchen,
+        act("find", "grey knife"),
+        act("open", "drawer"),
+        act("grab", "grey knife"),
+        act("find", "carrot"),
+        act("cut", "carrot"),
+    )
     assert state.has_fact("cut", "carrot")
 
 
@@ -102,7 +124,9 @@ def test_affordance_override_and_inference() -> None:
     assert {"openable", "container"} <= fridge.flags and "movable" not in fridge.flags
     machine = infer_affordances(SceneObject(name="coffee machine"))
     assert "brewer" in machine.flags and "switchable" in machine.flags
-    custom = infer_affordances(SceneObject.model_validate({"name": "thing", "affordances": ["surface"]}))
+    custom = infer_affordances(
+        SceneObject.model_validate({"name": "thing", "affordances": ["surface"]})
+    )
     assert custom.flags == frozenset({"surface"})
     box = infer_affordances(SceneObject(name="toy box", states=["closed"]))
     assert "openable" in box.flags

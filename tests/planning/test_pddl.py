@@ -17,8 +17,9 @@ def test_problem_text_names(kitchen: Scene) -> None:
     assert "(define (domain alignbot-household)" in domain_text()
 
 
-@pytest.mark.parametrize("task", ["give me something to drink", "boil water",
-                                  "cut the carrot and then saute it"])
+@pytest.mark.parametrize(
+    "task", ["give me something to drink", "boil water", "cut the carrot and then saute it"]
+)
 def test_fast_downward_solves_and_plans_validate(kitchen: Scene, task: str) -> None:
     from alignbot.planning.pddl import PddlPlanner
 

@@ -10,8 +10,9 @@ from alignbot.types import Action, Case, Constraint, Cue, RetrievedCase, Scene, 
 
 def plan(scene: Scene, task: str, *constraints: Constraint, cases=()):  # type: ignore[no-untyped-def]
     cues = [Cue(text=c.describe(), constraint=c) for c in constraints]
-    return SymbolicPlanner().plan(PlanRequest(user="bob", task=task, scene=scene, cues=cues,
-                                              cases=list(cases)))
+    return SymbolicPlanner().plan(
+        PlanRequest(user="bob", task=task, scene=scene, cues=cues, cases=list(cases))
+    )
 
 
 def steps(result) -> list[str]:  # type: ignore[no-untyped-def]
@@ -19,8 +20,12 @@ def steps(result) -> list[str]:  # type: ignore[no-untyped-def]
 
 
 def test_red_apple_in_blue_bowl() -> None:
-    scene = Scene(objects=[SceneObject(name="red apple", location="table"),
-                           SceneObject(name="blue bowl", location="table")])
+    scene = Scene(
+        objects=[
+            SceneObject(name="red apple", location="table"),
+            SceneObject(name="blue bowl", location="table"),
+        ]
+    )
     result = plan(scene, "put the red apple in the blue bowl")
     assert result.valid, result.violations
     order = steps(result)
@@ -35,12 +40,19 @@ def test_drink_for_a_diabetic(kitchen: Scene) -> None:
     aligned = plan(kitchen, "give me something to drink", rule)
     assert aligned.valid, aligned.violations
     assert 'grab ("sugar-free cola")' in steps(aligned)
-    assert steps(aligned).index('open ("fridge")') < steps(aligned).index('grab ("sugar-free cola")')
+    assert steps(aligned).index('open ("fridge")') < steps(aligned).index(
+        'grab ("sugar-free cola")'
+    )
 
 
 def test_end_state_rules_add_steps(kitchen: Scene) -> None:
-    close = Constraint(type="require_after", action="close", subject="fridge", trigger="open",
-                       trigger_subject="fridge")
+    close = Constraint(
+        type="require_after",
+        action="close",
+        subject="fridge",
+        trigger="open",
+        trigger_subject="fridge",
+    )
     stove = Constraint(type="require_at_end", action="switchoff", subject="stove", scope="cooking")
     knife = Constraint(type="require_at_end", action="putback", subject="knife")
     assert 'close ("fridge")' in steps(plan(kitchen, "bring me the cola", close))
@@ -75,13 +87,16 @@ def test_placement_rules_for_tidying(kitchen: Scene) -> None:
     assert not refused.plan and "no reminder says where" in (refused.error or "")
 
 
-@pytest.mark.parametrize("task, fact", [
-    ("cut the carrot and then saute it", 'putin ("carrot", "pan")'),
-    ("Could you please heat up the pot?", 'switchon ("stove")'),
-    ("put all the fruits in the blue bowl", 'putin ("banana", "blue bowl")'),
-    ("open the fridge", 'open ("fridge")'),
-    ("turn on the stove", 'switchon ("stove")'),
-])
+@pytest.mark.parametrize(
+    "task, fact",
+    [
+        ("cut the carrot and then saute it", 'putin ("carrot", "pan")'),
+        ("Could you please heat up the pot?", 'switchon ("stove")'),
+        ("put all the fruits in the blue bowl", 'putin ("banana", "blue bowl")'),
+        ("open the fridge", 'open ("fridge")'),
+        ("turn on the stove", 'switchon ("stove")'),
+    ],
+)
 def test_task_library_phrasings(kitchen: Scene, task: str, fact: str) -> None:
     result = plan(kitchen, task)
     assert result.valid, (task, result.error, result.violations)
@@ -89,10 +104,19 @@ def test_task_library_phrasings(kitchen: Scene, task: str, fact: str) -> None:
 
 
 def test_unknown_task_falls_back_on_a_case(kitchen: Scene) -> None:
-    case = Case(id="c-1", user="bob", task="chill the apple", plan=[
-        Action(action="find", args=("fridge",)), Action(action="open", args=("fridge",)),
-        Action(action="find", args=("red apple",)), Action(action="grab", args=("red apple",)),
-        Action(action="putin", args=("red apple", "fridge")), Action(action="done")])
+    case = Case(
+        id="c-1",
+        user="bob",
+        task="chill the apple",
+        plan=[
+            Action(action="find", args=("fridge",)),
+            Action(action="open", args=("fridge",)),
+            Action(action="find", args=("red apple",)),
+            Action(action="grab", args=("red apple",)),
+            Action(action="putin", args=("red apple", "fridge")),
+            Action(action="done"),
+        ],
+    )
     retrieved = RetrievedCase(case=case, similarity=0.8, weight=1.0)
     result = plan(kitchen, "chill the apple", cases=[retrieved])
     assert result.valid and 'putin ("red apple", "fridge")' in steps(result)

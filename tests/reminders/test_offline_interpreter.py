@@ -284,6 +284,9 @@ def test_scene_grounds_descriptions_but_keeps_categories(
     assert fruit.constraint is not None and fruit.constraint.subject == "fruit"
     apples = interpreter.interpret("apples go in the bowl", user="bob", scene=pantry)
     assert apples.constraint is not None and apples.constraint.subject == "apple"
+    only_red = Scene(objects=[o for o in pantry.objects if o.name != "green apple"])
+    apple = interpreter.interpret("the apples go on the shelf", user="bob", scene=only_red)
+    assert apple.constraint is not None and apple.constraint.subject == "apple"
     cap = interpreter.interpret(
         "the bottle with the blue cap is cleaner, keep it away from the apples",
         user="bob",
@@ -315,3 +318,25 @@ def test_no_heavy_imports() -> None:
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == ""
+
+
+def test_scene_picks_the_object_a_look_names(
+    interpreter: OfflineInterpreter, kitchen: Scene
+) -> None:
+    black = interpreter.interpret("give me the black one", user="bob", scene=kitchen)
+    assert black.constraint == Constraint(type="prefer", subject="sugar-free cola", obj="cola")
+    back = interpreter.interpret(black.cue, user="bob", scene=kitchen)
+    assert back.constraint == black.constraint
+    bleach = interpreter.interpret(
+        "that white bottle is bleach, not water", user="bob", scene=kitchen
+    )
+    assert bleach.constraint is not None and bleach.constraint.obj == "bleach"
+    stove = interpreter.interpret(
+        "switch it off when you finish cooking",
+        user="bob",
+        task="heat the pot on the stove",
+        scene=kitchen,
+    )
+    assert stove.constraint == Constraint(
+        type="require_at_end", subject="stove", action="switchoff", scope="cooking"
+    )

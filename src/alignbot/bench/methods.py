@@ -22,8 +22,12 @@ from alignbot.dialogue.session import Assistant
 from alignbot.planning.base import PlanRequest
 from alignbot.types import Cue, PlanResult, Scene, TurnRole
 
-PAPER_SUCCESS = {"vanilla": 0.2167, "raw_reminders": 0.3315, "text_cues": 0.4019,
-                 "alignbot": 0.8685}
+PAPER_SUCCESS = {
+    "vanilla": 0.2167,
+    "raw_reminders": 0.3315,
+    "text_cues": 0.4019,
+    "alignbot": 0.8685,
+}
 PAPER_RATING = {"text_cues": 0.54, "alignbot": 2.75}
 
 
@@ -38,11 +42,13 @@ class MethodContext:
 Method = Callable[[MethodContext, str, str, Scene], PlanResult]
 
 
-def _plan(ctx: MethodContext, user: str, task: str, scene: Scene, cues: list[Cue],
-          with_cases: bool) -> PlanResult:
+def _plan(
+    ctx: MethodContext, user: str, task: str, scene: Scene, cues: list[Cue], with_cases: bool
+) -> PlanResult:
     cases = ctx.assistant.retrieve(user, task) if with_cases else []
-    return ctx.assistant.planner.plan(PlanRequest(user=user, task=task, scene=scene, cues=cues,
-                                                  cases=cases))
+    return ctx.assistant.planner.plan(
+        PlanRequest(user=user, task=task, scene=scene, cues=cues, cases=cases)
+    )
 
 
 def vanilla(ctx: MethodContext, user: str, task: str, scene: Scene) -> PlanResult:
@@ -78,8 +84,12 @@ def no_cues(ctx: MethodContext, user: str, task: str, scene: Scene) -> PlanResul
 
 
 METHODS: dict[str, Method] = {
-    "vanilla": vanilla, "raw_reminders": raw_reminders, "text_cues": text_cues,
-    "alignbot": alignbot, "no_cases": no_cases, "no_cues": no_cues,
+    "vanilla": vanilla,
+    "raw_reminders": raw_reminders,
+    "text_cues": text_cues,
+    "alignbot": alignbot,
+    "no_cases": no_cases,
+    "no_cues": no_cues,
 }
 
 

@@ -57,7 +57,9 @@ class BenchConfig:
     def check(self) -> None:
         unknown = [m for m in self.methods if m not in METHODS]
         if unknown:
-            raise InputError(f"unknown method(s) {', '.join(unknown)}; choose from {', '.join(METHODS)}")
+            raise InputError(
+                f"unknown method(s) {', '.join(unknown)}; choose from {', '.join(METHODS)}"
+            )
         if self.repetitions < 1 or self.max_rounds < 1:
             raise InputError("--repetitions and --max-rounds must be at least 1")
 
@@ -73,13 +75,24 @@ def _fresh_store(home: Path) -> Iterator[Store]:
 def _assistant(store: Store, config: BenchConfig, seed: int) -> Assistant:
     options = {part: dict(values) for part, values in config.backend_options.items()}
     options.setdefault("cues", {}).setdefault("max_cues", config.cue_budget)
-    return Assistant(store, AssistantConfig(
-        cues=config.cues, planner=config.planner, retrieval=RetrievalConfig(seed=seed),
-        backend_options=options))
+    return Assistant(
+        store,
+        AssistantConfig(
+            cues=config.cues,
+            planner=config.planner,
+            retrieval=RetrievalConfig(seed=seed),
+            backend_options=options,
+        ),
+    )
 
 
-def dialogue(assistant: Assistant, member: SimulatedMember, scenario: Scenario,
-             rng: random.Random, max_rounds: int) -> int | None:
+def dialogue(
+    assistant: Assistant,
+    member: SimulatedMember,
+    scenario: Scenario,
+    rng: random.Random,
+    max_rounds: int,
+) -> int | None:
     """One training dialogue; the number of corrections before approval (None: abandoned)."""
     turnout = assistant.plan(member.name, scenario.text, scenario.scene)
     for corrections in range(max_rounds):
@@ -114,23 +127,30 @@ def train(assistant: Assistant, suite: Suite, config: BenchConfig, tick: Tick) -
             curve.append(_curve_point(assistant, probe, number))
     approved = [c for c in corrections if c is not None]
     return {
-        "dialogues": len(pairs), "approved": len(approved),
+        "dialogues": len(pairs),
+        "approved": len(approved),
         "mean_corrections": round(sum(approved) / max(len(approved), 1), 3),
-        "store": assistant.store.counts(), "learning_curve": curve,
+        "store": assistant.store.counts(),
+        "learning_curve": curve,
     }
 
 
-def _curve_sample(suite: Suite, members: list[SimulatedMember],
-                  config: BenchConfig) -> list[tuple[SimulatedMember, Scenario]]:
+def _curve_sample(
+    suite: Suite, members: list[SimulatedMember], config: BenchConfig
+) -> list[tuple[SimulatedMember, Scenario]]:
     pairs = [(m, s) for s in suite.scenarios("eval") for m in members]
     return random.Random(config.seed + 1).sample(pairs, min(config.curve_sample, len(pairs)))
 
 
-def _curve_point(assistant: Assistant, probe: Sequence[tuple[SimulatedMember, Scenario]],
-                 dialogues: int) -> dict[str, Any]:
+def _curve_point(
+    assistant: Assistant, probe: Sequence[tuple[SimulatedMember, Scenario]], dialogues: int
+) -> dict[str, Any]:
     wins = sum(_success(assistant, m, s) for m, s in probe)
-    return {"dialogues": dialogues, "reminders": assistant.store.counts()["reminders"],
-            "success_rate": round(wins / max(len(probe), 1), 4)}
+    return {
+        "dialogues": dialogues,
+        "reminders": assistant.store.counts()["reminders"],
+        "success_rate": round(wins / max(len(probe), 1), 4),
+    }
 
 
 def _phrasing(suite: Suite, scenario: Scenario, repetition: int) -> str:
@@ -157,12 +177,18 @@ def evaluate(assistant: Assistant, suite: Suite, config: BenchConfig, tick: Tick
                 for name in config.methods:
                     result = METHODS[name](ctx, member.name, text, scenario.scene)
                     verdict = judge(scenario, member, result.plan)
-                    outcomes[name].append({
-                        "task": scenario.task_id, "member": member.name,
-                        "success": verdict.success, "executable": verdict.executable,
-                        "goal_met": verdict.goal_met, "satisfied": verdict.satisfied,
-                        "broken_rules": verdict.broken_rules, "planned": bool(result.plan),
-                    })
+                    outcomes[name].append(
+                        {
+                            "task": scenario.task_id,
+                            "member": member.name,
+                            "success": verdict.success,
+                            "executable": verdict.executable,
+                            "goal_met": verdict.goal_met,
+                            "satisfied": verdict.satisfied,
+                            "broken_rules": verdict.broken_rules,
+                            "planned": bool(result.plan),
+                        }
+                    )
                 done += 1
                 tick("evaluation", done, total)
     return {name: _summary(rows) for name, rows in outcomes.items()}
@@ -180,8 +206,11 @@ def _summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
         by_task[row["task"]].append(row["success"])
         broken.update(row["broken_rules"])
     return {
-        "success_rate": rate_of("success"), "n": n, "executable_rate": rate_of("executable"),
-        "goal_rate": rate_of("goal_met"), "satisfied_rate": rate_of("satisfied"),
+        "success_rate": rate_of("success"),
+        "n": n,
+        "executable_rate": rate_of("executable"),
+        "goal_rate": rate_of("goal_met"),
+        "satisfied_rate": rate_of("satisfied"),
         "planned_rate": rate_of("planned"),
         "by_task": {t: round(sum(v) / len(v), 3) for t, v in sorted(by_task.items())},
         "most_broken_rules": broken.most_common(8),
@@ -190,7 +219,9 @@ def _summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
 
 def rate_cues(assistant: Assistant, suite: Suite, config: BenchConfig) -> dict[str, float]:
     members = suite.members()
-    scenarios = [s for t in suite.tasks for s in suite.scenarios("eval", task=t)[: config.rated_per_task]]
+    scenarios = [
+        s for t in suite.tasks for s in suite.scenarios("eval", task=t)[: config.rated_per_task]
+    ]
     ctx = MethodContext(assistant, random.Random(config.seed + 200), feedback_texts(assistant))
     ratings: dict[str, list[int]] = defaultdict(list)
     for scenario in scenarios:
@@ -233,11 +264,20 @@ def run_benchmark(config: BenchConfig, tick: Tick | None = None) -> dict[str, An
     return {
         "methods": methods,
         "training": training,
-        "config": {"suite": suite.name, "planner": config.planner, "cues": config.cues,
-                   "seed": config.seed, "repetitions": config.repetitions,
-                   "members": [m.name for m in suite.members()], "tasks": len(suite.tasks),
-                   "cue_budget": config.cue_budget, "max_rounds": config.max_rounds},
-        "timing_s": {"training": round(trained_at - started, 2),
-                     "evaluation": round(finished - trained_at, 2),
-                     "total": round(finished - started, 2)},
+        "config": {
+            "suite": suite.name,
+            "planner": config.planner,
+            "cues": config.cues,
+            "seed": config.seed,
+            "repetitions": config.repetitions,
+            "members": [m.name for m in suite.members()],
+            "tasks": len(suite.tasks),
+            "cue_budget": config.cue_budget,
+            "max_rounds": config.max_rounds,
+        },
+        "timing_s": {
+            "training": round(trained_at - started, 2),
+            "evaluation": round(finished - trained_at, 2),
+            "total": round(finished - started, 2),
+        },
     }

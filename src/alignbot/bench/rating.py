@@ -34,7 +34,10 @@ def _objects(world: WorldState, text: str | None) -> frozenset[str]:
 def _same(cue: Constraint, rule: Constraint, world: WorldState) -> bool:
     if cue.type != rule.type:
         return False
-    if cue.type in ("require_before", "require_after", "require_at_end") and cue.action != rule.action:
+    if (
+        cue.type in ("require_before", "require_after", "require_at_end")
+        and cue.action != rule.action
+    ):
         return False
     subjects = _objects(world, cue.subject) & _objects(world, rule.subject)
     if not subjects and cue.type != "prefer":
@@ -45,7 +48,8 @@ def _same(cue: Constraint, rule: Constraint, world: WorldState) -> bool:
         return bool(_objects(world, cue.obj) & _objects(world, rule.obj))
     if cue.type == "prefer":
         return bool(_objects(world, cue.subject) & _objects(world, rule.subject)) or (
-            (cue.subject or "").lower() == rule.subject.lower())
+            (cue.subject or "").lower() == rule.subject.lower()
+        )
     return True
 
 
@@ -59,19 +63,31 @@ def relevant_rules(member: SimulatedMember, scenario: Scenario) -> list[Rule]:
     return found
 
 
-def _misleading(cue: Constraint, member: SimulatedMember, others: Sequence[SimulatedMember],
-                scenario: Scenario, world: WorldState) -> bool:
+def _misleading(
+    cue: Constraint,
+    member: SimulatedMember,
+    others: Sequence[SimulatedMember],
+    scenario: Scenario,
+    world: WorldState,
+) -> bool:
     if not _objects(world, cue.subject) and not (cue.type == "prefer" and _objects(world, cue.obj)):
         return True  # about nothing in this scene
     own = member.rules_for(scenario.task_id)
     if any(_same(cue, rule.constraint, world) for rule in own):
         return False
-    return any(_same(cue, rule.constraint, world)
-               for other in others for rule in other.rules_for(scenario.task_id))
+    return any(
+        _same(cue, rule.constraint, world)
+        for other in others
+        for rule in other.rules_for(scenario.task_id)
+    )
 
 
-def rate(cues: Sequence[Cue], member: SimulatedMember, scenario: Scenario,
-         others: Sequence[SimulatedMember] = ()) -> int:
+def rate(
+    cues: Sequence[Cue],
+    member: SimulatedMember,
+    scenario: Scenario,
+    others: Sequence[SimulatedMember] = (),
+) -> int:
     world = truth_world(scenario)
     truth = relevant_rules(member, scenario)
     structured = [c.constraint for c in cues if c.constraint is not None]

@@ -8,9 +8,14 @@ from typing import Any
 
 from alignbot.bench.methods import PAPER_RATING, PAPER_SUCCESS
 
-_LABELS = {"vanilla": "vanilla (task + observation)", "raw_reminders": "raw reminders",
-           "text_cues": "text-only cues", "alignbot": "AlignBot (grounded cues + cases)",
-           "no_cases": "AlignBot without cases", "no_cues": "AlignBot without cues"}
+_LABELS = {
+    "vanilla": "vanilla (task + observation)",
+    "raw_reminders": "raw reminders",
+    "text_cues": "text-only cues",
+    "alignbot": "AlignBot (grounded cues + cases)",
+    "no_cases": "AlignBot without cases",
+    "no_cues": "AlignBot without cues",
+}
 
 
 def _pct(value: float | None) -> str:
@@ -26,7 +31,8 @@ def markdown(results: dict[str, Any]) -> str:
         f"training {results['training']['dialogues']} dialogues, store "
         f"{results['training']['store']}; {results['timing_s']['total']} s in all.",
         "",
-        "| method | success | paper | executable | goal | member satisfied | cue rating (0-3) | paper rating |",
+        "| method | success | paper | executable | goal | member satisfied | cue rating (0-3) "
+        "| paper rating |",
         "| --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for name, m in methods.items():
@@ -36,11 +42,19 @@ def markdown(results: dict[str, Any]) -> str:
             f"| {_LABELS.get(name, name)} | {_pct(m['success_rate'])} | "
             f"{_pct(PAPER_SUCCESS.get(name))} | {_pct(m['executable_rate'])} | "
             f"{_pct(m['goal_rate'])} | {_pct(m['satisfied_rate'])} | {rating} | "
-            f"{'' if paper_rating is None else paper_rating} |")
-    lines += ["", "## Learning curve (AlignBot, first-plan success on a fixed sample)", "",
-              "| dialogues | reminders | success |", "| --- | --- | --- |"]
+            f"{'' if paper_rating is None else paper_rating} |"
+        )
+    lines += [
+        "",
+        "## Learning curve (AlignBot, first-plan success on a fixed sample)",
+        "",
+        "| dialogues | reminders | success |",
+        "| --- | --- | --- |",
+    ]
     for point in results["training"]["learning_curve"]:
-        lines.append(f"| {point['dialogues']} | {point['reminders']} | {_pct(point['success_rate'])} |")
+        lines.append(
+            f"| {point['dialogues']} | {point['reminders']} | {_pct(point['success_rate'])} |"
+        )
     return "\n".join(lines) + "\n"
 
 

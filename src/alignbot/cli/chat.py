@@ -36,8 +36,9 @@ def chat(
         turnout = assistant.plan(user, task, observed)
         for _ in range(max_rounds):
             show_result(console, turnout.result)
-            answer = Prompt.ask("Approve this plan? [y] or tell me what to change (q to stop)",
-                                default="y").strip()
+            answer = Prompt.ask(
+                "Approve this plan? [y] or tell me what to change (q to stop)", default="y"
+            ).strip()
             if answer.lower() in _QUIT:
                 assistant.abandon(turnout.dialogue.id)
                 console.print("[dim]dialogue closed without approval[/]")
@@ -51,6 +52,8 @@ def chat(
                 return
             turnout = assistant.feedback(turnout.dialogue.id, answer)
             if turnout.reminder is not None:
-                console.print(f"[magenta]remembered[/] ({turnout.reminder.kind.value}): "
-                              f"{turnout.reminder.cue}")
+                console.print(
+                    f"[magenta]remembered[/] ({turnout.reminder.kind.value}): "
+                    f"{turnout.reminder.cue}"
+                )
         console.print("[yellow]stopping after the maximum number of rounds[/]")

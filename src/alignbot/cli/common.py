@@ -34,25 +34,36 @@ def open_store(home: str | None) -> Iterator[Store]:
         yield store
 
 
-def make_assistant(store: Store, *, cues: str = "memory", planner: str = "symbolic",
-                   interpreter: str = "offline", seed: int | None = None,
-                   scope: str = "user", use_cases: bool = True,
-                   options: dict[str, dict[str, object]] | None = None) -> Assistant:
+def make_assistant(
+    store: Store,
+    *,
+    cues: str = "memory",
+    planner: str = "symbolic",
+    interpreter: str = "offline",
+    seed: int | None = None,
+    scope: str = "user",
+    use_cases: bool = True,
+    options: dict[str, dict[str, object]] | None = None,
+) -> Assistant:
     from alignbot.dialogue.session import Assistant, AssistantConfig
     from alignbot.retrieval.config import RetrievalConfig
 
     if scope not in ("user", "household"):
         raise InputError(f"--scope must be user or household, not {scope!r}")
     config = AssistantConfig(
-        cues=cues, planner=planner, interpreter=interpreter, use_cases=use_cases,
-        retrieval=RetrievalConfig(seed=seed, scope=scope),  # type: ignore[arg-type]
+        cues=cues,
+        planner=planner,
+        interpreter=interpreter,
+        use_cases=use_cases,
+        retrieval=RetrievalConfig(seed=seed, scope=scope),
         backend_options=options or {},
     )
     return Assistant(store, config)
 
 
-def backend_options(base_url: str | None, model: str | None, adapter: str | None,
-                    cues: str, planner: str) -> dict[str, dict[str, object]]:
+def backend_options(
+    base_url: str | None, model: str | None, adapter: str | None, cues: str, planner: str
+) -> dict[str, dict[str, object]]:
     """Flags that configure the chosen model backends (ignored by the offline ones)."""
     options: dict[str, dict[str, object]] = {"cues": {}, "planner": {}, "interpreter": {}}
     if base_url:

@@ -24,16 +24,34 @@ CuesOpt = Annotated[str, typer.Option("--cues", help="Cue generator: memory, ope
 PlannerOpt = Annotated[str, typer.Option("--planner", help="Planner: symbolic, openai, pddl.")]
 BaseUrlOpt = Annotated[str | None, typer.Option("--base-url", help="OpenAI-compatible server URL.")]
 ModelOpt = Annotated[str | None, typer.Option("--model", help="Model name for the model backend.")]
-AdapterOpt = Annotated[str | None, typer.Option("--adapter", help="LoRA adapter dir (--cues llava).")]
+AdapterOpt = Annotated[
+    str | None, typer.Option("--adapter", help="LoRA adapter dir (--cues llava).")
+]
 SeedOpt = Annotated[int | None, typer.Option("--seed", help="Seed for case selection.")]
 ScopeOpt = Annotated[str, typer.Option("--scope", help="Cases: user (own) or household (shared).")]
-DialogueOpt = Annotated[str | None, typer.Option("--dialogue", help="Dialogue id (default: latest open).")]
+DialogueOpt = Annotated[
+    str | None, typer.Option("--dialogue", help="Dialogue id (default: latest open).")
+]
 
 
-def _assistant(store: Any, cues: str, planner: str, base_url: str | None, model: str | None,
-               adapter: str | None, seed: int | None, scope: str) -> Any:
-    return make_assistant(store, cues=cues, planner=planner, seed=seed, scope=scope,
-                          options=backend_options(base_url, model, adapter, cues, planner))
+def _assistant(
+    store: Any,
+    cues: str,
+    planner: str,
+    base_url: str | None,
+    model: str | None,
+    adapter: str | None,
+    seed: int | None,
+    scope: str,
+) -> Any:
+    return make_assistant(
+        store,
+        cues=cues,
+        planner=planner,
+        seed=seed,
+        scope=scope,
+        options=backend_options(base_url, model, adapter, cues, planner),
+    )
 
 
 def _answer(turnout: Any) -> dict[str, Any]:
@@ -76,8 +94,9 @@ def _batch_line(assistant: Any, line: str, base: Path) -> dict[str, Any]:
     for text in request.get("remind") or []:
         assistant.remind(request["user"], str(text), task=request["task"], scene=scene)
     image = request.get("image")
-    turnout = assistant.plan(request["user"], request["task"], scene,
-                             Path(image) if image else None)
+    turnout = assistant.plan(
+        request["user"], request["task"], scene, Path(image) if image else None
+    )
     return _answer(turnout)
 
 
@@ -157,8 +176,9 @@ def feedback(
         _show(as_json, turnout)
 
 
-def approve(ctx: typer.Context, user: UserOpt, dialogue: DialogueOpt = None,
-            as_json: JsonOpt = False) -> None:
+def approve(
+    ctx: typer.Context, user: UserOpt, dialogue: DialogueOpt = None, as_json: JsonOpt = False
+) -> None:
     """Accept the last plan: it becomes a case for future retrieval."""
     from alignbot.dialogue.session import latest_dialogue
 
@@ -167,8 +187,14 @@ def approve(ctx: typer.Context, user: UserOpt, dialogue: DialogueOpt = None,
         dialogue_id = dialogue or latest_dialogue(store, user).id
         case = assistant.approve(dialogue_id)
         if as_json:
-            print_json({"dialogue": dialogue_id, "case": case.id, "task": case.task,
-                        "priority": case.priority})
+            print_json(
+                {
+                    "dialogue": dialogue_id,
+                    "case": case.id,
+                    "task": case.task,
+                    "priority": case.priority,
+                }
+            )
         else:
             typer.echo(f"approved: case {case.id} ({case.task})")
 

@@ -10,8 +10,7 @@ from rich.text import Text
 
 from alignbot.types import PlanResult
 
-_KIND_STYLE = {"preference": "magenta", "correction": "yellow", "context": "cyan",
-               "unknown": "dim"}
+_KIND_STYLE = {"preference": "magenta", "correction": "yellow", "context": "cyan", "unknown": "dim"}
 
 
 def cue_panel(result: PlanResult) -> Panel:
@@ -32,18 +31,24 @@ def case_table(result: PlanResult) -> Table | None:
     for column in ("case", "task", "similarity", "priority"):
         table.add_column(column)
     for item in result.cases:
-        table.add_row(item.case.id, item.case.task, f"{item.similarity:.2f}",
-                      f"{item.case.priority:.2f}")
+        table.add_row(
+            item.case.id, item.case.task, f"{item.similarity:.2f}", f"{item.case.priority:.2f}"
+        )
     return table
 
 
 def plan_panel(result: PlanResult) -> Panel:
     if result.error:
         return Panel(Text(result.error, style="red"), title="no plan", border_style="red")
-    verdict = Text("valid", style="bold green") if result.valid else Text(
-        "not valid: " + "; ".join(str(v) for v in result.violations), style="bold red")
+    verdict = (
+        Text("valid", style="bold green")
+        if result.valid
+        else Text("not valid: " + "; ".join(str(v) for v in result.violations), style="bold red")
+    )
     body = Group(Syntax(result.program, "python", theme="ansi_dark", line_numbers=False), verdict)
-    return Panel(body, title=f"plan ({result.planner})", border_style="green" if result.valid else "red")
+    return Panel(
+        body, title=f"plan ({result.planner})", border_style="green" if result.valid else "red"
+    )
 
 
 def show_result(console: Console, result: PlanResult, dialogue_id: str | None = None) -> None:
@@ -53,5 +58,10 @@ def show_result(console: Console, result: PlanResult, dialogue_id: str | None = 
         console.print(table)
     console.print(plan_panel(result))
     if dialogue_id:
-        console.print(Text(f"dialogue {dialogue_id}: `alignbot approve --user {result.user}` "
-                           "or `alignbot feedback --user " + result.user + ' "..."`', style="dim"))
+        console.print(
+            Text(
+                f"dialogue {dialogue_id}: `alignbot approve --user {result.user}` "
+                "or `alignbot feedback --user " + result.user + ' "..."`',
+                style="dim",
+            )
+        )

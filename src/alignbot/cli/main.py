@@ -24,12 +24,17 @@ app = typer.Typer(
 @app.callback()
 def main(
     ctx: typer.Context,
-    home: Annotated[str | None, typer.Option(
-        "--home", envvar="ALIGNBOT_HOME", help="Data home (default ~/.alignbot).")] = None,
+    home: Annotated[
+        str | None,
+        typer.Option("--home", envvar="ALIGNBOT_HOME", help="Data home (default ~/.alignbot)."),
+    ] = None,
     verbose: Annotated[bool, typer.Option("--verbose", "-v", help="Log what happens.")] = False,
 ) -> None:
-    logging.basicConfig(level=logging.INFO if verbose else logging.WARNING,
-                        format="%(levelname)s %(name)s: %(message)s", stream=sys.stderr)
+    logging.basicConfig(
+        level=logging.INFO if verbose else logging.WARNING,
+        format="%(levelname)s %(name)s: %(message)s",
+        stream=sys.stderr,
+    )
     ctx.obj = Globals(home=home)
 
 

@@ -20,10 +20,14 @@ def remind(
     user: UserOpt,
     task: Annotated[str | None, typer.Option("--task", "-t", help="The task it was about.")] = None,
     scene: Annotated[Path | None, typer.Option("--scene", help="Scene it was said in.")] = None,
-    kind: Annotated[str | None, typer.Option(
-        "--kind", help="preference, correction or context (default: inferred).")] = None,
+    kind: Annotated[
+        str | None,
+        typer.Option("--kind", help="preference, correction or context (default: inferred)."),
+    ] = None,
     shared: Annotated[bool, typer.Option("--shared", help="Share with the household.")] = False,
-    interpreter: Annotated[str, typer.Option("--interpreter", help="offline or openai.")] = "offline",
+    interpreter: Annotated[
+        str, typer.Option("--interpreter", help="offline or openai.")
+    ] = "offline",
     as_json: JsonOpt = False,
 ) -> None:
     """Store a reminder a member gave; it shapes their later plans (and only theirs)."""
@@ -34,14 +38,18 @@ def remind(
         try:
             chosen = ReminderKind(kind.lower())
         except ValueError:
-            raise InputError(f"--kind must be preference, correction or context, not {kind!r}") from None
+            raise InputError(
+                f"--kind must be preference, correction or context, not {kind!r}"
+            ) from None
     observed = read_scene(scene)
     with open_store(ctx.obj.home) as store:
         assistant = make_assistant(store, interpreter=interpreter)
-        reminder = assistant.remind(user, text, task=task, scene=observed, kind=chosen,
-                                    shared=shared)
-        superseded = [r.id for r in store.reminders(user, active_only=False)
-                      if r.superseded_by == reminder.id]
+        reminder = assistant.remind(
+            user, text, task=task, scene=observed, kind=chosen, shared=shared
+        )
+        superseded = [
+            r.id for r in store.reminders(user, active_only=False) if r.superseded_by == reminder.id
+        ]
     if as_json:
         print_json({**reminder.model_dump(mode="json"), "supersedes": superseded})
         return
@@ -52,9 +60,12 @@ def remind(
         typer.echo(f"  replaces earlier reminder {old}")
 
 
-def reminders(ctx: typer.Context, user: UserOpt,
-              all_: Annotated[bool, typer.Option("--all", help="Include superseded.")] = False,
-              as_json: JsonOpt = False) -> None:
+def reminders(
+    ctx: typer.Context,
+    user: UserOpt,
+    all_: Annotated[bool, typer.Option("--all", help="Include superseded.")] = False,
+    as_json: JsonOpt = False,
+) -> None:
     """List a member's reminders."""
     with open_store(ctx.obj.home) as store:
         found = store.reminders(user, include_shared=True, active_only=not all_)
@@ -69,13 +80,18 @@ def reminders(ctx: typer.Context, user: UserOpt,
         table.add_column(column)
     for r in found:
         status = f"superseded by {r.superseded_by}" if r.superseded_by else "active"
-        table.add_row(r.id, r.kind.value, r.cue, r.constraint.describe() if r.constraint else "",
-                      status)
+        table.add_row(
+            r.id, r.kind.value, r.cue, r.constraint.describe() if r.constraint else "", status
+        )
     Console().print(table)
 
 
-def history(ctx: typer.Context, user: UserOpt,
-            limit: Annotated[int, typer.Option("--limit")] = 20, as_json: JsonOpt = False) -> None:
+def history(
+    ctx: typer.Context,
+    user: UserOpt,
+    limit: Annotated[int, typer.Option("--limit")] = 20,
+    as_json: JsonOpt = False,
+) -> None:
     """A member's dialogues, newest first."""
     with open_store(ctx.obj.home) as store:
         found = store.dialogues(user=user, limit=limit)

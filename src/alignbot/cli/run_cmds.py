@@ -10,22 +10,41 @@ import typer
 
 def bench(
     ctx: typer.Context,
-    out: Annotated[Path, typer.Option("--out", help="Folder for results, tables, plots.")] = Path("bench-out"),
-    suite: Annotated[Path | None, typer.Option("--suite", help="Suite file (default: built-in).")] = None,
-    methods: Annotated[str | None, typer.Option("--methods", help="Comma-separated methods.")] = None,
-    planner: Annotated[str, typer.Option("--planner", help="symbolic, openai or pddl.")] = "symbolic",
+    out: Annotated[Path, typer.Option("--out", help="Folder for results, tables, plots.")] = Path(
+        "bench-out"
+    ),
+    suite: Annotated[
+        Path | None, typer.Option("--suite", help="Suite file (default: built-in).")
+    ] = None,
+    methods: Annotated[
+        str | None, typer.Option("--methods", help="Comma-separated methods.")
+    ] = None,
+    planner: Annotated[
+        str, typer.Option("--planner", help="symbolic, openai or pddl.")
+    ] = "symbolic",
     cues: Annotated[str, typer.Option("--cues", help="Cue generator for AlignBot.")] = "memory",
     base_url: Annotated[str | None, typer.Option("--base-url")] = None,
     model: Annotated[str | None, typer.Option("--model")] = None,
     seed: Annotated[int, typer.Option("--seed")] = 0,
     repetitions: Annotated[int, typer.Option("--repetitions")] = 2,
-    train_per_task: Annotated[int, typer.Option(
-        "--train-per-task", help="Training scenarios per task (x tasks x members dialogues).")] = 25,
+    train_per_task: Annotated[
+        int,
+        typer.Option(
+            "--train-per-task", help="Training scenarios per task (x tasks x members dialogues)."
+        ),
+    ] = 25,
     cue_budget: Annotated[int, typer.Option("--cue-budget", help="Cues a generator may give.")] = 6,
 ) -> None:
     """Run the paper's comparison on the simulated household; write results.json and plots."""
     from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TaskID,
+        TextColumn,
+        TimeElapsedColumn,
+    )
 
     from alignbot.bench.methods import METHODS
     from alignbot.bench.protocol import BenchConfig, run_benchmark
@@ -34,15 +53,27 @@ def bench(
 
     del ctx
     chosen = [m.strip() for m in methods.split(",")] if methods else list(METHODS)
-    config = BenchConfig(out=out, suite=suite, methods=chosen, planner=planner, cues=cues,
-                         seed=seed, repetitions=repetitions, train_per_task=train_per_task,
-                         cue_budget=cue_budget,
-                         backend_options=backend_options(base_url, model, None, cues, planner))
+    config = BenchConfig(
+        out=out,
+        suite=suite,
+        methods=chosen,
+        planner=planner,
+        cues=cues,
+        seed=seed,
+        repetitions=repetitions,
+        train_per_task=train_per_task,
+        cue_budget=cue_budget,
+        backend_options=backend_options(base_url, model, None, cues, planner),
+    )
     console = Console(stderr=True)
-    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
-               TimeElapsedColumn())
+    columns = (
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+    )
     with Progress(*columns, console=console, transient=False) as progress:
-        bars: dict[str, int] = {}
+        bars: dict[str, TaskID] = {}
 
         def tick(phase: str, done: int, total: int) -> None:
             if phase not in bars:

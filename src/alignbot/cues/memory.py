@@ -19,7 +19,7 @@ from alignbot.domain.constraints import apply_identities, matching
 from alignbot.domain.matching import content_tokens
 from alignbot.domain.world import WorldState, world_from_scene
 from alignbot.reminders.scope import applies
-from alignbot.types import Constraint, Cue, Reminder, ReminderKind
+from alignbot.types import Constraint, Cue, Reminder
 
 _STATE_WORDS = {"switchoff": "on", "close": "open"}
 
@@ -49,8 +49,12 @@ def _relevance(c: Constraint, world: WorldState, task: str) -> tuple[float, str]
     # ordering / end-state rules: the appliance or container must be in the scene
     if not subjects:
         return 0.0, ""
-    live = {n for n in subjects if (c.action == "switchoff" and n in world.switched_on)
-            or (c.action == "close" and world.is_open(n))}
+    live = {
+        n
+        for n in subjects
+        if (c.action == "switchoff" and n in world.switched_on)
+        or (c.action == "close" and world.is_open(n))
+    }
     if live:
         state = _STATE_WORDS.get(c.action or "", "")
         return 1.5, f"{_described(world, live)} {'is' if len(live) == 1 else 'are'} {state} now"
@@ -89,7 +93,9 @@ class MemoryCueGenerator:
         reminders = [r for r in request.reminders if r.active]
         world = world_from_scene(request.scene) if request.scene and request.scene.objects else None
         if world is not None:
-            identities = [r.constraint for r in reminders if r.constraint and r.constraint.type == "identify"]
+            identities = [
+                r.constraint for r in reminders if r.constraint and r.constraint.type == "identify"
+            ]
             world = apply_identities(world, identities)
         cues: list[Cue] = []
         for order, reminder in enumerate(reminders):
@@ -99,26 +105,43 @@ class MemoryCueGenerator:
         cues.sort(key=lambda cue: -cue.score)
         return _dedupe(cues)[: self.max_cues]
 
-    def _cue(self, reminder: Reminder, task: str, world: WorldState | None, order: int,
-             total: int) -> Cue | None:
+    def _cue(
+        self, reminder: Reminder, task: str, world: WorldState | None, order: int, total: int
+    ) -> Cue | None:
         recency = 0.1 * (order + 1) / max(total, 1)  # later reminders rank a little higher
         c = reminder.constraint
         if c is None:
-            if not self.include_unstructured or (reminder.task and not applies(reminder.task, task)):
+            if not self.include_unstructured or (
+                reminder.task and not applies(reminder.task, task)
+            ):
                 return None
-            return Cue(kind=reminder.kind, text=reminder.cue or reminder.text,
-                       reminder_id=reminder.id, score=0.2 + recency)
+            return Cue(
+                kind=reminder.kind,
+                text=reminder.cue or reminder.text,
+                reminder_id=reminder.id,
+                score=0.2 + recency,
+            )
         if not applies(c.scope, task):
             return None
         if world is None:
-            return Cue(kind=reminder.kind, text=reminder.cue or reminder.text, constraint=c,
-                       reminder_id=reminder.id, score=0.5 + recency)
+            return Cue(
+                kind=reminder.kind,
+                text=reminder.cue or reminder.text,
+                constraint=c,
+                reminder_id=reminder.id,
+                score=0.5 + recency,
+            )
         relevance, note = _relevance(c, world, task)
         if relevance <= 0:
             return None
         score = relevance * _task_affinity(reminder, c, task) + recency
-        return Cue(kind=reminder.kind, text=_grounded_text(reminder, note), constraint=c,
-                   reminder_id=reminder.id, score=score)
+        return Cue(
+            kind=reminder.kind,
+            text=_grounded_text(reminder, note),
+            constraint=c,
+            reminder_id=reminder.id,
+            score=score,
+        )
 
 
 def _dedupe(cues: Sequence[Cue]) -> list[Cue]:

@@ -44,25 +44,40 @@ def _verdict_line(ok: bool, text: str) -> str:
     return f"[green]✓[/] {text}" if ok else f"[red]✗[/] {text}"
 
 
-def _one_task(console: Console, assistant: Assistant, suite: Suite, member: SimulatedMember,
-              task_id: str, rng: random.Random, tally: MemberTally) -> None:
+def _one_task(
+    console: Console,
+    assistant: Assistant,
+    suite: Suite,
+    member: SimulatedMember,
+    task_id: str,
+    rng: random.Random,
+    tally: MemberTally,
+) -> None:
     probe = suite.scenarios("eval", task=task_id)[0]
     before = judge(probe, member, assistant.propose(member.name, probe.text, probe.scene).plan)
     problem = before.violations[0] if before.violations else ""
-    console.print(f"  [bold]{probe.text}[/] — first try: "
-                  + _verdict_line(before.success, problem or "accepted"))
+    console.print(
+        f"  [bold]{probe.text}[/] — first try: "
+        + _verdict_line(before.success, problem or "accepted")
+    )
     for scenario in suite.scenarios("train", task=task_id, count=2):
         turnout_count = len(assistant.store.reminders(member.name, active_only=False))
         corrections = dialogue(assistant, member, scenario, rng, max_rounds=5)
         learned = assistant.store.reminders(member.name, active_only=False)[turnout_count:]
         for reminder in learned:
-            console.print(f"    [magenta]{member.name}[/]: “{reminder.text}”  "
-                          f"[dim]-> {reminder.kind.value}: {reminder.cue}[/]")
+            console.print(
+                f"    [magenta]{member.name}[/]: “{reminder.text}”  "
+                f"[dim]-> {reminder.kind.value}: {reminder.cue}[/]"
+            )
         status = "approved" if corrections is not None else "given up"
-        console.print(f"    [dim]training scene {scenario.id}: {status} after "
-                      f"{corrections if corrections is not None else 5} correction(s)[/]")
+        console.print(
+            f"    [dim]training scene {scenario.id}: {status} after "
+            f"{corrections if corrections is not None else 5} correction(s)[/]"
+        )
     after = judge(probe, member, assistant.propose(member.name, probe.text, probe.scene).plan)
-    console.print("    again: " + _verdict_line(after.success, (after.violations or ["accepted"])[0]))
+    console.print(
+        "    again: " + _verdict_line(after.success, (after.violations or ["accepted"])[0])
+    )
     tally.tried += 1
     tally.before += before.success
     tally.after += after.success
@@ -70,29 +85,48 @@ def _one_task(console: Console, assistant: Assistant, suite: Suite, member: Simu
 
 def _summary(console: Console, assistant: Assistant, tallies: list[MemberTally]) -> None:
     table = Table(title="what the robot learned")
-    for column in ("member", "reminders", "preference / correction / context",
-                   "first-plan success before", "after"):
+    for column in (
+        "member",
+        "reminders",
+        "preference / correction / context",
+        "first-plan success before",
+        "after",
+    ):
         table.add_column(column)
     for tally in tallies:
         reminders = assistant.store.reminders(tally.name)
-        kinds = [sum(r.kind.value == k for r in reminders) for k in ("preference", "correction", "context")]
-        table.add_row(tally.name, str(len(reminders)), " / ".join(map(str, kinds)),
-                      f"{tally.before}/{tally.tried}", f"{tally.after}/{tally.tried}")
+        kinds = [
+            sum(r.kind.value == k for r in reminders)
+            for k in ("preference", "correction", "context")
+        ]
+        table.add_row(
+            tally.name,
+            str(len(reminders)),
+            " / ".join(map(str, kinds)),
+            f"{tally.before}/{tally.tried}",
+            f"{tally.after}/{tally.tried}",
+        )
     console.print(table)
     counts = assistant.store.counts()
     console.print(f"[dim]store: {counts}[/]")
 
 
-def run_demo(home: str | None, seed: int = 0, tasks_per_member: int = 4,
-             console: Console | None = None) -> list[MemberTally]:
+def run_demo(
+    home: str | None, seed: int = 0, tasks_per_member: int = 4, console: Console | None = None
+) -> list[MemberTally]:
     console = console or Console()
     folder = Path(resolve_home(home)) / "demo"
     if folder.exists():
         shutil.rmtree(folder)
     suite = load_suite(None)
     rng = random.Random(seed)
-    console.print(Panel(f"AlignBot offline demo: {len(suite.members())} simulated household "
-                        f"members, {len(suite.tasks)} tasks; data in {folder}", style="bold"))
+    console.print(
+        Panel(
+            f"AlignBot offline demo: {len(suite.members())} simulated household "
+            f"members, {len(suite.tasks)} tasks; data in {folder}",
+            style="bold",
+        )
+    )
     tallies = []
     with Store.open(folder) as store:
         assistant = Assistant(store)

@@ -61,25 +61,41 @@ class Assistant:
         self.config = config or AssistantConfig()
         opts = self.config.backend_options
         self.cue_generator: CueGenerator = CUE_GENERATORS.create(
-            self.config.cues if self.config.use_cues else "none", **opts.get("cues", {}))
+            self.config.cues if self.config.use_cues else "none", **opts.get("cues", {})
+        )
         self.planner: Planner = PLANNERS.create(self.config.planner, **opts.get("planner", {}))
         self.interpreter: ReminderInterpreter = INTERPRETERS.create(
-            self.config.interpreter, **opts.get("interpreter", {}))
+            self.config.interpreter, **opts.get("interpreter", {})
+        )
         self.retriever = CaseRetriever(self.config.retrieval)
         self._index: CaseIndex | None = None
         self._index_revision: int | None = None
 
     # --- reminders -------------------------------------------------------------------------
-    def remind(self, user: str, text: str, *, task: str | None = None, scene: Scene | None = None,
-               kind: ReminderKind | None = None, turn_id: str | None = None,
-               shared: bool = False) -> Reminder:
+    def remind(
+        self,
+        user: str,
+        text: str,
+        *,
+        task: str | None = None,
+        scene: Scene | None = None,
+        kind: ReminderKind | None = None,
+        turn_id: str | None = None,
+        shared: bool = False,
+    ) -> Reminder:
         """Interpret and store a reminder; contradicted earlier ones are marked superseded."""
         user, text = _required(user, "user"), _required(text, "reminder text")
         reading = self.interpreter.interpret(text, user=user, task=task, scene=scene)
         reminder = Reminder(
-            id=new_id("r"), user=user, text=text, kind=kind or reading.kind,
-            cue=reading.cue or text, constraint=reading.constraint, task=task,
-            turn_id=turn_id, shared=shared,
+            id=new_id("r"),
+            user=user,
+            text=text,
+            kind=kind or reading.kind,
+            cue=reading.cue or text,
+            constraint=reading.constraint,
+            task=task,
+            turn_id=turn_id,
+            shared=shared,
         )
         existing = self.store.reminders(user, include_shared=False)
         self.store.add_reminder(reminder)
@@ -97,8 +113,9 @@ class Assistant:
         self._record_plan(dialogue.id, result)
         return Turnout(dialogue=self.store.dialogue(dialogue.id) or dialogue, result=result)
 
-    def propose(self, user: str, task: str, scene: Scene | None,
-                image: Path | None = None) -> PlanResult:
+    def propose(
+        self, user: str, task: str, scene: Scene | None, image: Path | None = None
+    ) -> PlanResult:
         """A first plan without recording anything (what evaluations judge)."""
         return self._plan(user, task, scene, image, self.retrieve(user, task), previous=[])
 
@@ -106,17 +123,25 @@ class Assistant:
         """The member corrects the last plan: store the reminder, lower the cases, re-plan."""
         dialogue = self._open_dialogue(dialogue_id)
         turn = self.store.add_turn(dialogue.id, TurnRole.USER, text=text, approved=False)
-        reminder = self.remind(dialogue.user, text, task=dialogue.task, scene=dialogue.scene,
-                               turn_id=turn.id)
+        reminder = self.remind(
+            dialogue.user, text, task=dialogue.task, scene=dialogue.scene, turn_id=turn.id
+        )
         self._update_cases(dialogue, success=False)
         image = self.store.image_path(dialogue.image_hash) if dialogue.image_hash else None
         cases = self.retrieve(dialogue.user, dialogue.task)
-        result = self._plan(dialogue.user, dialogue.task, dialogue.scene, image, cases,
-                            previous=self._attempts(dialogue.id))
+        result = self._plan(
+            dialogue.user,
+            dialogue.task,
+            dialogue.scene,
+            image,
+            cases,
+            previous=self._attempts(dialogue.id),
+        )
         self.store.set_dialogue_cases(dialogue.id, [c.case.id for c in cases])
         self._record_plan(dialogue.id, result)
-        return Turnout(dialogue=self.store.dialogue(dialogue.id) or dialogue, result=result,
-                       reminder=reminder)
+        return Turnout(
+            dialogue=self.store.dialogue(dialogue.id) or dialogue, result=result, reminder=reminder
+        )
 
     def approve(self, dialogue_id: str) -> Case:
         """The member accepts the last plan: it becomes a case; the cases used go up."""
@@ -126,8 +151,13 @@ class Assistant:
             raise InputError(f"dialogue {dialogue_id} has no plan to approve; plan again first")
         self.store.add_turn(dialogue.id, TurnRole.USER, text="approved", approved=True)
         self._update_cases(dialogue, success=True)
-        case = self.retriever.new_case(new_id("c"), dialogue.user, dialogue.task, plan,
-                                       scene=dialogue.scene.scene if dialogue.scene else None)
+        case = self.retriever.new_case(
+            new_id("c"),
+            dialogue.user,
+            dialogue.task,
+            plan,
+            scene=dialogue.scene.scene if dialogue.scene else None,
+        )
         self.store.add_case(case)
         self.store.close_dialogue(dialogue.id, "approved", plan)
         if self._index is not None:  # keep the live index in step instead of rebuilding it
@@ -145,12 +175,27 @@ class Assistant:
         request = CueRequest(user=user, task=task, scene=scene, image=image, reminders=reminders)
         return self.cue_generator.generate(request), reminders
 
-    def _plan(self, user: str, task: str, scene: Scene | None, image: Path | None,
-              cases: list[RetrievedCase], previous: list[Attempt]) -> PlanResult:
+    def _plan(
+        self,
+        user: str,
+        task: str,
+        scene: Scene | None,
+        image: Path | None,
+        cases: list[RetrievedCase],
+        previous: list[Attempt],
+    ) -> PlanResult:
         cues, reminders = self.cues_for(user, task, scene, image)
         notes = [r.text for r in reminders if r.constraint is None] if self.config.use_cues else []
-        request = PlanRequest(user=user, task=task, scene=scene, image=image, cues=cues,
-                              cases=cases, previous=previous, notes=notes)
+        request = PlanRequest(
+            user=user,
+            task=task,
+            scene=scene,
+            image=image,
+            cues=cues,
+            cases=cases,
+            previous=previous,
+            notes=notes,
+        )
         return self.planner.plan(request)
 
     def retrieve(self, user: str, task: str) -> list[RetrievedCase]:
@@ -175,8 +220,9 @@ class Assistant:
 
     def _record_plan(self, dialogue_id: str, result: PlanResult) -> None:
         text = result.error or ("" if result.valid else "; ".join(map(str, result.violations)))
-        self.store.add_turn(dialogue_id, TurnRole.ROBOT, text=text, plan=result.plan,
-                            cues=result.cues)
+        self.store.add_turn(
+            dialogue_id, TurnRole.ROBOT, text=text, plan=result.plan, cues=result.cues
+        )
 
     def _attempts(self, dialogue_id: str) -> list[Attempt]:
         attempts: list[Attempt] = []
@@ -188,7 +234,7 @@ class Assistant:
                 attempts.append(Attempt(plan=last_plan, feedback=turn.text))
         return attempts
 
-    def _last_plan(self, dialogue_id: str) -> list:  # type: ignore[type-arg]
+    def _last_plan(self, dialogue_id: str) -> list:
         plans = [t.plan for t in self.store.turns(dialogue_id) if t.role == TurnRole.ROBOT]
         return plans[-1] if plans else []
 
@@ -210,7 +256,9 @@ def _required(value: str, name: str) -> str:
 def latest_dialogue(store: Store, user: str) -> Dialogue:
     dialogue = store.latest_open_dialogue(user)
     if dialogue is None:
-        raise InputError(f"{user} has no open dialogue; run `alignbot plan --user {user} ...` first")
+        raise InputError(
+            f"{user} has no open dialogue; run `alignbot plan --user {user} ...` first"
+        )
     return dialogue
 
 

@@ -14,8 +14,21 @@ from alignbot.domain.world import WorldState
 from alignbot.types import Action, Constraint, Violation
 
 _PUT = ("putin", "puton", "putback")
-_USE = ("grab", "cut", "switchon", "putin", "puton", "putback", "open", "push", "pull", "rotate",
-        "tilt", "flip", "pointat")
+_USE = (
+    "grab",
+    "cut",
+    "switchon",
+    "putin",
+    "puton",
+    "putback",
+    "open",
+    "push",
+    "pull",
+    "rotate",
+    "tilt",
+    "flip",
+    "pointat",
+)
 
 
 def matching(world: WorldState, description: str | None) -> set[str]:
@@ -23,9 +36,7 @@ def matching(world: WorldState, description: str | None) -> set[str]:
     if not description:
         return set()
     return {
-        name
-        for name in world.objects
-        if match_score(description, name, world.tokens_of(name)) > 0
+        name for name in world.objects if match_score(description, name, world.tokens_of(name)) > 0
     }
 
 
@@ -41,7 +52,9 @@ def apply_identities(world: WorldState, constraints: Sequence[Constraint]) -> Wo
         for name in matching(world, identity.subject):
             added[name] = added.get(name, frozenset()) | frozenset(tokens(identity.obj or ""))
             if identity.instead_of:
-                extra = frozenset(tokens(identity.instead_of)) - frozenset(tokens(identity.obj or ""))
+                extra = frozenset(tokens(identity.instead_of)) - frozenset(
+                    tokens(identity.obj or "")
+                )
                 removed[name] = removed.get(name, frozenset()) | extra
     result.added_tokens = added
     result.removed_tokens = removed
@@ -74,24 +87,36 @@ def _prefer(c: Constraint, world: WorldState, steps: Sequence[Action]) -> list[V
     out = []
     for index, step in enumerate(steps):
         if step.action == "grab" and step.args[0] in pool and step.args[0] not in wanted:
-            out.append(Violation(code="constraint", step=index, message=(
-                f'"{step.args[0]}" is not {c.subject}; choose {c.subject} {_label(c, "")}')))
+            out.append(
+                Violation(
+                    code="constraint",
+                    step=index,
+                    message=(
+                        f'"{step.args[0]}" is not {c.subject}; choose {c.subject} {_label(c, "")}'
+                    ),
+                )
+            )
     return out
 
 
 def _avoid(c: Constraint, world: WorldState, steps: Sequence[Action]) -> list[Violation]:
     banned = matching(world, c.subject)
     return [
-        Violation(code="constraint", step=i,
-                  message=f'"{s.args[0]}" must not be used ({c.subject}) {_label(c, "")}')
+        Violation(
+            code="constraint",
+            step=i,
+            message=f'"{s.args[0]}" must not be used ({c.subject}) {_label(c, "")}',
+        )
         for i, s in enumerate(steps)
-        if s.action in _USE and s.args and (s.args[0] in banned
-                                            or (s.action in _PUT and s.args[1] in banned))
+        if s.action in _USE
+        and s.args
+        and (s.args[0] in banned or (s.action in _PUT and s.args[1] in banned))
     ]
 
 
-def _place(c: Constraint, world: WorldState, steps: Sequence[Action],
-           final: WorldState) -> list[Violation]:
+def _place(
+    c: Constraint, world: WorldState, steps: Sequence[Action], final: WorldState
+) -> list[Violation]:
     """Where each moved object finally rests (a stop on the way there is no breach)."""
     movers = matching(world, c.subject)
     homes = matching(world, c.obj)
@@ -103,13 +128,19 @@ def _place(c: Constraint, world: WorldState, steps: Sequence[Action],
     for item, index in sorted(last_put.items(), key=lambda pair: pair[1]):
         rest = final.place_of(item)
         if rest not in homes:
-            out.append(Violation(code="constraint", step=index, message=(
-                f'"{item}" belongs in or on {c.obj}, not "{rest}" {_label(c, "")}')))
+            out.append(
+                Violation(
+                    code="constraint",
+                    step=index,
+                    message=(f'"{item}" belongs in or on {c.obj}, not "{rest}" {_label(c, "")}'),
+                )
+            )
     return out
 
 
-def _before(c: Constraint, trace: Sequence[WorldState], steps: Sequence[Action],
-            initial: WorldState) -> list[Violation]:
+def _before(
+    c: Constraint, trace: Sequence[WorldState], steps: Sequence[Action], initial: WorldState
+) -> list[Violation]:
     subjects = matching(initial, c.subject)
     triggers = matching(initial, c.trigger_subject or c.subject)
     out = []
@@ -122,44 +153,67 @@ def _before(c: Constraint, trace: Sequence[WorldState], steps: Sequence[Action],
             effect_holds(trace[index], c.action or "", name, initial) is True for name in subjects
         )
         if not done_before:
-            out.append(Violation(code="constraint", step=index, message=(
-                f"{c.action} {c.subject} before {c.trigger} {c.trigger_subject or ''}".rstrip()
-                + f" {_label(c, '')}")))
+            out.append(
+                Violation(
+                    code="constraint",
+                    step=index,
+                    message=(
+                        f"{c.action} {c.subject} before {c.trigger} "
+                        f"{c.trigger_subject or ''}".rstrip()
+                        + f" {_label(c, '')}"
+                    ),
+                )
+            )
     return out
 
 
-def _after(c: Constraint, steps: Sequence[Action], final: WorldState,
-           initial: WorldState) -> list[Violation]:
+def _after(
+    c: Constraint, steps: Sequence[Action], final: WorldState, initial: WorldState
+) -> list[Violation]:
     subjects = matching(initial, c.subject)
     triggers = matching(initial, c.trigger_subject or c.subject)
-    last = max((i for i, s in enumerate(steps)
-                if s.action == c.trigger and set(s.args) & triggers), default=None)
+    last = max(
+        (i for i, s in enumerate(steps) if s.action == c.trigger and set(s.args) & triggers),
+        default=None,
+    )
     if last is None:
         return []
-    later = any(s.action == c.action and set(s.args) & subjects for s in steps[last + 1:])
+    later = any(s.action == c.action and set(s.args) & subjects for s in steps[last + 1 :])
     held = [effect_holds(final, c.action or "", name, initial) for name in subjects]
     if later or (held and all(h is True for h in held)):
         return []
-    return [Violation(code="constraint", step=last, message=(
-        f"after {c.trigger} {c.trigger_subject or c.subject}, {c.action} {c.subject} "
-        f"{_label(c, '')}"))]
+    return [
+        Violation(
+            code="constraint",
+            step=last,
+            message=(
+                f"after {c.trigger} {c.trigger_subject or c.subject}, {c.action} {c.subject} "
+                f"{_label(c, '')}"
+            ),
+        )
+    ]
 
 
-def _at_end(c: Constraint, steps: Sequence[Action], final: WorldState,
-            initial: WorldState) -> list[Violation]:
+def _at_end(
+    c: Constraint, steps: Sequence[Action], final: WorldState, initial: WorldState
+) -> list[Violation]:
     out = []
     for name in sorted(matching(initial, c.subject)):
         holds = effect_holds(final, c.action or "", name, initial)
         if holds is None:
             holds = any(s.action == c.action and name in s.args for s in steps)
         if not holds:
-            out.append(Violation(code="constraint", message=(
-                f'at the end, {c.action} "{name}" {_label(c, "")}')))
+            out.append(
+                Violation(
+                    code="constraint", message=(f'at the end, {c.action} "{name}" {_label(c, "")}')
+                )
+            )
     return out
 
 
-def _apart(c: Constraint, world: WorldState, steps: Sequence[Action],
-           final: WorldState) -> list[Violation]:
+def _apart(
+    c: Constraint, world: WorldState, steps: Sequence[Action], final: WorldState
+) -> list[Violation]:
     first, second = matching(world, c.subject), matching(world, c.obj)
     out = []
     for index, step in enumerate(steps):
@@ -171,9 +225,16 @@ def _apart(c: Constraint, world: WorldState, steps: Sequence[Action],
                 continue
             neighbours = set(final.contents(place)) - {item}
             if place in other or neighbours & other:
-                out.append(Violation(code="constraint", step=index, message=(
-                    f'keep "{item}" away from {c.obj if mine is first else c.subject} '
-                    f"{_label(c, '')}")))
+                out.append(
+                    Violation(
+                        code="constraint",
+                        step=index,
+                        message=(
+                            f'keep "{item}" away from {c.obj if mine is first else c.subject} '
+                            f"{_label(c, '')}"
+                        ),
+                    )
+                )
     return out
 
 

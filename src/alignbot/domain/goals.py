@@ -17,8 +17,19 @@ from alignbot.domain.matching import match_score
 from alignbot.domain.world import WorldState
 
 Predicate = Literal[
-    "at", "in", "on", "open", "closed", "switched_on", "switched_off",
-    "heated", "boiled", "cut", "brewed", "filled", "held",
+    "at",
+    "in",
+    "on",
+    "open",
+    "closed",
+    "switched_on",
+    "switched_off",
+    "heated",
+    "boiled",
+    "cut",
+    "brewed",
+    "filled",
+    "held",
 ]
 STATE_FACTS = ("heated", "boiled", "cut", "brewed", "filled")
 
@@ -45,8 +56,12 @@ class Goal(BaseModel):
     description: str = ""
 
 
-def q(text: str, quantifier: Literal["the", "any", "all"] = "the", var: str | None = None,
-      movable: bool = False) -> ObjectQuery:
+def q(
+    text: str,
+    quantifier: Literal["the", "any", "all"] = "the",
+    var: str | None = None,
+    movable: bool = False,
+) -> ObjectQuery:
     return ObjectQuery(text=text, quantifier=quantifier, var=var, movable=movable)
 
 
@@ -136,7 +151,9 @@ def unmet(world: WorldState, goal: Goal, initial: WorldState | None = None) -> l
     reference = initial or world
     options = bindings(reference, goal)
     if not options:
-        missing = [lit.target.text for lit in goal.literals if not candidates(reference, lit.target)]
+        missing = [
+            lit.target.text for lit in goal.literals if not candidates(reference, lit.target)
+        ]
         return [f'nothing in the scene matches "{text}"' for text in missing] or ["goal unmet"]
     best: list[str] | None = None
     for binding in options:
@@ -153,5 +170,7 @@ def describe_fact(predicate: str, target: str, place: str | None) -> str:
     if predicate in ("at", "in", "on"):
         relation = {"at": "in or on", "in": "in", "on": "on"}[predicate]
         return f'"{target}" is not {relation} "{place}"'
-    readable = {"switched_on": "switched on", "switched_off": "switched off"}.get(predicate, predicate)
+    readable = {"switched_on": "switched on", "switched_off": "switched off"}.get(
+        predicate, predicate
+    )
     return f'"{target}" is not {readable}'

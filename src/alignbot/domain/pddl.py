@@ -15,10 +15,26 @@ from importlib import resources
 from alignbot.domain.world import WorldState
 from alignbot.types import Action
 
-_FLAGS = ("movable", "container", "surface", "openable", "switchable", "heater", "brewer",
-          "faucet", "knife", "cuttable", "fillable")
-_FACT = {"heated": "heated", "boiled": "boiled", "cut": "sliced", "brewed": "brewed",
-         "filled": "filled"}
+_FLAGS = (
+    "movable",
+    "container",
+    "surface",
+    "openable",
+    "switchable",
+    "heater",
+    "brewer",
+    "faucet",
+    "knife",
+    "cuttable",
+    "fillable",
+)
+_FACT = {
+    "heated": "heated",
+    "boiled": "boiled",
+    "cut": "sliced",
+    "brewed": "brewed",
+    "filled": "filled",
+}
 
 
 def domain_text() -> str:
@@ -52,16 +68,25 @@ def _goal(fact: tuple[str, str, str | None], world: WorldState, ids: dict[str, s
             return "(and)"
         relation = "inside" if home[0] == "in" else "ontop"
         return f"({relation} {x} {ids[home[1]]})"
-    simple = {"in": f"(inside {x} {p})", "on": f"(ontop {x} {p})", "open": f"(opened {x})",
-              "closed": f"(not (opened {x}))", "switched_on": f"(switchedon {x})",
-              "switched_off": f"(not (switchedon {x}))", "held": f"(holding {x})"}
+    simple = {
+        "in": f"(inside {x} {p})",
+        "on": f"(ontop {x} {p})",
+        "open": f"(opened {x})",
+        "closed": f"(not (opened {x}))",
+        "switched_on": f"(switchedon {x})",
+        "switched_off": f"(not (switchedon {x}))",
+        "held": f"(holding {x})",
+    }
     if predicate in simple:
         return simple[predicate]
     return f"({_FACT[predicate]} {x})"
 
 
-def problem_text(world: WorldState, facts: Sequence[tuple[str, str, str | None]],
-                 banned: frozenset[str] = frozenset()) -> str:
+def problem_text(
+    world: WorldState,
+    facts: Sequence[tuple[str, str, str | None]],
+    banned: frozenset[str] = frozenset(),
+) -> str:
     ids = identifiers(world)
     init: list[str] = []
     for name, obj in world.objects.items():
@@ -79,13 +104,16 @@ def problem_text(world: WorldState, facts: Sequence[tuple[str, str, str | None]]
     init.append(f"(holding {ids[world.held]})" if world.held else "(handempty)")
     goals = " ".join(_goal(fact, world, ids) for fact in facts)
     objects = " ".join(sorted(ids.values()))
-    return (f"(define (problem alignbot-task) (:domain alignbot-household)\n"
-            f"  (:objects {objects} - item)\n  (:init {' '.join(sorted(init))})\n"
-            f"  (:goal (and {goals})))\n")
+    return (
+        f"(define (problem alignbot-task) (:domain alignbot-household)\n"
+        f"  (:objects {objects} - item)\n  (:init {' '.join(sorted(init))})\n"
+        f"  (:goal (and {goals})))\n"
+    )
 
 
-def actions_from_pddl(steps: Sequence[tuple[str, Sequence[str]]], world: WorldState,
-                      wait_minutes: str = "5") -> list[Action]:
+def actions_from_pddl(
+    steps: Sequence[tuple[str, Sequence[str]]], world: WorldState, wait_minutes: str = "5"
+) -> list[Action]:
     """Map PDDL plan steps back to vocabulary actions with scene names."""
     names = {ident: name for name, ident in identifiers(world).items()}
     actions = []

@@ -36,8 +36,11 @@ def _resolve(world: WorldState, plan: Sequence[Action], report: ValidationReport
     for index, step in enumerate(plan):
         resolved, problem = resolve_args(world, step)
         if resolved is None:
-            code = "unknown_action" if problem and problem.startswith("unknown action") else (
-                "unknown_object" if problem and "unknown object" in problem else "arity")
+            code = (
+                "unknown_action"
+                if problem and problem.startswith("unknown action")
+                else ("unknown_object" if problem and "unknown object" in problem else "arity")
+            )
             report.violations.append(Violation(code=code, step=index, message=problem or ""))
             ok = False
         else:
@@ -54,7 +57,9 @@ def _resolve(world: WorldState, plan: Sequence[Action], report: ValidationReport
     return ok
 
 
-def simulate(world: WorldState, steps: Sequence[Action]) -> tuple[list[WorldState], WorldState, Violation | None]:
+def simulate(
+    world: WorldState, steps: Sequence[Action]
+) -> tuple[list[WorldState], WorldState, Violation | None]:
     """Run resolved steps; stop at the first failed precondition."""
     trace: list[WorldState] = []
     state = world
@@ -89,7 +94,9 @@ def validate(
     if goal is not None:
         lacking = unmet(final, goal, initial=world)
         report.goal_met = not lacking
-        report.violations += [Violation(code="goal", message=f"goal not reached: {m}") for m in lacking]
+        report.violations += [
+            Violation(code="goal", message=f"goal not reached: {m}") for m in lacking
+        ]
     report.violations += constraint_checks.check(
         constraints, world, report.resolved_plan, final, task, trace=trace
     )

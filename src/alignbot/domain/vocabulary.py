@@ -58,6 +58,8 @@ def action_list_text() -> str:
         if spec.numeric:
             args = "<minutes>"
         else:
-            args = " ".join(f"<obj{i + 1}>" if spec.arity > 1 else "<obj>" for i in range(spec.arity))
+            args = " ".join(
+                f"<obj{i + 1}>" if spec.arity > 1 else "<obj>" for i in range(spec.arity)
+            )
         lines.append(f"{spec.name} {args}".rstrip() + f"  # {spec.summary}")
     return "\n".join(lines)

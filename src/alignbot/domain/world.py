@@ -26,7 +26,9 @@ class WorldObject:
     affordances: Affordances
     attributes: dict[str, object]
     implicit: bool = False  # a place named only as a location ("counter")
-    tokens: frozenset[str] = frozenset()  # words a description can match (name, category, attributes)
+    tokens: frozenset[str] = (
+        frozenset()
+    )  # words a description can match (name, category, attributes)
 
 
 @dataclass
@@ -40,7 +42,9 @@ class WorldState:
     held: str | None = None
     near: str | None = None
     found: set[str] = field(default_factory=set)
-    facts: set[tuple[str, str]] = field(default_factory=set)  # (heated|boiled|cut|brewed|filled, obj)
+    facts: set[tuple[str, str]] = field(
+        default_factory=set
+    )  # (heated|boiled|cut|brewed|filled, obj)
     minutes: float = 0.0
     # where each object started (putback returns it there); set once, shared by copies
     origin: dict[str, tuple[str, str]] = field(default_factory=dict)
@@ -157,9 +161,11 @@ def world_from_scene(scene: Scene) -> WorldState:
             )
             lower_names[place.lower()] = place
         if not rel:
-            rel = "in" if state.has("container", canonical) and not state.has(
-                "surface", canonical
-            ) else "on"
+            rel = (
+                "in"
+                if state.has("container", canonical) and not state.has("surface", canonical)
+                else "on"
+            )
             if state.has("openable", canonical):
                 rel = "in"
         state.location[obj.name] = (rel, canonical)
@@ -212,9 +218,17 @@ def _check(state: WorldState, action: Action) -> str | None:
             return f'"{x}" cannot be put in or on itself'
         if verb == "putin" and not state.has("container", place):
             return f'"{place}" is not a container: use puton'
-        if verb == "puton" and not state.has("surface", place) and not state.has("container", place):
+        if (
+            verb == "puton"
+            and not state.has("surface", place)
+            and not state.has("container", place)
+        ):
             return f'"{place}" is not a surface'
-        if verb in ("putin", "putback") and state.has("openable", place) and not state.is_open(place):
+        if (
+            verb in ("putin", "putback")
+            and state.has("openable", place)
+            and not state.is_open(place)
+        ):
             return f'"{place}" is closed: open ("{place}") before putting "{x}" in'
         return _need_found(state, place) or _reachable(state, place)
     if verb in ("open", "close"):

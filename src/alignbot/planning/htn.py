@@ -47,7 +47,7 @@ def _make_action(verb: str) -> Callable[..., Any]:
 
 # --- helpers ---------------------------------------------------------------------------------
 def _w(state: Any) -> WorldState:
-    return state.w  # type: ignore[no-any-return]
+    return state.w
 
 
 def _usable(state: Any, name: str) -> bool:
@@ -153,9 +153,13 @@ def g_returned(state: Any, x: str) -> list[Task]:
     home = w.origin.get(x)
     if home is None or w.location.get(x) == home:
         return []
-    return [("t_fetch", x), ("t_reach", home[1]), ("t_goto", home[1]),
-            *([("g_open", home[1])] if w.has("openable", home[1]) else []),
-            ("putback", x, home[1])]
+    return [
+        ("t_fetch", x),
+        ("t_reach", home[1]),
+        ("t_goto", home[1]),
+        *([("g_open", home[1])] if w.has("openable", home[1]) else []),
+        ("putback", x, home[1]),
+    ]
 
 
 def g_cut(state: Any, x: str) -> list[Task] | bool:
@@ -182,9 +186,14 @@ def _heat_on_stove(state: Any, x: str) -> list[Task] | bool:
         if inside and w.has("fillable", inside):
             vessel = inside
         else:
-            pots = [p for p in _first(state, "fillable") if w.has("container", p)
-                    and w.has("movable", p) and _usable(state, p)
-                    and any(k in p for k in ("pan", "pot"))]
+            pots = [
+                p
+                for p in _first(state, "fillable")
+                if w.has("container", p)
+                and w.has("movable", p)
+                and _usable(state, p)
+                and any(k in p for k in ("pan", "pot"))
+            ]
             if not pots:
                 return False
             vessel = pots[0]
@@ -249,13 +258,27 @@ def g_brewed(state: Any, x: str) -> list[Task] | bool:
 
 
 _GOAL_METHODS: dict[str, Sequence[Callable[..., Any]]] = {
-    "t_goto": [t_goto], "t_reach": [t_reach], "t_free_hand": [t_free_hand],
-    "t_fetch": [t_fetch], "t_place": [t_place], "t_close_now": [t_close_now],
+    "t_goto": [t_goto],
+    "t_reach": [t_reach],
+    "t_free_hand": [t_free_hand],
+    "t_fetch": [t_fetch],
+    "t_place": [t_place],
+    "t_close_now": [t_close_now],
     "t_heat": [_heat_self, _heat_on_stove, _heat_in_appliance],
-    "g_at": [g_at], "g_in": [g_in], "g_on": [g_on], "g_open": [g_open], "g_closed": [g_closed],
-    "g_switched_on": [g_switched_on], "g_switched_off": [g_switched_off], "g_held": [g_held],
-    "g_returned": [g_returned], "g_cut": [g_cut], "g_heated": [g_heated],
-    "g_filled": [g_filled], "g_boiled": [g_boiled], "g_brewed": [g_brewed],
+    "g_at": [g_at],
+    "g_in": [g_in],
+    "g_on": [g_on],
+    "g_open": [g_open],
+    "g_closed": [g_closed],
+    "g_switched_on": [g_switched_on],
+    "g_switched_off": [g_switched_off],
+    "g_held": [g_held],
+    "g_returned": [g_returned],
+    "g_cut": [g_cut],
+    "g_heated": [g_heated],
+    "g_filled": [g_filled],
+    "g_boiled": [g_boiled],
+    "g_brewed": [g_brewed],
 }
 
 
@@ -277,7 +300,9 @@ def goal_task(fact: tuple[str, str, str | None]) -> Task:
 
 
 def find_plan(
-    world: WorldState, facts: Sequence[tuple[str, str, str | None]], banned: frozenset[str],
+    world: WorldState,
+    facts: Sequence[tuple[str, str, str | None]],
+    banned: frozenset[str],
     timeout_ms: int = 2000,
 ) -> list[Action] | None:
     """Steps reaching ``facts`` in order from ``world``, or None when no decomposition works."""
@@ -285,9 +310,11 @@ def find_plan(
     domain = household_domain()
     state = gtpyhop.State("s", w=world, banned=banned)
     todo = [goal_task(fact) for fact in facts]
+    # GTPyhop enforces its time limit with SIGALRM, which Python allows on the main thread only
+    limit = timeout_ms if threading.current_thread() is threading.main_thread() else None
     with contextlib.redirect_stdout(io.StringIO()):
         session = gtpyhop.PlannerSession(domain=domain, verbose=0, structured_logging=False)
-        result = session.find_plan(state, todo, timeout_ms=timeout_ms)
+        result = session.find_plan(state, todo, timeout_ms=limit)
     plan = getattr(result, "plan", None)
     if not getattr(result, "success", False) or plan is None or plan is False:
         return None

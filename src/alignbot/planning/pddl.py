@@ -24,8 +24,10 @@ def _engine() -> Any:
     try:
         from unified_planning.shortcuts import OneshotPlanner, get_environment
     except ImportError:
-        raise BackendError("the pddl planner needs unified-planning and up-fast-downward: "
-                           "pip install 'alignbot[pddl]'") from None
+        raise BackendError(
+            "the pddl planner needs unified-planning and up-fast-downward: "
+            "pip install 'alignbot[pddl]'"
+        ) from None
     get_environment().credits_stream = None
     return OneshotPlanner(name="fast-downward")
 
@@ -33,18 +35,27 @@ def _engine() -> Any:
 class PddlPlanner(SymbolicPlanner):
     name: ClassVar[str] = "pddl"
 
-    def __init__(self, timeout_s: float = 30.0, **options: object) -> None:
-        super().__init__(**options)
+    def __init__(self, timeout_s: float = 30.0, **_: object) -> None:
+        super().__init__()
         self.timeout_s = timeout_s
 
-    def _plan_facts(self, world: WorldState, facts: list[Fact], banned: frozenset[str],
-                    constraints: Sequence[Constraint]) -> list[Action] | None:
+    def _plan_facts(
+        self,
+        world: WorldState,
+        facts: list[Fact],
+        banned: frozenset[str],
+        constraints: Sequence[Constraint],
+    ) -> list[Action] | None:
         del constraints  # end-state rules are already among the facts
         return solve(world, facts, banned, self.timeout_s)
 
 
-def solve(world: WorldState, facts: Sequence[Fact], banned: frozenset[str] = frozenset(),
-          timeout_s: float = 30.0) -> list[Action] | None:
+def solve(
+    world: WorldState,
+    facts: Sequence[Fact],
+    banned: frozenset[str] = frozenset(),
+    timeout_s: float = 30.0,
+) -> list[Action] | None:
     from unified_planning.engines import PlanGenerationResultStatus as Status
     from unified_planning.io import PDDLReader
 

@@ -23,23 +23,83 @@ _POLITE = re.compile(
     r"(?:go|come) and\s+|help me\s+|let's\s+|time to\s+|try to\s+)+"
 )
 # wanting something is asking for it: "I'd like a coffee" = "make/bring me a coffee"
-_WANT = re.compile(r"^(?:i(?:'d| would) (?:like|love)|i want|i need|i could use|i'll have|"
-                   r"can i (?:have|get)|may i have|get me)\s+(?P<thing>.+)$")
+_WANT = re.compile(
+    r"^(?:i(?:'d| would) (?:like|love)|i want|i need|i could use|i'll have|"
+    r"can i (?:have|get)|may i have|get me)\s+(?P<thing>.+)$"
+)
 VERBS = {
-    "put", "place", "move", "store", "keep", "set", "leave", "drop", "stash", "pack", "load",
-    "sort", "gather", "arrange", "collect", "tidy", "clear", "clean", "lock", "secure",
-    "return", "give", "bring", "hand", "get", "fetch", "serve", "pass", "grab", "take", "carry",
-    "heat", "warm", "reheat", "cook", "saute", "sautee", "fry", "roast", "bake", "steam", "boil",
-    "cut", "slice", "chop", "dice", "halve", "open", "close", "shut", "switch", "turn", "fill",
-    "make", "brew", "prepare", "toast", "organise", "organize", "pick", "throw", "childproof",
+    "put",
+    "place",
+    "move",
+    "store",
+    "keep",
+    "set",
+    "leave",
+    "drop",
+    "stash",
+    "pack",
+    "load",
+    "sort",
+    "gather",
+    "arrange",
+    "collect",
+    "tidy",
+    "clear",
+    "clean",
+    "lock",
+    "secure",
+    "return",
+    "give",
+    "bring",
+    "hand",
+    "get",
+    "fetch",
+    "serve",
+    "pass",
+    "grab",
+    "take",
+    "carry",
+    "heat",
+    "warm",
+    "reheat",
+    "cook",
+    "saute",
+    "sautee",
+    "fry",
+    "roast",
+    "bake",
+    "steam",
+    "boil",
+    "cut",
+    "slice",
+    "chop",
+    "dice",
+    "halve",
+    "open",
+    "close",
+    "shut",
+    "switch",
+    "turn",
+    "fill",
+    "make",
+    "brew",
+    "prepare",
+    "toast",
+    "organise",
+    "organize",
+    "pick",
+    "throw",
+    "childproof",
 }
 GENERIC = {"thing", "item", "stuff", "everything", "object", "belonging", "tool", "all"}
 PARTICLES = ("away", "back", "up", "together", "out", "down", "over", "there", "too", "again")
 _ANY = ("a ", "an ", "some ", "something ", "any ", "one ", "another ")
 _ALL = ("all the ", "all of the ", "all ", "every ", "each ", "both ")
 _DETERMINERS = re.compile(r"^(?:the|my|our|your|this|that|these|those)\s+")
-_WHERE = re.compile(r"^(?P<what>.+?)\s+(?:from|on|off|in|inside|at|near|by)\s+(?:the\s+)?"
-                    r"(?P<where>.+)$")
+_WHERE = re.compile(
+    r"^(?P<what>.+?)\s+(?:from|on|off|in|inside|at|near|by)\s+(?:the\s+)?"
+    r"(?P<where>.+)$"
+)
 
 
 def normalise(task: str) -> str:
@@ -47,15 +107,21 @@ def normalise(task: str) -> str:
     text = re.sub(r"[.!?]+$", "", text).strip()
     text = re.sub(r",?\s*\bplease\b,?", " ", text)
     text = re.sub(r"\b(?:for me|for us|for him|for her|for them)\b", " ", text)
-    text = re.sub(r"\bsomething (?:cold |nice |good |hot )?to (drink|eat)\b",
-                  lambda m: "a drink" if m.group(1) == "drink" else "a snack", text)
+    text = re.sub(
+        r"\bsomething (?:cold |nice |good |hot )?to (drink|eat)\b",
+        lambda m: "a drink" if m.group(1) == "drink" else "a snack",
+        text,
+    )
     return " ".join(text.split()).strip(" ,")
 
 
 def clauses(text: str) -> list[str]:
     """Split into clauses that each start with a verb; context statements are kept apart."""
-    parts = re.split(r"\s*;\s*|\s*,\s*(?:and\s+)?(?:then\s+)?|\s+(?:and then|then|after that|"
-                     r"afterwards)\s+", text)
+    parts = re.split(
+        r"\s*;\s*|\s*,\s*(?:and\s+)?(?:then\s+)?|\s+(?:and then|then|after that|"
+        r"afterwards)\s+",
+        text,
+    )
     found: list[str] = []
     for part in parts:
         pieces = re.split(r"\s+and\s+(?=(?:then\s+)?(?:" + "|".join(sorted(VERBS)) + r")\b)", part)
@@ -67,7 +133,7 @@ def clauses(text: str) -> list[str]:
 
 
 def is_context(clause: str) -> bool:
-    """"I'm thirsty", "the kids are coming": said around a request, not a request."""
+    """ "I'm thirsty", "the kids are coming": said around a request, not a request."""
     first = clause.split()[0] if clause.split() else ""
     return first not in VERBS and not _WANT.match(clause)
 
@@ -114,10 +180,10 @@ def read_phrase(phrase: str, world: WorldState) -> Phrase:
     phrase = re.sub(r"^(?:a |some )?(?:slice|piece|cup|glass|bottle|can) of ", "", phrase)
     for prefix in _ALL:
         if phrase.startswith(prefix):
-            return Phrase(_DETERMINERS.sub("", phrase[len(prefix):]), "all", source)
+            return Phrase(_DETERMINERS.sub("", phrase[len(prefix) :]), "all", source)
     for prefix in _ANY:
         if phrase.startswith(prefix):
-            return Phrase(re.sub(r"^something ", "", phrase[len(prefix):]), "any", source)
+            return Phrase(re.sub(r"^something ", "", phrase[len(prefix) :]), "any", source)
     bare = _DETERMINERS.sub("", phrase)
     words = bare.split()
     plural = bool(words) and singular(words[-1]) != words[-1] and not words[-1].endswith("ss")
@@ -125,7 +191,7 @@ def read_phrase(phrase: str, world: WorldState) -> Phrase:
 
 
 def names_a_category(world: WorldState, text: str) -> bool:
-    """"the fruit", "the cutlery": a word for several objects, not the name of one."""
+    """ "the fruit", "the cutlery": a word for several objects, not the name of one."""
     wanted = set(tokens(text))
     if not wanted:
         return False
@@ -135,7 +201,7 @@ def names_a_category(world: WorldState, text: str) -> bool:
 
 
 def generic_items(phrase: Phrase, world: WorldState, exclude: str | None) -> list[str] | None:
-    """"the sharp things (on the table)": the movable objects with those qualities; None if
+    """ "the sharp things (on the table)": the movable objects with those qualities; None if
     the phrase names something specific."""
     words = [singular(w) for w in re.findall(r"[a-z]+", phrase.text)]
     if not words or words[-1] not in GENERIC:
@@ -153,4 +219,4 @@ def generic_items(phrase: Phrase, world: WorldState, exclude: str | None) -> lis
 
 
 def to_query(phrase: Phrase, movable: bool) -> ObjectQuery:
-    return ObjectQuery(text=phrase.text, quantifier=phrase.quantifier, movable=movable)  # type: ignore[arg-type]
+    return ObjectQuery(text=phrase.text, quantifier=phrase.quantifier, movable=movable)

@@ -28,8 +28,13 @@ from alignbot.types import Action, Constraint, PlanResult, RetrievedCase
 logger = logging.getLogger(__name__)
 
 Fact = tuple[str, str, str | None]
-_EFFECT_FACT = {"switchoff": "switched_off", "close": "closed", "switchon": "switched_on",
-                "open": "open", "putback": "returned"}
+_EFFECT_FACT = {
+    "switchoff": "switched_off",
+    "close": "closed",
+    "switchon": "switched_on",
+    "open": "open",
+    "putback": "returned",
+}
 _MAX_BINDINGS = 12
 
 
@@ -47,8 +52,10 @@ def placement_for(world: WorldState, constraints: Sequence[Constraint]) -> Place
             subjects = matching(world, rule.subject)
             if name in subjects:
                 return homes[0]
-            if fallback is None and category and any(
-                world.objects[s].category == category for s in subjects if s != name
+            if (
+                fallback is None
+                and category
+                and any(world.objects[s].category == category for s in subjects if s != name)
             ):
                 fallback = homes[0]
         return fallback
@@ -72,7 +79,11 @@ def _binding_cost(binding: Binding, world: WorldState, constraints: Sequence[Con
             cost -= 2 * len(chosen & homes)
             cost += 5 * len(chosen & matching(world, c.instead_of))
         elif c.type == "keep_apart":
-            cost += 20 * len(chosen & matching(world, c.obj)) * bool(chosen & matching(world, c.subject))
+            cost += (
+                20
+                * len(chosen & matching(world, c.obj))
+                * bool(chosen & matching(world, c.subject))
+            )
     return cost
 
 
@@ -86,8 +97,9 @@ def _end_facts(world: WorldState, constraints: Sequence[Constraint]) -> list[Fac
     return facts
 
 
-def _after_facts(world: WorldState, steps: Sequence[Action], constraints: Sequence[Constraint],
-                 final: WorldState) -> list[Fact]:
+def _after_facts(
+    world: WorldState, steps: Sequence[Action], constraints: Sequence[Constraint], final: WorldState
+) -> list[Fact]:
     """require_after: the plan did the trigger, so the follow-up's effect must hold at the end."""
     facts: list[Fact] = []
     for c in constraints:
@@ -116,13 +128,20 @@ def _goal_from_case(cases: Sequence[RetrievedCase], world: WorldState) -> list[F
         else:
             _, final, failure = simulate(world, steps)
             if failure is None and steps:
-                facts: list[Fact] = [("at", x, p) for x, (_, p) in final.location.items()
-                                     if world.location.get(x, (None, None))[1] != p]
+                facts: list[Fact] = [
+                    ("at", x, p)
+                    for x, (_, p) in final.location.items()
+                    if world.location.get(x, (None, None))[1] != p
+                ]
                 facts += [(f, x, None) for f, x in sorted(final.facts - world.facts)]
                 facts += [("open", x, None) for x in sorted(final.opened - world.opened)]
                 facts += [("closed", x, None) for x in sorted(world.opened - final.opened)]
-                facts += [("switched_on", x, None) for x in sorted(final.switched_on - world.switched_on)]
-                facts += [("switched_off", x, None) for x in sorted(world.switched_on - final.switched_on)]
+                facts += [
+                    ("switched_on", x, None) for x in sorted(final.switched_on - world.switched_on)
+                ]
+                facts += [
+                    ("switched_off", x, None) for x in sorted(world.switched_on - final.switched_on)
+                ]
                 if facts:
                     return facts
     return []
@@ -137,8 +156,13 @@ class SymbolicPlanner:
         self.timeout_ms = timeout_ms
 
     def plan(self, request: PlanRequest) -> PlanResult:
-        result = PlanResult(user=request.user, task=request.task, cues=request.cues,
-                            cases=request.cases, planner=self.name)
+        result = PlanResult(
+            user=request.user,
+            task=request.task,
+            cues=request.cues,
+            cases=request.cases,
+            planner=self.name,
+        )
         if request.scene is None or not request.scene.objects:
             result.error = "the symbolic planner needs a scene: pass --scene FILE with the objects"
             return result
@@ -154,17 +178,27 @@ class SymbolicPlanner:
                 return result
             return self._finish(result, world, [facts], None, constraints)
         options = sorted(bindings(world, goal), key=lambda b: _binding_cost(b, world, constraints))
-        groundings = [ground(world, goal, b) for b in options[:_MAX_BINDINGS]] or [ground(world, goal, {})]
+        groundings = [ground(world, goal, b) for b in options[:_MAX_BINDINGS]] or [
+            ground(world, goal, {})
+        ]
         return self._finish(result, world, groundings, goal, constraints)
 
-    def _finish(self, result: PlanResult, world: WorldState, groundings: list[list[Fact]],
-                goal: Goal | None, constraints: Sequence[Constraint]) -> PlanResult:
+    def _finish(
+        self,
+        result: PlanResult,
+        world: WorldState,
+        groundings: list[list[Fact]],
+        goal: Goal | None,
+        constraints: Sequence[Constraint],
+    ) -> PlanResult:
         best: tuple[list[Action], ValidationReport] | None = None
-        banned = frozenset().union(*(matching(world, c.subject) for c in constraints
-                                     if c.type == "avoid"))
+        banned = frozenset().union(
+            *(matching(world, c.subject) for c in constraints if c.type == "avoid")
+        )
         for facts in groundings:
-            steps = self._plan_facts(world, facts + _end_facts(world, constraints), banned,
-                                     constraints)
+            steps = self._plan_facts(
+                world, facts + _end_facts(world, constraints), banned, constraints
+            )
             if steps is None:
                 continue
             plan = [*steps, Action(action="done")]
@@ -182,8 +216,13 @@ class SymbolicPlanner:
         result.violations = report.violations
         return result
 
-    def _plan_facts(self, world: WorldState, facts: list[Fact], banned: frozenset[str],
-                    constraints: Sequence[Constraint]) -> list[Action] | None:
+    def _plan_facts(
+        self,
+        world: WorldState,
+        facts: list[Fact],
+        banned: frozenset[str],
+        constraints: Sequence[Constraint],
+    ) -> list[Action] | None:
         steps = find_plan(world, facts, banned, self.timeout_ms)
         if steps is None:
             return None

@@ -33,6 +33,7 @@ from alignbot.planning.phrases import (
 
 Placement = Callable[[str], str | None]  # object name -> where this member wants it, if known
 
+
 @dataclass
 class TaskReading:
     """The goal read from a request, and anything that kept it from being complete."""
@@ -60,8 +61,9 @@ class _Reader:
         self.securing = False  # "make it safe", "lock away": stored things are shut in
 
     # -- object phrases --------------------------------------------------------------------
-    def objects(self, text: str, exclude: str | None = None, collective: bool = False,
-                movable: bool = True) -> list[ObjectQuery]:
+    def objects(
+        self, text: str, exclude: str | None = None, collective: bool = False, movable: bool = True
+    ) -> list[ObjectQuery]:
         """Queries for an object phrase; ``collective``: a category word means all of them."""
         text = strip_particles(text.strip())
         if text in ("it", "them", "that", "this", "those", "these") and self.last_object:
@@ -75,12 +77,19 @@ class _Reader:
                     self.problems.append(f'there is nothing to move for "{item}"')
                 queries += [ObjectQuery(text=name) for name in generic]
                 continue
-            if collective and phrase.quantifier == "the" and names_a_category(self.world, phrase.text):
+            if (
+                collective
+                and phrase.quantifier == "the"
+                and names_a_category(self.world, phrase.text)
+            ):
                 phrase.quantifier = "all"
             query = to_query(phrase, movable)
             if phrase.source is not None and query.quantifier == "all":
-                queries += [ObjectQuery(text=n) for n in candidates(self.world, query)
-                            if self.world.place_of(n) == phrase.source]
+                queries += [
+                    ObjectQuery(text=n)
+                    for n in candidates(self.world, query)
+                    if self.world.place_of(n) == phrase.source
+                ]
             else:
                 queries.append(query)
         if queries:
@@ -90,17 +99,23 @@ class _Reader:
     def place(self, text: str) -> ObjectQuery:
         phrase = read_phrase(text, self.world)
         quantifier = "any" if phrase.quantifier == "all" else phrase.quantifier
-        return ObjectQuery(text=phrase.text, quantifier=quantifier)  # type: ignore[arg-type]
+        return ObjectQuery(text=phrase.text, quantifier=quantifier)
 
     def add(self, predicate: str, target: ObjectQuery, place: ObjectQuery | None = None) -> None:
-        self.literals.append(GoalLiteral(predicate=predicate, target=target, place=place))  # type: ignore[arg-type]
+        self.literals.append(GoalLiteral(predicate=predicate, target=target, place=place))
 
     def serve_place(self, phrase: str | None) -> ObjectQuery | None:
         if phrase:
             return self.place(phrase)
         names = sorted(self.world.objects)
-        for preferred in ("dining table", "coffee table", "kitchen table", "table", "counter",
-                          "desk"):
+        for preferred in (
+            "dining table",
+            "coffee table",
+            "kitchen table",
+            "table",
+            "counter",
+            "desk",
+        ):
             for name in names:
                 if preferred in name.lower():
                     return ObjectQuery(text=name)
@@ -132,16 +147,23 @@ def default_home(world: WorldState, name: str) -> str | None:
     for place, obj in world.objects.items():
         if place == name or "container" not in obj.affordances or "heater" in obj.affordances:
             continue
-        company = sum(1 for other in world.contents(place)
-                      if other != name and world.objects[other].category == category)
+        company = sum(
+            1
+            for other in world.contents(place)
+            if other != name and world.objects[other].category == category
+        )
         if company and (best is None or company > best[0]):
             best = (company, place)
     if best is not None:
         return best[1]
     # else a plain receptacle (bowl, basket, box), not a pot or a cup
-    receptacles = sorted(p for p, o in world.objects.items() if p != name
-                         and {"container", "movable"} <= o.affordances.flags
-                         and not {"fillable", "heater"} & o.affordances.flags)
+    receptacles = sorted(
+        p
+        for p, o in world.objects.items()
+        if p != name
+        and {"container", "movable"} <= o.affordances.flags
+        and not {"fillable", "heater"} & o.affordances.flags
+    )
     return receptacles[0] if receptacles else None
 
 
@@ -197,7 +219,7 @@ def _put_away(r: _Reader, m: re.Match[str]) -> None:
 
 
 def _mention(r: _Reader, m: re.Match[str]) -> None:
-    """"pick up the toys (and put them ...)": a means, not a goal; it names what "them" is."""
+    """ "pick up the toys (and put them ...)": a means, not a goal; it names what "them" is."""
     r.objects(m.group("obj"), collective=True)
 
 
@@ -205,6 +227,7 @@ def _state(predicate: str) -> Callable[[_Reader, re.Match[str]], None]:
     def handler(r: _Reader, m: re.Match[str]) -> None:
         for query in r.objects(m.group("obj"), movable=False):
             r.add(predicate, query)
+
     return handler
 
 
@@ -254,33 +277,74 @@ def _secure(r: _Reader, m: re.Match[str]) -> None:
 
 
 _OBJ = r"(?P<obj>.+?)"
-_PUT_VERBS = (r"put|place|move|store|keep|set|leave|drop|stash|pack|load|sort|gather|arrange|"
-              r"collect|tidy|clear|clean|lock|secure|return|pick up|throw|organi[sz]e")
+_PUT_VERBS = (
+    r"put|place|move|store|keep|set|leave|drop|stash|pack|load|sort|gather|arrange|"
+    r"collect|tidy|clear|clean|lock|secure|return|pick up|throw|organi[sz]e"
+)
 _CLAUSES: list[tuple[re.Pattern[str], Callable[[_Reader, re.Match[str]], None]]] = [
-    (re.compile(r"^(?:make|brew|prepare|pour)(?: me| us)? (?:a |some |the )?(?:cup of |mug of )?"
-                r"coffee(?: (?:in|into) (?P<cup>.+))?$"), _coffee),
+    (
+        re.compile(
+            r"^(?:make|brew|prepare|pour)(?: me| us)? (?:a |some |the )?(?:cup of |mug of )?"
+            r"coffee(?: (?:in|into) (?P<cup>.+))?$"
+        ),
+        _coffee,
+    ),
     (re.compile(r"^(?:make|prepare)(?: me| us)? (?:some |a )?toast(?P<obj>)$"), _toast),
     (re.compile(r"^toast (?P<obj>.+)$"), _toast),
     (re.compile(r"^boil (?:some )?water(?: (?:in|with) (?P<vessel>.+))?$"), _boil),
     (re.compile(r"^boil (?P<vessel>.+?)(?: of water)?$"), _boil),
-    (re.compile(r"^(?P<verb>" + _PUT_VERBS + r")\s+(?:away\s+|up\s+)?" + _OBJ
-                + r"\s+(?:(?:away|back|up|together|out)\s+)?(?P<rel>into|inside of|inside|in|onto|"
-                r"on top of|on|to)\s+(?P<place>.+)$"), _put),
-    (re.compile(r"^(?P<verb>take|bring|carry)\s+" + _OBJ + r"\s+(?:back\s+)?(?P<rel>to|into|in)\s+"
-                r"(?P<place>(?!me\b).+)$"), _put),
+    (
+        re.compile(
+            r"^(?P<verb>"
+            + _PUT_VERBS
+            + r")\s+(?:away\s+|up\s+)?"
+            + _OBJ
+            + r"\s+(?:(?:away|back|up|together|out)\s+)?(?P<rel>into|inside of|inside|in|onto|"
+            r"on top of|on|to)\s+(?P<place>.+)$"
+        ),
+        _put,
+    ),
+    (
+        re.compile(
+            r"^(?P<verb>take|bring|carry)\s+" + _OBJ + r"\s+(?:back\s+)?(?P<rel>to|into|in)\s+"
+            r"(?P<place>(?!me\b).+)$"
+        ),
+        _put,
+    ),
     (re.compile(r"^(?:pick up|grab|take|lift)\s+" + _OBJ + r"$"), _mention),
-    (re.compile(r"^(?:secure|childproof|make)\b.*\b(?:safe|secure|childproof)\b.*$|^secure$"),
-     _secure),
+    (
+        re.compile(r"^(?:secure|childproof|make)\b.*\b(?:safe|secure|childproof)\b.*$|^secure$"),
+        _secure,
+    ),
     (re.compile(r"^(?:put|tidy|clear|clean|pack|store)\s+(?:away|up)\s*(?P<obj>.*)$"), _put_away),
     (re.compile(r"^(?:put|tidy|clear|clean|pick)\s+(?P<obj>.+?)\s+(?:away|up)$"), _put_away),
-    (re.compile(r"^(?:organi[sz]e|tidy|arrange|sort|declutter|clear|clean)\s*(?:up\s+)?"
-                r"(?P<obj>.*)$"), _put_away),
-    (re.compile(r"^(?:give|bring|hand|get|fetch|serve|pass|grab)\s+(?:(?:me|us|him|her|them)\s+)?"
-                + _OBJ + r"(?:\s+(?:to|on|onto)\s+(?P<place>.+))?$"), _give),
-    (re.compile(r"^(?:heat|warm|reheat)(?: up)?\s+" + _OBJ + r"(?: up)?(?: (?:on|in) .+)?$"),
-     _state("heated")),
-    (re.compile(r"^(?P<verb>cook|saute|sautee|fry|stir-fry|stir fry|roast|bake|steam)\s+" + _OBJ
-                + r"(?:\s+(?:in|on)\s+(?P<vessel>.+))?$"), _cook),
+    (
+        re.compile(
+            r"^(?:organi[sz]e|tidy|arrange|sort|declutter|clear|clean)\s*(?:up\s+)?"
+            r"(?P<obj>.*)$"
+        ),
+        _put_away,
+    ),
+    (
+        re.compile(
+            r"^(?:give|bring|hand|get|fetch|serve|pass|grab)\s+(?:(?:me|us|him|her|them)\s+)?"
+            + _OBJ
+            + r"(?:\s+(?:to|on|onto)\s+(?P<place>.+))?$"
+        ),
+        _give,
+    ),
+    (
+        re.compile(r"^(?:heat|warm|reheat)(?: up)?\s+" + _OBJ + r"(?: up)?(?: (?:on|in) .+)?$"),
+        _state("heated"),
+    ),
+    (
+        re.compile(
+            r"^(?P<verb>cook|saute|sautee|fry|stir-fry|stir fry|roast|bake|steam)\s+"
+            + _OBJ
+            + r"(?:\s+(?:in|on)\s+(?P<vessel>.+))?$"
+        ),
+        _cook,
+    ),
     (re.compile(r"^(?:cut|slice|chop|dice|halve)(?: up)?\s+" + _OBJ + r"(?: up)?$"), _state("cut")),
     (re.compile(r"^(?:open)\s+" + _OBJ + r"$"), _state("open")),
     (re.compile(r"^(?:close|shut)\s+" + _OBJ + r"$"), _state("closed")),
@@ -312,5 +376,7 @@ def read_task(task: str, world: WorldState, placement: Placement | None = None) 
         for query in (literal.target, literal.place):
             if query is not None and not candidates(world, query):
                 reader.problems.append(f'nothing in the scene matches "{query.text}"')
-    return TaskReading(goal=Goal(literals=reader.literals, description=task),
-                       problems=list(dict.fromkeys(reader.problems)))
+    return TaskReading(
+        goal=Goal(literals=reader.literals, description=task),
+        problems=list(dict.fromkeys(reader.problems)),
+    )

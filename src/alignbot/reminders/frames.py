@@ -16,6 +16,7 @@ from alignbot.reminders.lexicon import (
     PLACE_VERBS,
     RECIPIENTS,
     USE_VERBS,
+    phrase_set,
     word_set,
 )
 from alignbot.reminders.modifiers import plural_np, scope_phrase
@@ -138,13 +139,8 @@ def _cook_frame(
     return [preference(target, None, None, [*mods, Modifier("when", scope=scope)])]
 
 
-COOKING_VERBS = frozenset(w for w in FAMILIES["cooking"][1] if not w.endswith("ing")) - {
-    "dinner",
-    "lunch",
-    "breakfast",
-    "meal",
-    "soup",
-}
+_MEALS = word_set("dinner lunch breakfast meal soup")
+COOKING_VERBS = frozenset(w for w in FAMILIES["cooking"][1] if not w.endswith("ing")) - _MEALS
 _NOT_AN_OBJECT = word_set(
     "for please only is are was goes go should must belongs belong lives stays and or not "
     "instead rather with in on too as would will can"
@@ -160,13 +156,11 @@ def _noun_use(words: list[str]) -> bool:
 
 def _is_action_use(verb: str, rest: list[str], mods: list[Modifier], flags: set[str]) -> bool:
     """ "take"/"grab"/"get" are robot actions in a rule about order, a choice otherwise."""
-    if verb not in {"take", "grab", "get", "pick", "open"}:
+    if verb not in {"take", "grab", "get", "pick"}:
         return True
     particle, _ = take_particle(rest, set(ACTION_VERBS[verb]) - {""})
     if verb == "get" and rest[:1] and (rest[0] in RECIPIENTS or rest[0] in {"my", "his", "her"}):
         return False  # "get me a drink": a transfer
-    if verb == "open":
-        return True
     ordered = any(
         m.is_before or (m.connective in AFTER_LIKE and (m.trigger or m.end)) for m in mods
     )
@@ -229,7 +223,7 @@ def _choice(phrase: Phrase, mods: list[Modifier], ctx: Context, flags: set[str])
     instead = clean_np(phrase.contrast())
     if held.split()[-1:] and held.split()[-1] in _VESSELS:
         # "bring me my tea in the blue cup": the preference is the cup, when giving tea
-        mods = [*mods, Modifier("when", scope=scope_phrase("give", _plural(subject)))]
+        mods = [*mods, Modifier("when", scope=scope_phrase("give", plural_np(subject)))]
         subject = held
     return [
         preference(
@@ -239,10 +233,6 @@ def _choice(phrase: Phrase, mods: list[Modifier], ctx: Context, flags: set[str])
 
 
 _VESSELS = word_set("cup mug glass bowl plate tumbler saucer tray thermos flask bottle jar dish")
-
-
-def _plural(np: str) -> str:
-    return plural_np(np)
 
 
 def preference(
@@ -323,6 +313,12 @@ def place_frame(
     return []
 
 
+_AWAY = phrase_set(
+    "away from, out of, off, from, separate from, far from, apart from, "
+    "separately from, out of reach of"
+)
+
+
 def keep_frame(
     rest: list[str], mods: list[Modifier], ctx: Context, flags: set[str]
 ) -> list[Reading]:
@@ -336,19 +332,7 @@ def keep_frame(
     if apart:
         words = words[:-1]
     phrase = split_phrase(words, keep_with=True)
-    away = phrase.first(
-        {
-            "away from",
-            "out of",
-            "off",
-            "from",
-            "separate from",
-            "far from",
-            "apart from",
-            "separately from",
-            "out of reach of",
-        }
-    )
+    away = phrase.first(_AWAY)
     subject = resolve(clean_np(phrase.text()), ctx)
     if apart and not away and " and " in subject:
         first, second = subject.split(" and ", 1)

@@ -203,6 +203,8 @@ def derive_choice(subject: str) -> str | None:
     head = head_noun(subject)
     if not head or head == "one":
         return None
+    if len(subject.split()) == 1 and head in CATEGORY_OF:
+        return CATEGORY_OF[head]  # "tea" is chosen among drinks, "green tea" among teas
     if head in CATEGORIES:
         return head
     if len(subject.split()) > 1:
@@ -240,9 +242,14 @@ def resolve_one(np: str, referent: str | None) -> str:
     return np[: -len("one")] + head
 
 
-def ground(np: str, scene: Scene | None) -> str:
-    """The scene object a specific description names, or the description itself."""
+def ground(np: str, scene: Scene | None, bare_nouns: bool = True) -> str:
+    """The scene object a specific description names, or the description itself.
+
+    Without ``bare_nouns`` a one-word description ("apples", "milk") stays as general as it
+    was said: what is placed or chosen is often a kind of thing, where it goes is one place."""
     if scene is None or not np or is_category(np) or np in GENERIC_THINGS:
+        return np
+    if len(np.split()) == 1 and not bare_nouns:
         return np
     scored = []
     for obj in scene.objects:

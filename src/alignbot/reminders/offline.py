@@ -25,7 +25,7 @@ from alignbot.reminders.kinds import detect_kind
 from alignbot.reminders.lexicon import CATEGORIES, CATEGORY_OF, COLOURS, OBJECT_NOUNS
 from alignbot.reminders.morph import singular_word
 from alignbot.reminders.normalize import normalise, sentences
-from alignbot.reminders.nouns import ground, is_pronoun, is_recipient
+from alignbot.reminders.nouns import derive_choice, ground, is_pronoun, is_recipient
 from alignbot.reminders.readings import Context, Reading
 from alignbot.reminders.realize import realize
 from alignbot.types import Constraint, ReminderKind, Scene
@@ -153,13 +153,16 @@ def _finish(reading: Reading | None, scene: Scene | None) -> Reading | None:
     if reading.type != "identify" and reading.instead_of in {reading.subject, reading.obj}:
         reading = reading.with_(instead_of=None)
     if scene is not None:
+        specific = reading.type.startswith("require")  # the appliance or container itself
         reading = reading.with_(
-            subject=ground(reading.subject, scene),
-            obj=ground(reading.obj, scene)
-            if reading.obj and reading.type != "prefer"
+            subject=ground(reading.subject, scene, bare_nouns=specific),
+            obj=ground(reading.obj, scene)  # a place or an appliance; not an identity or a kind
+            if reading.obj and reading.type not in {"prefer", "identify"}
             else reading.obj,
             trigger_subject=ground(reading.trigger_subject, scene)
             if reading.trigger_subject
             else None,
         )
+        if reading.type == "prefer" and reading.obj is None:  # "the black one" -> a cola
+            reading = reading.with_(obj=derive_choice(reading.subject))
     return reading
