@@ -76,6 +76,11 @@ def effect_holds(state: WorldState, action: str, name: str, initial: WorldState)
     return None
 
 
+def _trigger_objects(world: WorldState, c: Constraint) -> set[str] | None:
+    """The objects whose ``trigger`` step sets the rule off; None: any ("before cutting")."""
+    return matching(world, c.trigger_subject) if c.trigger_subject else None
+
+
 def _label(constraint: Constraint, fallback: str) -> str:
     return f"({constraint.describe()})" if constraint else fallback
 
@@ -142,10 +147,10 @@ def _before(
     c: Constraint, trace: Sequence[WorldState], steps: Sequence[Action], initial: WorldState
 ) -> list[Violation]:
     subjects = matching(initial, c.subject)
-    triggers = matching(initial, c.trigger_subject or c.subject)
+    triggers = _trigger_objects(initial, c)
     out = []
     for index, step in enumerate(steps):
-        if step.action != c.trigger or not set(step.args) & triggers:
+        if step.action != c.trigger or (triggers is not None and not set(step.args) & triggers):
             continue
         done_before = any(
             s.action == c.action and set(s.args) & subjects for s in steps[:index]
@@ -171,9 +176,9 @@ def _after(
     c: Constraint, steps: Sequence[Action], final: WorldState, initial: WorldState
 ) -> list[Violation]:
     subjects = matching(initial, c.subject)
-    triggers = matching(initial, c.trigger_subject or c.subject)
+    triggers = _trigger_objects(initial, c)
     last = max(
-        (i for i, s in enumerate(steps) if s.action == c.trigger and set(s.args) & triggers),
+        (i for i, s in enumerate(steps) if s.action == c.trigger and (triggers is None or set(s.args) & triggers)),
         default=None,
     )
     if last is None:

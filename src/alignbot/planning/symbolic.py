@@ -105,8 +105,9 @@ def _after_facts(
     for c in constraints:
         if c.type != "require_after" or c.action not in _EFFECT_FACT:
             continue
-        triggers = matching(world, c.trigger_subject or c.subject)
-        if not any(s.action == c.trigger and set(s.args) & triggers for s in steps):
+        triggers = matching(world, c.trigger_subject) if c.trigger_subject else None
+        if not any(s.action == c.trigger and (triggers is None or set(s.args) & triggers)
+                   for s in steps):
             continue
         for name in sorted(matching(world, c.subject)):
             if effect_holds(final, c.action, name, world) is False:

@@ -83,6 +83,10 @@ def experiencer(text: str, mods: list[Modifier], ctx: Context) -> list[Reading] 
     if verb is None:
         return []
     body = " ".join(words[1:]).removeprefix("for ")
+    # "I prefer the plastic cup to the blue cup": "to" compares here, it is no destination
+    compared = re.match(r"^(.+?) (?:to|over) (.+)$", body) if verb == "prefer" else None
+    if compared and not negated:
+        return _prefer(compared.group(1), compared.group(2), mods, ctx)
     if verb in {"keep", "store", "put"} or (
         verb in {"like", "want", "prefer"} and _has_place(body, ctx)
     ):
