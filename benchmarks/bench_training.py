@@ -34,8 +34,14 @@ from alignbot.training.schedule import TrainConfig
 from alignbot.training.trainer import train
 from alignbot.types import Reminder, ReminderKind, TurnRole
 
-DEFAULT_TASKS = ["appleInFridge", "givesomethingdrink", "putthingsdrawer", "boilWater",
-                 "putFruitsBowl", "givesnacks"]
+DEFAULT_TASKS = [
+    "appleInFridge",
+    "givesomethingdrink",
+    "putthingsdrawer",
+    "boilWater",
+    "putFruitsBowl",
+    "givesnacks",
+]
 
 
 def fill_store(store: Store, suite: Suite, tasks: list[str], per_task: int, seed: int) -> int:
@@ -50,20 +56,31 @@ def fill_store(store: Store, suite: Suite, tasks: list[str], per_task: int, seed
                     for rule in member.rules_for(task_id):
                         said = rng.choice(rule.phrasings)
                         turn = store.add_turn(dialogue.id, TurnRole.USER, text=said)
-                        reading = interpreter.interpret(said, user=member.name, task=text,
-                                                        scene=scenario.scene)
-                        store.add_reminder(Reminder(
-                            id="", user=member.name, text=said, cue=reading.cue or said,
-                            kind=reading.kind if reading.kind != ReminderKind.UNKNOWN
-                            else ReminderKind(rule.kind), constraint=reading.constraint,
-                            task=text, turn_id=turn.id))
+                        reading = interpreter.interpret(
+                            said, user=member.name, task=text, scene=scenario.scene
+                        )
+                        store.add_reminder(
+                            Reminder(
+                                id="",
+                                user=member.name,
+                                text=said,
+                                cue=reading.cue or said,
+                                kind=reading.kind
+                                if reading.kind != ReminderKind.UNKNOWN
+                                else ReminderKind(rule.kind),
+                                constraint=reading.constraint,
+                                task=text,
+                                turn_id=turn.id,
+                            )
+                        )
                         count += 1
                 store.close_dialogue(dialogue.id, "approved")
     return count
 
 
-def evaluate(store: Store, suite: Suite, tasks: list[str], per_task: int,
-             methods: dict[str, CueGenerator]) -> dict[str, tuple[Accuracy, float]]:
+def evaluate(
+    store: Store, suite: Suite, tasks: list[str], per_task: int, methods: dict[str, CueGenerator]
+) -> dict[str, tuple[Accuracy, float]]:
     """Each method's accuracy on the evaluation scenarios, and its seconds per request."""
     scores: dict[str, list[Any]] = {name: [] for name in methods}
     seconds = dict.fromkeys(methods, 0.0)
@@ -72,17 +89,21 @@ def evaluate(store: Store, suite: Suite, tasks: list[str], per_task: int,
         for scenario in suite.scenarios("eval", task_id, per_task):
             for member in suite.members():
                 reminders = store.reminders(member.name)
-                reference = consolidate([r for r in reminders if norm_task(r.task) ==
-                                         norm_task(text)])
-                request = CueRequest(user=member.name, task=text, scene=scenario.scene,
-                                     reminders=reminders)
+                reference = consolidate(
+                    [r for r in reminders if norm_task(r.task) == norm_task(text)]
+                )
+                request = CueRequest(
+                    user=member.name, task=text, scene=scenario.scene, reminders=reminders
+                )
                 for name, method in methods.items():
                     started = time.perf_counter()
                     cues = method.generate(request)
                     seconds[name] += time.perf_counter() - started
                     scores[name].append(score(cues, reference))
-    return {name: (accuracy(scores[name]), seconds[name] / max(len(scores[name]), 1))
-            for name in methods}
+    return {
+        name: (accuracy(scores[name]), seconds[name] / max(len(scores[name]), 1))
+        for name in methods
+    }
 
 
 def main() -> None:
@@ -101,13 +122,21 @@ def main() -> None:
     with Store.open(work / "home") as store:
         reminders = fill_store(store, suite, tasks, args.train_per_task, args.seed)
         started = time.perf_counter()
-        built = build_datasets(store, work / "data", BuildConfig(views_per_image=args.views,
-                                                                  seed=args.seed))
+        built = build_datasets(
+            store, work / "data", BuildConfig(views_per_image=args.views, seed=args.seed)
+        )
         build_s = time.perf_counter() - started
         started = time.perf_counter()
-        report = train(TrainConfig(data=work / "data", out=work / "adapter", epochs=args.epochs,
-                                   phases=tuple(args.phases.split(",")), batch_size=8,
-                                   seed=args.seed))
+        report = train(
+            TrainConfig(
+                data=work / "data",
+                out=work / "adapter",
+                epochs=args.epochs,
+                phases=tuple(args.phases.split(",")),
+                batch_size=8,
+                seed=args.seed,
+            )
+        )
         train_s = time.perf_counter() - started
         methods: dict[str, CueGenerator] = {
             "memory adapter": MemoryCueGenerator(),
@@ -115,25 +144,47 @@ def main() -> None:
         }
         results = evaluate(store, suite, tasks, args.eval_per_task, methods)
     _print(built.counts, reminders, build_s, train_s, report.as_json(), results)
-    (work / "bench_training.json").write_text(json.dumps({
-        "counts": built.counts, "reminders": reminders, "build_s": build_s, "train_s": train_s,
-        "phases": report.as_json()["phases"],
-        "results": {name: {**vars(acc), "seconds_per_request": s}
-                    for name, (acc, s) in results.items()}}, indent=2, default=str))
+    (work / "bench_training.json").write_text(
+        json.dumps(
+            {
+                "counts": built.counts,
+                "reminders": reminders,
+                "build_s": build_s,
+                "train_s": train_s,
+                "phases": report.as_json()["phases"],
+                "results": {
+                    name: {**vars(acc), "seconds_per_request": s}
+                    for name, (acc, s) in results.items()
+                },
+            },
+            indent=2,
+            default=str,
+        )
+    )
 
 
-def _print(counts: dict[str, int], reminders: int, build_s: float, train_s: float,
-           report: dict[str, Any], results: dict[str, tuple[Accuracy, float]]) -> None:
+def _print(
+    counts: dict[str, int],
+    reminders: int,
+    build_s: float,
+    train_s: float,
+    report: dict[str, Any],
+    results: dict[str, tuple[Accuracy, float]],
+) -> None:
     print(f"data: {reminders} reminders; rows {counts}; built in {build_s:.1f} s")
     for phase in report["phases"]:
-        print(f"  {phase['phase']}: {phase['rows']} rows x {phase['epochs']} epochs, "
-              f"{phase['steps']} steps, loss {phase['loss']}, {phase['seconds']:.1f} s")
+        print(
+            f"  {phase['phase']}: {phase['rows']} rows x {phase['epochs']} epochs, "
+            f"{phase['steps']} steps, loss {phase['loss']}, {phase['seconds']:.1f} s"
+        )
     print(f"training: {train_s:.1f} s in all (CPU)\n")
     print("| cue generator | requests | exact match | constraint P | R | F1 | s/request |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
     for name, (acc, seconds) in results.items():
-        print(f"| {name} | {acc.requests} | {acc.exact_match:.3f} | {acc.precision:.3f} | "
-              f"{acc.recall:.3f} | {acc.f1:.3f} | {seconds:.3f} |")
+        print(
+            f"| {name} | {acc.requests} | {acc.exact_match:.3f} | {acc.precision:.3f} | "
+            f"{acc.recall:.3f} | {acc.f1:.3f} | {seconds:.3f} |"
+        )
 
 
 if __name__ == "__main__":

@@ -23,21 +23,48 @@ import time
 from typing import Any
 
 LLAVA_7B: dict[str, Any] = {
-    "vision": {"hidden_size": 1024, "intermediate_size": 4096, "num_hidden_layers": 24,
-               "num_attention_heads": 16, "image_size": 336, "patch_size": 14,
-               "projection_dim": 768},
-    "text": {"vocab_size": 32064, "hidden_size": 4096, "intermediate_size": 11008,
-             "num_hidden_layers": 32, "num_attention_heads": 32, "num_key_value_heads": 32,
-             "max_position_embeddings": 4096, "rms_norm_eps": 1e-5},
-    "image_token_index": 32000, "image_seq_length": 576,
+    "vision": {
+        "hidden_size": 1024,
+        "intermediate_size": 4096,
+        "num_hidden_layers": 24,
+        "num_attention_heads": 16,
+        "image_size": 336,
+        "patch_size": 14,
+        "projection_dim": 768,
+    },
+    "text": {
+        "vocab_size": 32064,
+        "hidden_size": 4096,
+        "intermediate_size": 11008,
+        "num_hidden_layers": 32,
+        "num_attention_heads": 32,
+        "num_key_value_heads": 32,
+        "max_position_embeddings": 4096,
+        "rms_norm_eps": 1e-5,
+    },
+    "image_token_index": 32000,
+    "image_seq_length": 576,
 }
 SMALL: dict[str, Any] = {
-    "vision": {"hidden_size": 64, "intermediate_size": 128, "num_hidden_layers": 2,
-               "num_attention_heads": 2, "image_size": 64, "patch_size": 16},
-    "text": {"vocab_size": 512, "hidden_size": 128, "intermediate_size": 256,
-             "num_hidden_layers": 2, "num_attention_heads": 4, "num_key_value_heads": 4,
-             "max_position_embeddings": 512},
-    "image_token_index": 500, "image_seq_length": 16,
+    "vision": {
+        "hidden_size": 64,
+        "intermediate_size": 128,
+        "num_hidden_layers": 2,
+        "num_attention_heads": 2,
+        "image_size": 64,
+        "patch_size": 16,
+    },
+    "text": {
+        "vocab_size": 512,
+        "hidden_size": 128,
+        "intermediate_size": 256,
+        "num_hidden_layers": 2,
+        "num_attention_heads": 4,
+        "num_key_value_heads": 4,
+        "max_position_embeddings": 512,
+    },
+    "image_token_index": 500,
+    "image_seq_length": 16,
 }
 
 
@@ -49,8 +76,10 @@ def build(shape: dict[str, Any], device: Any, dtype: Any, load_in_4bit: bool) ->
     config = LlavaConfig(
         vision_config=CLIPVisionConfig(**shape["vision"]),
         text_config=LlamaConfig(**shape["text"], pad_token_id=0),
-        image_token_index=shape["image_token_index"], image_seq_length=shape["image_seq_length"],
-        vision_feature_layer=-2, vision_feature_select_strategy="default",
+        image_token_index=shape["image_token_index"],
+        image_seq_length=shape["image_seq_length"],
+        vision_feature_layer=-2,
+        vision_feature_select_strategy="default",
     )
     previous = torch.get_default_dtype()
     torch.set_default_dtype(dtype)
@@ -60,14 +89,17 @@ def build(shape: dict[str, Any], device: Any, dtype: Any, load_in_4bit: bool) ->
     finally:
         torch.set_default_dtype(previous)
     if load_in_4bit:
-        raise SystemExit("--load-in-4bit needs saved weights to quantise; the random-weight "
-                         "benchmark measures bf16 LoRA (QLoRA: use `alignbot train` on a real "
-                         "model folder)")
+        raise SystemExit(
+            "--load-in-4bit needs saved weights to quantise; the random-weight "
+            "benchmark measures bf16 LoRA (QLoRA: use `alignbot train` on a real "
+            "model folder)"
+        )
     return model
 
 
-def batch(shape: dict[str, Any], size: int, answer_tokens: int, device: Any,
-          dtype: Any) -> dict[str, Any]:
+def batch(
+    shape: dict[str, Any], size: int, answer_tokens: int, device: Any, dtype: Any
+) -> dict[str, Any]:
     """Prompt (image tokens + ~40 text tokens) then the answer; labels on the answer only."""
     import torch
 
@@ -79,8 +111,12 @@ def batch(shape: dict[str, Any], size: int, answer_tokens: int, device: Any,
     labels[:, : ids.shape[1] - answer_tokens] = -100
     side = shape["vision"]["image_size"]
     pixels = torch.randn(size, 3, side, side, device=device, dtype=dtype)
-    return {"input_ids": ids, "attention_mask": torch.ones_like(ids), "labels": labels,
-            "pixel_values": pixels}
+    return {
+        "input_ids": ids,
+        "attention_mask": torch.ones_like(ids),
+        "labels": labels,
+        "pixel_values": pixels,
+    }
 
 
 def run(args: argparse.Namespace) -> dict[str, Any]:
@@ -98,8 +134,13 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     if args.gradient_checkpointing:
         model.gradient_checkpointing_enable()
         model.enable_input_require_grads()
-    lora = LoraConfig(r=args.lora_r, lora_alpha=2 * args.lora_r, lora_dropout=0.05,
-                      target_modules=LM_TARGETS, task_type="CAUSAL_LM")
+    lora = LoraConfig(
+        r=args.lora_r,
+        lora_alpha=2 * args.lora_r,
+        lora_dropout=0.05,
+        target_modules=LM_TARGETS,
+        task_type="CAUSAL_LM",
+    )
     model = get_peft_model(model, lora)
     trainable, total = model.get_nb_trainable_parameters()
     build_s = time.perf_counter() - started
@@ -124,10 +165,15 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     samples = args.batch_size * len(timings)
     return {
         "device": torch.cuda.get_device_name(0) if cuda else "cpu",
-        "shape": args.shape, "dtype": str(dtype).replace("torch.", ""),
-        "parameters": total, "trainable": trainable, "build_s": round(build_s, 1),
-        "batch_size": args.batch_size, "sequence": int(data["input_ids"].shape[1]),
-        "steps": len(timings), "step_s": round(seconds / max(len(timings), 1), 4),
+        "shape": args.shape,
+        "dtype": str(dtype).replace("torch.", ""),
+        "parameters": total,
+        "trainable": trainable,
+        "build_s": round(build_s, 1),
+        "batch_size": args.batch_size,
+        "sequence": int(data["input_ids"].shape[1]),
+        "steps": len(timings),
+        "step_s": round(seconds / max(len(timings), 1), 4),
         "samples_per_s": round(samples / seconds, 2),
         "tokens_per_s": round(samples * int(data["input_ids"].shape[1]) / seconds, 1),
         "peak_memory_gib": round(torch.cuda.max_memory_allocated() / 2**30, 2) if cuda else None,
@@ -151,9 +197,11 @@ def main() -> None:
     except ImportError:
         sys.exit("gpu_lora_throughput: torch is not installed (pip install -e '.[llava]')")
     if args.shape == "7b" and not torch.cuda.is_available():
-        sys.stderr.write("gpu_lora_throughput: no CUDA GPU here; this benchmark needs one "
-                         "(about 20 GiB free for the 7B shape). Use --shape small to check "
-                         "the script on a CPU.\n")
+        sys.stderr.write(
+            "gpu_lora_throughput: no CUDA GPU here; this benchmark needs one "
+            "(about 20 GiB free for the 7B shape). Use --shape small to check "
+            "the script on a CPU.\n"
+        )
         sys.exit(2)
     print(json.dumps(run(args), indent=2))
 

@@ -11,12 +11,14 @@ Reminders nobody could structure still reach language-model planners as raw text
 
 from __future__ import annotations
 
+import math
+from collections import Counter
 from collections.abc import Sequence
 from typing import ClassVar
 
 from alignbot.cues.base import CueRequest
 from alignbot.domain.constraints import apply_identities, matching
-from alignbot.domain.matching import content_tokens
+from alignbot.domain.matching import content_tokens, tokens
 from alignbot.domain.world import WorldState, world_from_scene
 from alignbot.reminders.scope import applies
 from alignbot.types import Constraint, Cue, Reminder
@@ -97,10 +99,14 @@ class MemoryCueGenerator:
                 r.constraint for r in reminders if r.constraint and r.constraint.type == "identify"
             ]
             world = apply_identities(world, identities)
+        support = Counter(rule_key(r.constraint) for r in reminders if r.constraint)
         cues: list[Cue] = []
         for order, reminder in enumerate(reminders):
             cue = self._cue(reminder, request.task, world, order, len(reminders))
             if cue is not None:
+                if reminder.constraint is not None:
+                    # a rule the member has had to repeat matters to them: rank it higher
+                    cue.score += 0.25 * math.log(support[rule_key(reminder.constraint)])
                 cues.append(cue)
         cues.sort(key=lambda cue: -cue.score)
         return _dedupe(cues)[: self.max_cues]
@@ -123,13 +129,13 @@ class MemoryCueGenerator:
             )
         if not applies(c.scope, task):
             return None
-        if world is None:
+        if world is None:  # no observation: rank by the task alone
             return Cue(
                 kind=reminder.kind,
                 text=reminder.cue or reminder.text,
                 constraint=c,
                 reminder_id=reminder.id,
-                score=0.5 + recency,
+                score=_task_affinity(reminder, c, task) + recency,
             )
         relevance, note = _relevance(c, world, task)
         if relevance <= 0:
@@ -144,11 +150,28 @@ class MemoryCueGenerator:
         )
 
 
+_UNDO = {"open": "close", "switchon": "switchoff"}
+
+
+def rule_key(c: Constraint) -> tuple[object, ...]:
+    """What a rule asks, whatever words said it: "close the fridge after opening it" and
+    "close the fridge when you are done" ask the same end state."""
+    subject = " ".join(tokens(c.subject))
+    if c.type == "require_after" and c.action == _UNDO.get(c.trigger or "") and (
+        c.trigger_subject is None or tokens(c.trigger_subject) == tokens(c.subject)
+    ):
+        return ("end", c.action, subject, c.scope)
+    if c.type == "require_at_end":
+        return ("end", c.action, subject, c.scope)
+    other = " ".join(tokens(c.obj or ""))
+    return (c.type, subject, other, c.action, c.trigger, c.trigger_subject, c.scope)
+
+
 def _dedupe(cues: Sequence[Cue]) -> list[Cue]:
     seen: set[object] = set()
     kept = []
     for cue in cues:
-        key = cue.constraint or cue.text.lower()
+        key: object = rule_key(cue.constraint) if cue.constraint else cue.text.lower()
         if key in seen:
             continue
         seen.add(key)

@@ -143,6 +143,17 @@ def _place(
     return out
 
 
+def _prepared(c: Constraint, state: WorldState, earlier: Sequence[Action], subjects: set[str],
+              initial: WorldState) -> bool:
+    """Whether the required step was done earlier, or its effect already holds."""
+    if c.action in ("puton", "putin") and c.obj:
+        places = matching(initial, c.obj)
+        return any(state.place_of(name) in places for name in subjects)
+    if any(s.action == c.action and set(s.args) & subjects for s in earlier):
+        return True
+    return any(effect_holds(state, c.action or "", name, initial) is True for name in subjects)
+
+
 def _before(
     c: Constraint, trace: Sequence[WorldState], steps: Sequence[Action], initial: WorldState
 ) -> list[Violation]:
@@ -152,11 +163,7 @@ def _before(
     for index, step in enumerate(steps):
         if step.action != c.trigger or (triggers is not None and not set(step.args) & triggers):
             continue
-        done_before = any(
-            s.action == c.action and set(s.args) & subjects for s in steps[:index]
-        ) or any(
-            effect_holds(trace[index], c.action or "", name, initial) is True for name in subjects
-        )
+        done_before = _prepared(c, trace[index], steps[:index], subjects, initial)
         if not done_before:
             out.append(
                 Violation(

@@ -15,7 +15,7 @@ import logging
 from collections.abc import Sequence
 from typing import ClassVar
 
-from alignbot.domain.constraints import apply_identities, effect_holds, matching
+from alignbot.domain.constraints import apply_identities, check, effect_holds, matching
 from alignbot.domain.goals import Binding, Goal, ObjectQuery, bindings, candidates, ground
 from alignbot.domain.program import format_program
 from alignbot.domain.validator import ValidationReport, simulate, validate
@@ -63,9 +63,20 @@ def placement_for(world: WorldState, constraints: Sequence[Constraint]) -> Place
     return place
 
 
-def _binding_cost(binding: Binding, world: WorldState, constraints: Sequence[Constraint]) -> float:
-    cost = 0.0
+def _case_objects(cases: Sequence[RetrievedCase]) -> dict[str, float]:
+    """Objects the member's approved plans for similar tasks used, by the cases' weights."""
+    used: dict[str, float] = {}
+    for retrieved in cases:
+        for name in {arg.lower() for step in retrieved.case.plan for arg in step.args}:
+            used[name] = used.get(name, 0.0) + retrieved.weight * retrieved.similarity
+    return used
+
+
+def _binding_cost(binding: Binding, world: WorldState, constraints: Sequence[Constraint],
+                  used: dict[str, float] | None = None) -> float:
     chosen = set(binding.values())
+    # what worked before breaks ties between choices no rule decides (a case weighs < 1)
+    cost = -sum((used or {}).get(name.lower(), 0.0) for name in chosen)
     for c in constraints:
         if c.type == "avoid":
             cost += 100 * len(chosen & matching(world, c.subject))
@@ -178,7 +189,9 @@ class SymbolicPlanner:
                 result.error = f"cannot plan this: {reason}"
                 return result
             return self._finish(result, world, [facts], None, constraints)
-        options = sorted(bindings(world, goal), key=lambda b: _binding_cost(b, world, constraints))
+        used = _case_objects(request.cases)
+        options = sorted(bindings(world, goal),
+                         key=lambda b: _binding_cost(b, world, constraints, used))
         groundings = [ground(world, goal, b) for b in options[:_MAX_BINDINGS]] or [
             ground(world, goal, {})
         ]
@@ -217,6 +230,22 @@ class SymbolicPlanner:
         result.violations = report.violations
         return result
 
+    def _prerequisites(self, world: WorldState, steps: list[Action],
+                       constraints: Sequence[Constraint]) -> list[Fact]:
+        """require_before rules the plan breaks, as facts to reach before anything else."""
+        broken = [c for c in constraints if c.type == "require_before"
+                  and check([c], world, steps, simulate(world, steps)[1])]
+        facts: list[Fact] = []
+        for c in broken:
+            for name in sorted(matching(world, c.subject)):
+                if c.action in ("puton", "putin") and c.obj:
+                    homes = sorted(matching(world, c.obj))
+                    if homes:
+                        facts.append(("on" if c.action == "puton" else "in", name, homes[0]))
+                elif c.action in _EFFECT_FACT:
+                    facts.append((_EFFECT_FACT[c.action], name, None))
+        return facts
+
     def _plan_facts(
         self,
         world: WorldState,
@@ -229,6 +258,7 @@ class SymbolicPlanner:
             return None
         _, final, failure = simulate(world, steps)
         extra = _after_facts(world, steps, constraints, final) if failure is None else []
-        if extra:
-            steps = find_plan(world, facts + extra, banned, self.timeout_ms) or steps
+        before = self._prerequisites(world, steps, constraints) if failure is None else []
+        if extra or before:
+            steps = find_plan(world, before + facts + extra, banned, self.timeout_ms) or steps
         return steps

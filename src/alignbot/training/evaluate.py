@@ -31,8 +31,9 @@ def score(generated: Sequence[Cue], reference: Sequence[Cue]) -> CueScore:
     made: set[Constraint] = {c.constraint for c in generated if c.constraint is not None}
     wanted: set[Constraint] = {c.constraint for c in reference if c.constraint is not None}
     exact = {cue_key(c) for c in generated} == {cue_key(c) for c in reference}
-    return CueScore(exact=exact, true_positives=len(made & wanted), generated=len(made),
-                    expected=len(wanted))
+    return CueScore(
+        exact=exact, true_positives=len(made & wanted), generated=len(made), expected=len(wanted)
+    )
 
 
 @dataclass(frozen=True)
@@ -54,5 +55,6 @@ def accuracy(scores: Iterable[CueScore]) -> Accuracy:
     recall = hits / wanted if wanted else 1.0
     f1 = 2 * precision * recall / (precision + recall) if precision + recall else 0.0
     exact = sum(s.exact for s in items) / len(items) if items else 0.0
-    return Accuracy(requests=len(items), exact_match=exact, precision=precision, recall=recall,
-                    f1=f1)
+    return Accuracy(
+        requests=len(items), exact_match=exact, precision=precision, recall=recall, f1=f1
+    )
