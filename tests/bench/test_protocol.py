@@ -15,8 +15,15 @@ from alignbot.errors import InputError
 @pytest.fixture(scope="module")
 def results(tmp_path_factory: pytest.TempPathFactory) -> tuple[dict, Path]:  # type: ignore[type-arg]
     out = tmp_path_factory.mktemp("bench")
-    config = BenchConfig(out=out, methods=["vanilla", "alignbot"], train_per_task=1,
-                         repetitions=1, curve_points=2, curve_sample=20, rated_per_task=1)
+    config = BenchConfig(
+        out=out,
+        methods=["vanilla", "alignbot"],
+        train_per_task=1,
+        repetitions=1,
+        curve_points=2,
+        curve_sample=20,
+        rated_per_task=1,
+    )
     data = run_benchmark(config)
     write(data, out)
     return data, out

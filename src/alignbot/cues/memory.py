@@ -157,8 +157,10 @@ def rule_key(c: Constraint) -> tuple[object, ...]:
     """What a rule asks, whatever words said it: "close the fridge after opening it" and
     "close the fridge when you are done" ask the same end state."""
     subject = " ".join(tokens(c.subject))
-    if c.type == "require_after" and c.action == _UNDO.get(c.trigger or "") and (
-        c.trigger_subject is None or tokens(c.trigger_subject) == tokens(c.subject)
+    if (
+        c.type == "require_after"
+        and c.action == _UNDO.get(c.trigger or "")
+        and (c.trigger_subject is None or tokens(c.trigger_subject) == tokens(c.subject))
     ):
         return ("end", c.action, subject, c.scope)
     if c.type == "require_at_end":

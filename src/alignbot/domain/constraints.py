@@ -143,8 +143,13 @@ def _place(
     return out
 
 
-def _prepared(c: Constraint, state: WorldState, earlier: Sequence[Action], subjects: set[str],
-              initial: WorldState) -> bool:
+def _prepared(
+    c: Constraint,
+    state: WorldState,
+    earlier: Sequence[Action],
+    subjects: set[str],
+    initial: WorldState,
+) -> bool:
     """Whether the required step was done earlier, or its effect already holds."""
     if c.action in ("puton", "putin") and c.obj:
         places = matching(initial, c.obj)
@@ -185,7 +190,11 @@ def _after(
     subjects = matching(initial, c.subject)
     triggers = _trigger_objects(initial, c)
     last = max(
-        (i for i, s in enumerate(steps) if s.action == c.trigger and (triggers is None or set(s.args) & triggers)),
+        (
+            i
+            for i, s in enumerate(steps)
+            if s.action == c.trigger and (triggers is None or set(s.args) & triggers)
+        ),
         default=None,
     )
     if last is None:

@@ -72,8 +72,12 @@ def _case_objects(cases: Sequence[RetrievedCase]) -> dict[str, float]:
     return used
 
 
-def _binding_cost(binding: Binding, world: WorldState, constraints: Sequence[Constraint],
-                  used: dict[str, float] | None = None) -> float:
+def _binding_cost(
+    binding: Binding,
+    world: WorldState,
+    constraints: Sequence[Constraint],
+    used: dict[str, float] | None = None,
+) -> float:
     chosen = set(binding.values())
     # what worked before breaks ties between choices no rule decides (a case weighs < 1)
     cost = -sum((used or {}).get(name.lower(), 0.0) for name in chosen)
@@ -117,8 +121,9 @@ def _after_facts(
         if c.type != "require_after" or c.action not in _EFFECT_FACT:
             continue
         triggers = matching(world, c.trigger_subject) if c.trigger_subject else None
-        if not any(s.action == c.trigger and (triggers is None or set(s.args) & triggers)
-                   for s in steps):
+        if not any(
+            s.action == c.trigger and (triggers is None or set(s.args) & triggers) for s in steps
+        ):
             continue
         for name in sorted(matching(world, c.subject)):
             if effect_holds(final, c.action, name, world) is False:
@@ -190,8 +195,9 @@ class SymbolicPlanner:
                 return result
             return self._finish(result, world, [facts], None, constraints)
         used = _case_objects(request.cases)
-        options = sorted(bindings(world, goal),
-                         key=lambda b: _binding_cost(b, world, constraints, used))
+        options = sorted(
+            bindings(world, goal), key=lambda b: _binding_cost(b, world, constraints, used)
+        )
         groundings = [ground(world, goal, b) for b in options[:_MAX_BINDINGS]] or [
             ground(world, goal, {})
         ]
@@ -230,11 +236,15 @@ class SymbolicPlanner:
         result.violations = report.violations
         return result
 
-    def _prerequisites(self, world: WorldState, steps: list[Action],
-                       constraints: Sequence[Constraint]) -> list[Fact]:
+    def _prerequisites(
+        self, world: WorldState, steps: list[Action], constraints: Sequence[Constraint]
+    ) -> list[Fact]:
         """require_before rules the plan breaks, as facts to reach before anything else."""
-        broken = [c for c in constraints if c.type == "require_before"
-                  and check([c], world, steps, simulate(world, steps)[1])]
+        broken = [
+            c
+            for c in constraints
+            if c.type == "require_before" and check([c], world, steps, simulate(world, steps)[1])
+        ]
         facts: list[Fact] = []
         for c in broken:
             for name in sorted(matching(world, c.subject)):
