@@ -55,13 +55,18 @@ def vanilla(ctx: MethodContext, user: str, task: str, scene: Scene) -> PlanResul
     return _plan(ctx, user, task, scene, [], with_cases=False)
 
 
-def raw_reminders(ctx: MethodContext, user: str, task: str, scene: Scene) -> PlanResult:
+def raw_cues(ctx: MethodContext, user: str) -> list[Cue]:
+    """A random sample of the household's past feedback, structured but not selected."""
     sample = ctx.rng.sample(ctx.raw_texts, min(ctx.raw_sample, len(ctx.raw_texts)))
     cues = []
     for text in sample:
         reading = ctx.assistant.interpreter.interpret(text, user=user)
         cues.append(Cue(kind=reading.kind, text=text, constraint=reading.constraint))
-    return _plan(ctx, user, task, scene, cues, with_cases=False)
+    return cues
+
+
+def raw_reminders(ctx: MethodContext, user: str, task: str, scene: Scene) -> PlanResult:
+    return _plan(ctx, user, task, scene, raw_cues(ctx, user), with_cases=False)
 
 
 def text_cues(ctx: MethodContext, user: str, task: str, scene: Scene) -> PlanResult:

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from alignbot.bench.methods import METHODS, MethodContext, feedback_texts
+from alignbot.bench.methods import METHODS, MethodContext, feedback_texts, raw_cues
 from alignbot.bench.rating import rate
 from alignbot.dialogue.session import Assistant, AssistantConfig
 from alignbot.errors import InputError
@@ -32,6 +32,7 @@ from alignbot.sim.judge import judge
 from alignbot.sim.members import SimulatedMember
 from alignbot.sim.scenarios import Scenario
 from alignbot.sim.suite import Suite, load_suite
+from alignbot.types import Cue
 
 Tick = Callable[[str, int, int], None]  # (phase, done, total)
 CUE_METHODS = ("raw_reminders", "text_cues", "alignbot", "no_cases")
@@ -232,16 +233,9 @@ def rate_cues(assistant: Assistant, suite: Suite, config: BenchConfig) -> dict[s
     return {name: round(sum(v) / len(v), 3) for name, v in ratings.items() if v}
 
 
-def _cues_of(name: str, ctx: MethodContext, user: str, scenario: Scenario) -> list[Any]:
+def _cues_of(name: str, ctx: MethodContext, user: str, scenario: Scenario) -> list[Cue]:
     if name == "raw_reminders":
-        from alignbot.types import Cue
-
-        sample = ctx.rng.sample(ctx.raw_texts, min(ctx.raw_sample, len(ctx.raw_texts)))
-        cues = []
-        for text in sample:
-            reading = ctx.assistant.interpreter.interpret(text, user=user)
-            cues.append(Cue(kind=reading.kind, text=text, constraint=reading.constraint))
-        return cues
+        return raw_cues(ctx, user)
     scene = None if name == "text_cues" else scenario.scene
     return ctx.assistant.cues_for(user, scenario.text, scene)[0]
 

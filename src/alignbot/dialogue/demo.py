@@ -36,8 +36,13 @@ class MemberTally:
 
 
 def _tasks_for(suite: Suite, member: SimulatedMember, rng: random.Random, count: int) -> list[str]:
-    with_rules = [t for t in suite.tasks if member.rules_for(t)]
-    return rng.sample(with_rules, min(count, len(with_rules)))
+    """Tasks this member has wishes of their own about (rules for that task), then others."""
+    def own(task: str) -> int:
+        return sum(rule.scope != "all" for rule in member.rules_for(task))
+
+    tasks = list(suite.tasks)
+    rng.shuffle(tasks)
+    return sorted(tasks, key=own, reverse=True)[:count]
 
 
 def _verdict_line(ok: bool, text: str) -> str:

@@ -14,6 +14,7 @@ from __future__ import annotations
 import logging
 import math
 import sqlite3
+import time
 from collections.abc import Iterable, Iterator, Sequence
 from contextlib import contextmanager
 from datetime import datetime
@@ -50,6 +51,20 @@ def _user_name(name: str) -> str:
     return cleaned
 
 
+@contextmanager
+def _setup_lock(home: Path) -> Iterator[None]:
+    """One opener at a time sets up a data home (WAL switch, migrations), across processes:
+    SQLite reports such races as "locked" without waiting."""
+    import fcntl
+
+    with open(home / ".setup.lock", "a") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)
+
+
 def _is_busy(exc: sqlite3.OperationalError) -> bool:
     return "locked" in str(exc) or "busy" in str(exc)
 
@@ -77,8 +92,9 @@ class Store:
             raise InputError(f"cannot open the store {self.path} ({exc})") from exc
         self._conn.row_factory = sqlite3.Row
         try:
-            self._configure(busy_timeout_ms)
-            migrate(self._conn, where=str(self.path))
+            with _setup_lock(self.home):
+                self._configure(busy_timeout_ms)
+                migrate(self._conn, where=str(self.path))
         except sqlite3.DatabaseError as exc:
             self._conn.close()
             raise InputError(f"{self.path} is not a usable alignbot database ({exc})") from exc
@@ -91,10 +107,22 @@ class Store:
         """Open (creating and migrating if needed) the store of a data home."""
         return cls(resolve_home(home), **options)
 
+    def _enter_wal(self, busy_timeout_ms: int) -> str:
+        """Switch to WAL. SQLite answers "locked" at once, without the busy handler, while
+        another connection is setting up the same new file: wait and try again."""
+        deadline = time.monotonic() + busy_timeout_ms / 1000
+        while True:
+            try:
+                return str(self._conn.execute("PRAGMA journal_mode = WAL").fetchone()[0])
+            except sqlite3.OperationalError as exc:
+                if not _is_busy(exc) or time.monotonic() > deadline:
+                    raise
+                time.sleep(0.02)
+
     def _configure(self, busy_timeout_ms: int) -> None:
         conn = self._conn
         conn.execute(f"PRAGMA busy_timeout = {int(busy_timeout_ms)}")
-        mode = conn.execute("PRAGMA journal_mode = WAL").fetchone()[0]
+        mode = self._enter_wal(busy_timeout_ms)
         if str(mode).lower() != "wal":
             log.warning("journal mode is %s, not WAL, for %s", mode, self.path)
         conn.execute("PRAGMA foreign_keys = ON")
