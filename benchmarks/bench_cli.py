@@ -55,37 +55,19 @@ def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--repeat", type=int, default=7)
     args = parser.parse_args()
+    reminder = ["remind", "--user", "bob", "I'm diabetic, only sugar-free drinks for me"]
+    plan = ["plan", "--user", "bob", "--task", "give me something to drink",
+            "--scene", str(SCENE), "--json"]  # fmt: skip
     with tempfile.TemporaryDirectory() as home:
-        subprocess.run(
-            [
-                *CLI,
-                "--home",
-                home,
-                "remind",
-                "--user",
-                "bob",
-                "I'm diabetic, only sugar-free drinks for me",
-            ],
-            check=True,
-            capture_output=True,
-        )
-        commands = {
-            "--help": ["--help"],
-            "plan": [
-                "plan",
-                "--user",
-                "bob",
-                "--task",
-                "give me something to drink",
-                "--scene",
-                str(SCENE),
-                "--json",
-            ],
-        }
-        print(f"{'command':>8} {'median s':>9} {'max s':>7}")
-        for label, command in commands.items():
+        timed(reminder, home)
+        print(f"{'command':>18} {'median s':>9} {'max s':>7}")
+        for label, command in {"--help": ["--help"], "plan": plan}.items():
             times = [timed(command, home) for _ in range(args.repeat)]
-            print(f"{label:>8} {statistics.median(times):>9.3f} {max(times):>7.3f}")
+            print(f"{label:>18} {statistics.median(times):>9.3f} {max(times):>7.3f}")
+        timed(["approve", "--user", "bob"], home)  # now there is a case to retrieve
+        timed(plan, home)  # the first plan after a new case refits TF-IDF and keeps the fit
+        times = [timed(plan, home) for _ in range(args.repeat)]
+        print(f"{'plan, with a case':>18} {statistics.median(times):>9.3f} {max(times):>7.3f}")
         print(f"torch imported on the plan path: {torch_imported(home)}")
 
 

@@ -163,6 +163,7 @@ class Assistant:
         if self._index is not None:  # keep the live index in step instead of rebuilding it
             self._index.add(case)
             self._index_revision = self.store.case_revision()
+        self._warm_index(dialogue.task)
         return case
 
     def abandon(self, dialogue_id: str) -> None:
@@ -199,15 +200,25 @@ class Assistant:
         return self.planner.plan(request)
 
     def retrieve(self, user: str, task: str) -> list[RetrievedCase]:
+        """The retrieved cases for this member and task (the retriever applies the scope)."""
         if not self.config.use_cases:
             return []
+        return self.retriever.retrieve(task, user, self.case_index())
+
+    def case_index(self) -> CaseIndex:
+        """One index over every member's cases, rebuilt only when another process wrote."""
         revision = self.store.case_revision()
         if self._index is None or revision != self._index_revision:
-            household = self.config.retrieval.scope == "household"
-            cases = self.store.cases(None if household else user, include_shared=household)
-            self._index = self.retriever.build_index(cases)
+            cases = self.store.cases(None)
+            self._index = self.retriever.build_index(cases, self.store.home / "cache")
             self._index_revision = revision
-        return self.retriever.retrieve(task, user, self._index)
+        return self._index
+
+    def _warm_index(self, task: str) -> None:
+        """Refit TF-IDF now if the new case needs it, so the fit kept in the data home spares
+        the next ``plan`` (often a new process) the refit and the scikit-learn import."""
+        if self.config.use_cases:
+            self.case_index().texts.similarities(task)
 
     def _update_cases(self, dialogue: Dialogue, success: bool) -> None:
         used = [case for cid in dialogue.case_ids if (case := self.store.case(cid)) is not None]

@@ -16,6 +16,7 @@ from __future__ import annotations
 import bisect
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -50,8 +51,9 @@ class CaseIndex:
         cases: Iterable[Case] = (),
         settings: TfidfSettings | None = None,
         stale_limit: int = 0,
+        cache_dir: Path | None = None,
     ) -> None:
-        self.texts = TextIndex(settings, stale_limit)
+        self.texts = TextIndex(settings, stale_limit, cache_dir)
         self._cases: list[Case | None] = []  # by position; None once removed
         self._position: dict[str, int] = {}
         self._user_codes: dict[str, int] = {}

@@ -12,6 +12,7 @@ from __future__ import annotations
 import logging
 import random
 from collections.abc import Iterable, Sequence
+from pathlib import Path
 
 import numpy as np
 
@@ -39,9 +40,10 @@ class CaseRetriever:
         self._cached_index: CaseIndex | None = None
         self._cached_revision: object = None
 
-    def build_index(self, cases: Iterable[Case] = ()) -> CaseIndex:
-        """A ``CaseIndex`` with this retriever's TF-IDF settings and refit policy."""
-        return CaseIndex(cases, self.config.tfidf, self.config.stale_texts)
+    def build_index(self, cases: Iterable[Case] = (), cache_dir: Path | None = None) -> CaseIndex:
+        """A ``CaseIndex`` with this retriever's TF-IDF settings and refit policy; fits are kept
+        in ``cache_dir`` for the next process when given."""
+        return CaseIndex(cases, self.config.tfidf, self.config.stale_texts, cache_dir)
 
     def new_case(
         self, case_id: str, user: str, task: str, plan: Sequence[Action], **extra: object

@@ -24,10 +24,12 @@ import logging
 import math
 from collections import Counter
 from collections.abc import Callable
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from alignbot.retrieval import fit_cache
 from alignbot.retrieval.config import TfidfSettings
 
 if TYPE_CHECKING:
@@ -39,11 +41,23 @@ log = logging.getLogger(__name__)
 class _Fit:
     """A fitted vectorizer's pieces that vectorising a text needs."""
 
-    def __init__(self, vectorizer: Any, settings: TfidfSettings) -> None:
-        self.analyzer: Callable[[str], list[str]] = vectorizer.build_analyzer()
-        self.vocabulary: dict[str, int] = {t: int(j) for t, j in vectorizer.vocabulary_.items()}
-        self.idf: np.ndarray | None = vectorizer.idf_ if settings.use_idf else None
+    def __init__(
+        self,
+        analyzer: Callable[[str], list[str]],
+        vocabulary: dict[str, int],
+        idf: np.ndarray | None,
+        settings: TfidfSettings,
+    ) -> None:
+        self.analyzer = analyzer
+        self.vocabulary = vocabulary
+        self.idf = idf if settings.use_idf else None
         self.sublinear = settings.sublinear_tf
+
+    @classmethod
+    def of(cls, vectorizer: Any, settings: TfidfSettings) -> _Fit:
+        vocabulary = {t: int(j) for t, j in vectorizer.vocabulary_.items()}
+        idf = vectorizer.idf_ if settings.use_idf else None
+        return cls(vectorizer.build_analyzer(), vocabulary, idf, settings)
 
     def vector(self, text: str) -> dict[int, float]:
         """The l2-normalised TF-IDF vector of ``text`` as {term index: weight}."""
@@ -62,9 +76,15 @@ class _Fit:
 class TextIndex:
     """Distinct texts with case counts; ``similarities(query)`` gives one cosine per text id."""
 
-    def __init__(self, settings: TfidfSettings | None = None, stale_limit: int = 0) -> None:
+    def __init__(
+        self,
+        settings: TfidfSettings | None = None,
+        stale_limit: int = 0,
+        cache_dir: Path | None = None,
+    ) -> None:
         self.settings = settings or TfidfSettings()
         self.stale_limit = stale_limit
+        self.cache_dir = cache_dir  # where fits are kept for the next process (fit_cache)
         self._texts: list[str] = []
         self._ids: dict[str, int] = {}
         self._counts: list[int] = []
@@ -122,13 +142,15 @@ class TextIndex:
 
     def refit(self) -> None:
         """Fit the vectorizer on the live texts and vectorise every text with it."""
-        from scipy.sparse import csr_matrix, vstack
-        from sklearn.feature_extraction.text import TfidfVectorizer
-
         self._changes = 0
         self._extra = None
         live = [i for i, count in enumerate(self._counts) if count > 0]
         dead = [i for i, count in enumerate(self._counts) if count == 0]
+        if self._refit_from_cache(live):
+            return
+        from scipy.sparse import csr_matrix, vstack
+        from sklearn.feature_extraction.text import TfidfVectorizer
+
         vectorizer = TfidfVectorizer(**self.settings.vectorizer_kwargs())
         try:
             live_rows = vectorizer.fit_transform([self._texts[i] for i in live])
@@ -142,9 +164,40 @@ class TextIndex:
         stacked = csr_matrix(vstack(blocks, format="csr"))
         order = np.argsort(np.asarray(live + dead))  # back to text-id order
         self._matrix = csr_matrix(stacked[order])
-        self._fit = _Fit(vectorizer, self.settings)
+        self._fit = _Fit.of(vectorizer, self.settings)
         self._fitted = len(self._texts)
         log.debug("TF-IDF refit: %d live texts, %d terms", len(live), len(self._fit.vocabulary))
+        if self.cache_dir is not None:
+            key = fit_cache.fit_key(self.settings, [self._texts[i] for i in live])
+            fit_cache.save(self.cache_dir, key, self._fit.vocabulary, self._fit.idf)
+
+    def _refit_from_cache(self, live: list[int]) -> bool:
+        """Take a fit of exactly these live texts from the cache, without scikit-learn."""
+        analyzer = fit_cache.word_analyzer(self.settings)
+        if self.cache_dir is None or analyzer is None or not live:
+            return False
+        key = fit_cache.fit_key(self.settings, [self._texts[i] for i in live])
+        cached = fit_cache.load(self.cache_dir, key)
+        if cached is None:
+            return False
+        self._fit = _Fit(analyzer, cached[0], cached[1], self.settings)
+        self._fitted = 0
+        self._matrix = self._vectorised(self._texts)
+        self._fitted = len(self._texts)
+        log.debug("TF-IDF fit of %d live texts read from the cache", len(live))
+        return True
+
+    def _vectorised(self, texts: list[str]) -> csr_matrix:
+        from scipy.sparse import csr_matrix
+
+        assert self._fit is not None
+        rows, cols, vals = [], [], []
+        for row, text in enumerate(texts):
+            for j, w in self._fit.vector(text).items():
+                rows.append(row)
+                cols.append(j)
+                vals.append(w)
+        return csr_matrix((vals, (rows, cols)), shape=(len(texts), len(self._fit.vocabulary)))
 
     def _ensure_fresh(self) -> None:
         never_fitted = self._fit is None and self._changes > 0
@@ -153,16 +206,6 @@ class TextIndex:
 
     def _extra_rows(self) -> csr_matrix:
         """Rows for texts added since the fit, vectorised with the fit (approximate)."""
-        from scipy.sparse import csr_matrix
-
         if self._extra is None:
-            assert self._fit is not None
-            rows, cols, vals = [], [], []
-            for row, text in enumerate(self._texts[self._fitted :]):
-                for j, w in self._fit.vector(text).items():
-                    rows.append(row)
-                    cols.append(j)
-                    vals.append(w)
-            shape = (len(self._texts) - self._fitted, len(self._fit.vocabulary))
-            self._extra = csr_matrix((vals, (rows, cols)), shape=shape)
+            self._extra = self._vectorised(self._texts[self._fitted :])
         return self._extra
