@@ -8,9 +8,9 @@ if [ ! -x .venv/bin/python ]; then
   "$PYTHON" -m venv .venv
 fi
 stamp=.venv/.alignbot-installed
-want="$(cat pyproject.toml constraints.txt | sha256sum | cut -c1-16) ${ALIGNBOT_EXTRAS:-dev,pddl,web,llava}"
+want="$(cat pyproject.toml constraints.txt | sha256sum | cut -c1-16) ${ALIGNBOT_EXTRAS:-dev,pddl,web,llava,semantic}"
 if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
   .venv/bin/python -m pip install --quiet --upgrade pip
-  .venv/bin/python -m pip install --quiet -c constraints.txt -e ".[${ALIGNBOT_EXTRAS:-dev,pddl,web,llava}]"
+  .venv/bin/python -m pip install --quiet -c constraints.txt -e ".[${ALIGNBOT_EXTRAS:-dev,pddl,web,llava,semantic}]"
   echo "$want" > "$stamp"
 fi

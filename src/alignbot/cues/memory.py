@@ -14,13 +14,17 @@ from __future__ import annotations
 import math
 from collections import Counter
 from collections.abc import Sequence
+from pathlib import Path
 from typing import ClassVar
 
+import numpy as np
+
 from alignbot.cues.base import CueRequest
+from alignbot.cues.similarity import NameSimilarity
 from alignbot.domain.constraints import apply_identities, matching
 from alignbot.domain.matching import content_tokens, tokens
 from alignbot.domain.world import WorldState, world_from_scene
-from alignbot.reminders.scope import applies
+from alignbot.reminders.scope import applies, families
 from alignbot.types import Constraint, Cue, Reminder
 
 _STATE_WORDS = {"switchoff": "on", "close": "open"}
@@ -87,9 +91,17 @@ def _grounded_text(reminder: Reminder, note: str) -> str:
 class MemoryCueGenerator:
     name: ClassVar[str] = "memory"
 
-    def __init__(self, max_cues: int = 12, include_unstructured: bool = True, **_: object) -> None:
+    def __init__(
+        self,
+        max_cues: int = 12,
+        include_unstructured: bool = True,
+        cache_dir: Path | None = None,
+        semantic: bool = True,
+        **_: object,
+    ) -> None:
         self.max_cues = max_cues
         self.include_unstructured = include_unstructured
+        self.similarity = NameSimilarity(cache_dir) if semantic else None
 
     def generate(self, request: CueRequest) -> list[Cue]:
         reminders = [r for r in request.reminders if r.active]
@@ -108,8 +120,59 @@ class MemoryCueGenerator:
                     # a rule the member has had to repeat matters to them: rank it higher
                     cue.score += 0.25 * math.log(support[rule_key(reminder.constraint)])
                 cues.append(cue)
+        if world is not None and families(request.task) & {"tidying", "storing"}:
+            cues += self._extended_placements(reminders, world, request.task)
         cues.sort(key=lambda cue: -cue.score)
         return _dedupe(cues)[: self.max_cues]
+
+    def _extended_placements(
+        self, reminders: Sequence[Reminder], world: WorldState, task: str
+    ) -> list[Cue]:
+        """Placements shown for some objects, extended to similar objects no rule names."""
+        rules = [
+            r
+            for r in reminders
+            if r.constraint is not None
+            and r.constraint.type == "place"
+            and r.constraint.obj
+            and applies(r.constraint.scope, task)
+            and matching(world, r.constraint.obj)
+        ]
+        if not rules or self.similarity is None or not self.similarity.available:
+            return []
+        places = [r.constraint for r in rules if r.constraint is not None]
+        covered = set().union(*(matching(world, c.subject) for c in places))
+        homes = set().union(*(matching(world, c.obj) for c in places))
+        categories = {world.objects[n].category for n in covered}
+        strays = sorted(
+            n
+            for n, o in world.objects.items()
+            if "movable" in o.affordances
+            and n not in covered | homes
+            and o.category not in categories
+        )
+        if not strays:
+            return []
+        subjects = [c.subject for c in places]
+        scores = self.similarity.similarity([_label_of(world, n) for n in strays], subjects)
+        cues = []
+        for row, name in enumerate(strays):
+            best = _best_home(scores[row], rules)
+            if best is None:
+                continue
+            rule, score = best
+            assert rule.constraint is not None
+            cues.append(
+                Cue(
+                    kind=rule.kind,
+                    text=f"Put the {name} in the {rule.constraint.obj} too, as with the "
+                    f"{rule.constraint.subject}.",
+                    constraint=Constraint(type="place", subject=name, obj=rule.constraint.obj),
+                    reminder_id=rule.id,
+                    score=0.8 * score,
+                )
+            )
+        return cues
 
     def _cue(
         self, reminder: Reminder, task: str, world: WorldState | None, order: int, total: int
@@ -167,6 +230,30 @@ def rule_key(c: Constraint) -> tuple[object, ...]:
         return ("end", c.action, subject, c.scope)
     other = " ".join(tokens(c.obj or ""))
     return (c.type, subject, other, c.action, c.trigger, c.trigger_subject, c.scope)
+
+
+SIMILAR_ENOUGH = 0.45  # cosine of all-MiniLM-L6-v2 name embeddings
+CLEAR_MARGIN = 0.05  # over the best other destination
+
+
+def _label_of(world: WorldState, name: str) -> str:
+    category = world.objects[name].category
+    return f"{name} ({category})" if category and category not in name else name
+
+
+def _best_home(scores: np.ndarray, rules: Sequence[Reminder]) -> tuple[Reminder, float] | None:
+    """The rule whose subject is most like the object, if clearly more than other homes."""
+    by_home: dict[str, tuple[float, Reminder]] = {}
+    for score, rule in zip(scores.tolist(), rules, strict=True):
+        home = (rule.constraint.obj or "") if rule.constraint else ""
+        if home not in by_home or score > by_home[home][0]:
+            by_home[home] = (score, rule)
+    ranked = sorted(by_home.values(), key=lambda item: -item[0])
+    best_score, best_rule = ranked[0]
+    runner_up = ranked[1][0] if len(ranked) > 1 else -1.0
+    if best_score < SIMILAR_ENOUGH or best_score - runner_up < CLEAR_MARGIN:
+        return None
+    return best_rule, best_score
 
 
 def _dedupe(cues: Sequence[Cue]) -> list[Cue]:

@@ -37,6 +37,7 @@ class MemberTally:
 
 def _tasks_for(suite: Suite, member: SimulatedMember, rng: random.Random, count: int) -> list[str]:
     """Tasks this member has wishes of their own about (rules for that task), then others."""
+
     def own(task: str) -> int:
         return sum(rule.scope != "all" for rule in member.rules_for(task))
 

@@ -60,9 +60,11 @@ class Assistant:
         self.store = store
         self.config = config or AssistantConfig()
         opts = self.config.backend_options
-        self.cue_generator: CueGenerator = CUE_GENERATORS.create(
-            self.config.cues if self.config.use_cues else "none", **opts.get("cues", {})
-        )
+        cue_name = self.config.cues if self.config.use_cues else "none"
+        cue_options = dict(opts.get("cues", {}))
+        if cue_name == "memory":  # name embeddings are kept with the household's data
+            cue_options.setdefault("cache_dir", store.home / "cache")
+        self.cue_generator: CueGenerator = CUE_GENERATORS.create(cue_name, **cue_options)
         self.planner: Planner = PLANNERS.create(self.config.planner, **opts.get("planner", {}))
         self.interpreter: ReminderInterpreter = INTERPRETERS.create(
             self.config.interpreter, **opts.get("interpreter", {})
