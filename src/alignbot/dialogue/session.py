@@ -22,7 +22,9 @@ from alignbot.retrieval.config import RetrievalConfig
 from alignbot.retrieval.index import CaseIndex
 from alignbot.retrieval.retriever import CaseRetriever
 from alignbot.types import (
+    Action,
     Case,
+    Cue,
     Dialogue,
     PlanResult,
     Reminder,
@@ -173,7 +175,10 @@ class Assistant:
         self.store.close_dialogue(dialogue.id, "abandoned", self._last_plan(dialogue.id))
 
     # --- internals -------------------------------------------------------------------------
-    def cues_for(self, user: str, task: str, scene: Scene | None, image: Path | None = None):  # type: ignore[no-untyped-def]
+    def cues_for(
+        self, user: str, task: str, scene: Scene | None, image: Path | None = None
+    ) -> tuple[list[Cue], list[Reminder]]:
+        """The member's cues for this task and observation, and the reminders they came from."""
         reminders = self.store.reminders(user, include_shared=True)
         request = CueRequest(user=user, task=task, scene=scene, image=image, reminders=reminders)
         return self.cue_generator.generate(request), reminders
@@ -247,7 +252,7 @@ class Assistant:
                 attempts.append(Attempt(plan=last_plan, feedback=turn.text))
         return attempts
 
-    def _last_plan(self, dialogue_id: str) -> list:
+    def _last_plan(self, dialogue_id: str) -> list[Action]:
         plans = [t.plan for t in self.store.turns(dialogue_id) if t.role == TurnRole.ROBOT]
         return plans[-1] if plans else []
 

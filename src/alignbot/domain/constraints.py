@@ -81,8 +81,9 @@ def _trigger_objects(world: WorldState, c: Constraint) -> set[str] | None:
     return matching(world, c.trigger_subject) if c.trigger_subject else None
 
 
-def _label(constraint: Constraint, fallback: str) -> str:
-    return f"({constraint.describe()})" if constraint else fallback
+def _label(constraint: Constraint) -> str:
+    """The rule in brackets, so a reader sees which reminder a violation comes from."""
+    return f"({constraint.describe()})"
 
 
 def _prefer(c: Constraint, world: WorldState, steps: Sequence[Action]) -> list[Violation]:
@@ -97,7 +98,7 @@ def _prefer(c: Constraint, world: WorldState, steps: Sequence[Action]) -> list[V
                     code="constraint",
                     step=index,
                     message=(
-                        f'"{step.args[0]}" is not {c.subject}; choose {c.subject} {_label(c, "")}'
+                        f'"{step.args[0]}" is not {c.subject}; choose {c.subject} {_label(c)}'
                     ),
                 )
             )
@@ -110,7 +111,7 @@ def _avoid(c: Constraint, world: WorldState, steps: Sequence[Action]) -> list[Vi
         Violation(
             code="constraint",
             step=i,
-            message=f'"{s.args[0]}" must not be used ({c.subject}) {_label(c, "")}',
+            message=f'"{s.args[0]}" must not be used ({c.subject}) {_label(c)}',
         )
         for i, s in enumerate(steps)
         if s.action in _USE
@@ -137,7 +138,7 @@ def _place(
                 Violation(
                     code="constraint",
                     step=index,
-                    message=(f'"{item}" belongs in or on {c.obj}, not "{rest}" {_label(c, "")}'),
+                    message=(f'"{item}" belongs in or on {c.obj}, not "{rest}" {_label(c)}'),
                 )
             )
     return out
@@ -177,7 +178,7 @@ def _before(
                     message=(
                         f"{c.action} {c.subject} before {c.trigger} "
                         f"{c.trigger_subject or ''}".rstrip()
-                        + f" {_label(c, '')}"
+                        + f" {_label(c)}"
                     ),
                 )
             )
@@ -209,7 +210,7 @@ def _after(
             step=last,
             message=(
                 f"after {c.trigger} {c.trigger_subject or c.subject}, {c.action} {c.subject} "
-                f"{_label(c, '')}"
+                f"{_label(c)}"
             ),
         )
     ]
@@ -226,7 +227,7 @@ def _at_end(
         if not holds:
             out.append(
                 Violation(
-                    code="constraint", message=(f'at the end, {c.action} "{name}" {_label(c, "")}')
+                    code="constraint", message=(f'at the end, {c.action} "{name}" {_label(c)}')
                 )
             )
     return out
@@ -252,7 +253,7 @@ def _apart(
                         step=index,
                         message=(
                             f'keep "{item}" away from {c.obj if mine is first else c.subject} '
-                            f"{_label(c, '')}"
+                            f"{_label(c)}"
                         ),
                     )
                 )
