@@ -62,15 +62,30 @@ def make_assistant(
 
 
 def backend_options(
-    base_url: str | None, model: str | None, adapter: str | None, cues: str, planner: str
+    base_url: str | None,
+    model: str | None,
+    adapter: str | None,
+    cues: str,
+    planner: str,
+    *,
+    cues_base_url: str | None = None,
+    cues_model: str | None = None,
 ) -> dict[str, dict[str, object]]:
-    """Flags that configure the chosen model backends (ignored by the offline ones)."""
+    """Flags that configure the chosen model backends (ignored by the offline ones).
+
+    ``--base-url``/``--model`` go to the model backends in use; ``--cues-base-url`` and
+    ``--cues-model`` send the cue adapter elsewhere (GPT-4o plans, a local LLaVA gives cues).
+    """
     options: dict[str, dict[str, object]] = {"cues": {}, "planner": {}, "interpreter": {}}
     if base_url:
         for part in ("cues", "planner", "interpreter"):
             options[part]["base_url"] = base_url
     if model:
         options["planner" if planner == "openai" else "cues"]["model"] = model
+    if cues_base_url:
+        options["cues"]["base_url"] = cues_base_url
+    if cues_model:
+        options["cues"]["model"] = cues_model
     if adapter:
         options["cues"]["adapter"] = adapter
     return options

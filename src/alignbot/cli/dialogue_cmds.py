@@ -24,6 +24,12 @@ CuesOpt = Annotated[str, typer.Option("--cues", help="Cue generator: memory, ope
 PlannerOpt = Annotated[str, typer.Option("--planner", help="Planner: symbolic, openai, pddl.")]
 BaseUrlOpt = Annotated[str | None, typer.Option("--base-url", help="OpenAI-compatible server URL.")]
 ModelOpt = Annotated[str | None, typer.Option("--model", help="Model name for the model backend.")]
+CuesUrlOpt = Annotated[
+    str | None, typer.Option("--cues-base-url", help="Server of the cue adapter, if another.")
+]
+CuesModelOpt = Annotated[
+    str | None, typer.Option("--cues-model", help="Model name of the cue adapter (--cues openai).")
+]
 AdapterOpt = Annotated[
     str | None, typer.Option("--adapter", help="LoRA adapter dir (--cues llava).")
 ]
@@ -43,6 +49,8 @@ def _assistant(
     adapter: str | None,
     seed: int | None,
     scope: str,
+    cues_base_url: str | None = None,
+    cues_model: str | None = None,
 ) -> Any:
     return make_assistant(
         store,
@@ -50,7 +58,15 @@ def _assistant(
         planner=planner,
         seed=seed,
         scope=scope,
-        options=backend_options(base_url, model, adapter, cues, planner),
+        options=backend_options(
+            base_url,
+            model,
+            adapter,
+            cues,
+            planner,
+            cues_base_url=cues_base_url,
+            cues_model=cues_model,
+        ),
     )
 
 
@@ -128,6 +144,8 @@ def plan(
     planner: PlannerOpt = "symbolic",
     base_url: BaseUrlOpt = None,
     model: ModelOpt = None,
+    cues_base_url: CuesUrlOpt = None,
+    cues_model: CuesModelOpt = None,
     adapter: AdapterOpt = None,
     seed: SeedOpt = None,
     scope: ScopeOpt = "user",
@@ -135,7 +153,9 @@ def plan(
     """Plan a task for a member: cues from their reminders, retrieved cases, a checked plan."""
     globals_: Globals = ctx.obj
     with open_store(globals_.home) as store:
-        assistant = _assistant(store, cues, planner, base_url, model, adapter, seed, scope)
+        assistant = _assistant(
+            store, cues, planner, base_url, model, adapter, seed, scope, cues_base_url, cues_model
+        )
         if requests is not None:
             failures = _run_batch(assistant, requests)
             raise typer.Exit(1 if failures else 0)
@@ -162,13 +182,17 @@ def feedback(
     planner: PlannerOpt = "symbolic",
     base_url: BaseUrlOpt = None,
     model: ModelOpt = None,
+    cues_base_url: CuesUrlOpt = None,
+    cues_model: CuesModelOpt = None,
     adapter: AdapterOpt = None,
 ) -> None:
     """Correct the last plan: the feedback is remembered and the task is planned again."""
     from alignbot.dialogue.session import latest_dialogue
 
     with open_store(ctx.obj.home) as store:
-        assistant = _assistant(store, cues, planner, base_url, model, adapter, None, "user")
+        assistant = _assistant(
+            store, cues, planner, base_url, model, adapter, None, "user", cues_base_url, cues_model
+        )
         dialogue_id = dialogue or latest_dialogue(store, user).id
         turnout = assistant.feedback(dialogue_id, text)
         if not as_json and turnout.reminder is not None:
