@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from alignbot.domain.constraints import matching
+from alignbot.domain.constraints import end_state, matching
 from alignbot.domain.world import WorldState
 from alignbot.sim.members import Rule, SimulatedMember
 from alignbot.sim.scenarios import Scenario, truth_world
@@ -32,6 +32,11 @@ def _objects(world: WorldState, text: str | None) -> frozenset[str]:
 
 
 def _same(cue: Constraint, rule: Constraint, world: WorldState) -> bool:
+    cue_end, rule_end = end_state(cue), end_state(rule)
+    if cue_end is not None and rule_end is not None:  # after opening / when done: one wish
+        return cue_end[0] == rule_end[0] and bool(
+            _objects(world, cue_end[1]) & _objects(world, rule_end[1])
+        )
     if cue.type != rule.type:
         return False
     if (

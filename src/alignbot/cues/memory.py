@@ -21,7 +21,7 @@ import numpy as np
 
 from alignbot.cues.base import CueRequest
 from alignbot.cues.similarity import NameSimilarity
-from alignbot.domain.constraints import apply_identities, matching
+from alignbot.domain.constraints import apply_identities, end_state, matching
 from alignbot.domain.matching import content_tokens, tokens
 from alignbot.domain.world import WorldState, world_from_scene
 from alignbot.reminders.scope import applies, families
@@ -213,23 +213,13 @@ class MemoryCueGenerator:
         )
 
 
-_UNDO = {"open": "close", "switchon": "switchoff"}
-
-
 def rule_key(c: Constraint) -> tuple[object, ...]:
-    """What a rule asks, whatever words said it: "close the fridge after opening it" and
-    "close the fridge when you are done" ask the same end state."""
-    subject = " ".join(tokens(c.subject))
-    if (
-        c.type == "require_after"
-        and c.action == _UNDO.get(c.trigger or "")
-        and (c.trigger_subject is None or tokens(c.trigger_subject) == tokens(c.subject))
-    ):
-        return ("end", c.action, subject, c.scope)
-    if c.type == "require_at_end":
-        return ("end", c.action, subject, c.scope)
-    other = " ".join(tokens(c.obj or ""))
-    return (c.type, subject, other, c.action, c.trigger, c.trigger_subject, c.scope)
+    """What a rule asks, whatever words or scope said it (repetitions count together)."""
+    end = end_state(c)
+    if end is not None:
+        return ("end", end[0], " ".join(tokens(end[1])))
+    subject, other = " ".join(tokens(c.subject)), " ".join(tokens(c.obj or ""))
+    return (c.type, subject, other, c.action, c.trigger, c.trigger_subject)
 
 
 SIMILAR_ENOUGH = 0.45  # cosine of all-MiniLM-L6-v2 name embeddings

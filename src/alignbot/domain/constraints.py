@@ -76,6 +76,21 @@ def effect_holds(state: WorldState, action: str, name: str, initial: WorldState)
     return None
 
 
+_UNDO = {"open": "close", "switchon": "switchoff"}
+
+
+def end_state(c: Constraint) -> tuple[str, str] | None:
+    """(action, subject) when a rule asks for an end state: "close the fridge after opening
+    it" and "close the fridge when you are done" ask the same thing."""
+    if c.type == "require_at_end" and c.action:
+        return c.action, c.subject
+    undoes = c.action is not None and c.action == _UNDO.get(c.trigger or "")
+    same = c.trigger_subject is None or tokens(c.trigger_subject) == tokens(c.subject)
+    if c.type == "require_after" and undoes and same and c.action:
+        return c.action, c.subject
+    return None
+
+
 def _trigger_objects(world: WorldState, c: Constraint) -> set[str] | None:
     """The objects whose ``trigger`` step sets the rule off; None: any ("before cutting")."""
     return matching(world, c.trigger_subject) if c.trigger_subject else None
