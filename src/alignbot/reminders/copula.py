@@ -108,6 +108,8 @@ def copula(text: str, mods: list[Modifier], ctx: Context) -> list[Reading] | Non
             return [Reading("place", thing, obj=place, hint="context")]
     there = re.match(r"^there (?:is|are) (.+?) in (.+)$", text)
     if there:
+        if re.match(r"^(?:no|not any|nothing|none)\b", there.group(1)):
+            return []  # "there's no water in the pot": a state the robot got wrong, not an identity
         subject, what = clean_np(there.group(2)), clean_np(there.group(1))
         return [Reading("identify", subject, obj=what, hint="context")] if subject and what else []
     match = _COPULA.search(text)

@@ -32,12 +32,16 @@ class Reading:
         return replace(self, **changes)
 
     def constraint(self) -> Constraint:
+        trigger = self.trigger
+        same_thing = not self.trigger_subject or self.trigger_subject == self.subject
+        if self.action == "switchoff" and trigger == "grab" and same_thing:
+            trigger = "switchon"  # "switch it off after using it": using an appliance is running it
         return Constraint(
             type=cast(ConstraintType, self.type),
             subject=self.subject,
             obj=self.obj or None,
             action=self.action,
-            trigger=self.trigger,
+            trigger=trigger,
             trigger_subject=self.trigger_subject or None,
             instead_of=self.instead_of or None,
             scope=self.scope or None,
