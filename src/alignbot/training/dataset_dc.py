@@ -21,6 +21,7 @@ from alignbot.training.observations import Observation
 from alignbot.types import Cue, Reminder, Scene
 
 log = logging.getLogger(__name__)
+MAX_REQUESTS = 8  # requests a task-less reminder is trained under (each adds rows)
 
 
 @dataclass
@@ -80,6 +81,25 @@ def observed_groups(store: Store, observations: Iterable[Observation]) -> list[C
     return list(groups.values())
 
 
+def requests_for(store: Store, reminder: Reminder) -> list[str]:
+    """Requests to ask a reminder said outside any task under ("only sugar-free drinks for
+    me"): the user's own past requests, else the household requests of the built-in suite,
+    those its scope reaches. The adapter then learns it as a rule for every such request."""
+    from alignbot.reminders.scope import applies, families
+    from alignbot.sim.suite import load_suite
+
+    scope = reminder.constraint.scope if reminder.constraint else None
+    asked = [d.task for d in store.dialogues(user=reminder.user)]
+    if not asked:
+        suite = load_suite(None)
+        asked = [suite.task(task_id).text for task_id in suite.tasks]
+    tasks = [t for t in dict.fromkeys(asked) if applies(scope, t)]
+    # a cue that names a kind of task ("give Bob ... drinks") is asked under those tasks
+    kinds = families(reminder.cue or reminder.text)
+    related = [t for t in tasks if families(t) & kinds] if kinds else []
+    return (related or tasks)[:MAX_REQUESTS]
+
+
 def unobserved_groups(store: Store, covered: Iterable[CueGroup]) -> list[CueGroup]:
     """Groups for reminders with a task that no stored dialogue of their user covers."""
     seen = {(g.user, norm_task(g.task)) for g in covered}
@@ -89,7 +109,14 @@ def unobserved_groups(store: Store, covered: Iterable[CueGroup]) -> list[CueGrou
         if not r.active:
             continue
         if not r.task:
-            skipped += not any(g.user == r.user for g in covered)
+            if any(g.user == r.user for g in covered):
+                continue  # it reaches the user's observed groups where it applies
+            tasks = requests_for(store, r)
+            skipped += not tasks
+            for task in tasks:
+                key = (r.user, norm_task(task))
+                if key not in seen:
+                    groups.setdefault(key, CueGroup(r.user, task, BLANK_KEY))
             continue
         key = (r.user, norm_task(r.task))
         if key not in seen:
