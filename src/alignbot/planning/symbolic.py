@@ -237,13 +237,15 @@ class SymbolicPlanner:
         return result
 
     def _prerequisites(
-        self, world: WorldState, steps: list[Action], constraints: Sequence[Constraint]
+        self,
+        world: WorldState,
+        steps: list[Action],
+        final: WorldState,
+        constraints: Sequence[Constraint],
     ) -> list[Fact]:
         """require_before rules the plan breaks, as facts to reach before anything else."""
         broken = [
-            c
-            for c in constraints
-            if c.type == "require_before" and check([c], world, steps, simulate(world, steps)[1])
+            c for c in constraints if c.type == "require_before" and check([c], world, steps, final)
         ]
         facts: list[Fact] = []
         for c in broken:
@@ -268,7 +270,7 @@ class SymbolicPlanner:
             return None
         _, final, failure = simulate(world, steps)
         extra = _after_facts(world, steps, constraints, final) if failure is None else []
-        before = self._prerequisites(world, steps, constraints) if failure is None else []
+        before = self._prerequisites(world, steps, final, constraints) if failure is None else []
         if extra or before:
             steps = find_plan(world, before + facts + extra, banned, self.timeout_ms) or steps
         return steps

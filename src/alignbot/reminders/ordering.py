@@ -39,28 +39,18 @@ def require(
         after = None
     if before is None and "first" in flags:
         before = ctx_task_trigger(ctx) or Modifier("first")
-    if before is not None:
-        trigger, target = trigger_of(before, action, subject, ctx)
-        return Reading(
-            "require_before",
-            subject,
-            obj=obj,
-            action=action,
-            trigger=trigger,
-            trigger_subject=target,
-            scope=scope,
-        )
-    if after is not None:
-        trigger, target = trigger_of(after, action, subject, ctx)
-        return Reading(
-            "require_after",
-            subject,
-            obj=obj,
-            action=action,
-            trigger=trigger,
-            trigger_subject=target,
-            scope=scope,
-        )
+    for kind, modifier in (("require_before", before), ("require_after", after)):
+        if modifier is not None:
+            trigger, target = trigger_of(modifier, action, subject, ctx)
+            return Reading(
+                kind,
+                subject,
+                obj=obj,
+                action=action,
+                trigger=trigger,
+                trigger_subject=target,
+                scope=scope,
+            )
     if end or action in STATE_ACTIONS:
         return Reading("require_at_end", subject, obj=obj, action=action, scope=scope)
     if any(m.connective == "after" for m in mods):
