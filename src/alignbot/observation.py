@@ -6,13 +6,13 @@ JSON, an object without a name, two objects with the same name, an unreadable im
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
 
 from pydantic import ValidationError
 
 from alignbot.errors import InputError
+from alignbot.inputs import LIMITS, check_image_file, parse_json, read_text_file
 from alignbot.types import Scene
 
 
@@ -29,12 +29,20 @@ def scene_from_data(data: Any, source: str = "scene") -> Scene:
     objects = data.get("objects", [])
     if not isinstance(objects, list):
         raise InputError(f'{source}: "objects" must be a list')
+    if len(objects) > LIMITS.max_objects:
+        raise InputError(
+            f"{source}: {len(objects)} objects; a scene holds at most {LIMITS.max_objects}"
+        )
     for index, obj in enumerate(objects):
         if not isinstance(obj, dict):
             raise InputError(f"{source}: object {index + 1} must be a JSON object")
         name = obj.get("name")
         if not isinstance(name, str) or not name.strip():
             raise InputError(f'{source}: object {index + 1} has no "name"')
+        if len(name) > LIMITS.max_name_chars:
+            raise InputError(
+                f"{source}: object {index + 1}'s name is over {LIMITS.max_name_chars} characters"
+            )
     try:
         scene = Scene.model_validate(data)
     except ValidationError as error:
@@ -51,16 +59,7 @@ def scene_from_data(data: Any, source: str = "scene") -> Scene:
 def load_scene(path: str | Path) -> Scene:
     """Read and check a scene file; a relative ``image`` is resolved against the file."""
     file = Path(path).expanduser()
-    if not file.is_file():
-        raise InputError(f"scene file {file} does not exist")
-    try:
-        data = json.loads(file.read_text(encoding="utf-8"))
-    except json.JSONDecodeError as error:
-        raise InputError(
-            f"{file}: bad JSON at line {error.lineno} column {error.colno}: {error.msg}"
-        ) from None
-    except UnicodeDecodeError:
-        raise InputError(f"{file}: not a UTF-8 text file") from None
+    data = parse_json(read_text_file(file, "scene file"), str(file))
     scene = scene_from_data(data, str(file))
     if scene.image:
         image = Path(scene.image).expanduser()
@@ -71,15 +70,5 @@ def load_scene(path: str | Path) -> Scene:
 
 
 def check_image(path: str | Path) -> Path:
-    """The image path, after checking the file exists and is a readable image."""
-    file = Path(path).expanduser()
-    if not file.is_file():
-        raise InputError(f"image {file} does not exist")
-    from PIL import Image, UnidentifiedImageError
-
-    try:
-        with Image.open(file) as image:
-            image.verify()
-    except (UnidentifiedImageError, OSError, SyntaxError):
-        raise InputError(f"image {file} is not a readable image") from None
-    return file
+    """The image path, after checking the file exists, is within the limits and decodes."""
+    return check_image_file(Path(path).expanduser())

@@ -57,7 +57,7 @@ def test_scene_text_is_checked_and_its_server_path_dropped() -> None:
     built = build_scene(scene, "  the fridge is closed ")
     assert built is not None and built.image is None
     assert built.description == "the fridge is closed" and built.names() == ["fridge"]
-    with pytest.raises(InputError, match="not JSON"):
+    with pytest.raises(InputError, match="bad JSON"):
         parse_scene_text("{nope", "scene JSON", CONFIG)
     with pytest.raises(InputError, match="unique"):
         parse_scene_text('{"objects": [{"name": "a"}, {"name": "A"}]}', "scene JSON", CONFIG)

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -92,43 +91,54 @@ def _request_scene(value: Any, base: Path) -> Any:
         return None
     if isinstance(value, dict):
         return scene_from_data(value, "request scene")
-    path = Path(str(value))
+    if not isinstance(value, str):
+        raise InputError('"scene" must be a scene object or a path to a scene file')
+    path = Path(value)
     return load_scene(path if path.is_absolute() else base / path)
 
 
-def _batch_line(assistant: Any, line: str, base: Path) -> dict[str, Any]:
-    try:
-        request = json.loads(line)
-    except json.JSONDecodeError as error:
-        raise InputError(f"bad JSON: {error.msg}") from None
+def _request_image(value: Any, base: Path) -> Path | None:
+    from alignbot.observation import check_image
+
+    if value is None:
+        return None
+    if not isinstance(value, str) or not value.strip():
+        raise InputError('"image" must be the path of an image file')
+    path = Path(value).expanduser()
+    return check_image(path if path.is_absolute() else base / path)
+
+
+def _batch_line(assistant: Any, request: Any, base: Path) -> dict[str, Any]:
+    from alignbot.inputs import LIMITS, clean_text, text_list
+
     if not isinstance(request, dict):
         raise InputError("a request must be a JSON object")
     for key in ("user", "task"):
-        if not isinstance(request.get(key), str) or not request[key].strip():
+        if request.get(key) is None:
             raise InputError(f'the request has no "{key}"')
+    user = clean_text(request["user"], '"user"', LIMITS.max_name_chars)
+    task = clean_text(request["task"], '"task"', LIMITS.max_task_chars)
+    reminders = text_list(request.get("remind"), '"remind"', LIMITS.max_reminder_chars)
     scene = _request_scene(request.get("scene"), base)
-    for text in request.get("remind") or []:
-        assistant.remind(request["user"], str(text), task=request["task"], scene=scene)
-    image = request.get("image")
-    turnout = assistant.plan(
-        request["user"], request["task"], scene, Path(image) if image else None
-    )
-    return _answer(turnout)
+    image = _request_image(request.get("image"), base)
+    for text in reminders:
+        assistant.remind(user, text, task=task, scene=scene)
+    return _answer(assistant.plan(user, task, scene, image))
 
 
 def _run_batch(assistant: Any, path: Path) -> int:
-    if not path.is_file():
-        raise InputError(f"requests file {path} does not exist")
+    """Answer every line; a bad line is answered with its error and the rest go on."""
+    from alignbot.inputs import jsonl_lines
+
     failures = 0
-    with path.open(encoding="utf-8") as lines:
-        for number, line in enumerate(lines, start=1):
-            if not line.strip():
-                continue
-            try:
-                print_json(_batch_line(assistant, line, path.parent))
-            except AlignbotError as error:
-                failures += 1
-                print_json({"line": number, "error": str(error)})
+    for number, request in jsonl_lines(path):
+        try:
+            if isinstance(request, InputError):
+                raise request
+            print_json(_batch_line(assistant, request, path.parent))
+        except AlignbotError as error:
+            failures += 1
+            print_json({"line": number, "error": str(error)})
     return failures
 
 

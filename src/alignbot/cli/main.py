@@ -10,7 +10,7 @@ import typer
 
 from alignbot.cli import dialogue_cmds, memory_cmds, run_cmds, train_cmds, web_cmds
 from alignbot.cli.common import Globals
-from alignbot.errors import AlignbotError
+from alignbot.errors import AlignbotError, InputError
 
 app = typer.Typer(
     name="alignbot",
@@ -35,6 +35,8 @@ def main(
         format="%(levelname)s %(name)s: %(message)s",
         stream=sys.stderr,
     )
+    if home is not None and not home.strip():
+        raise InputError("--home is empty: name a folder, or leave it out for ~/.alignbot")
     ctx.obj = Globals(home=home)
 
 

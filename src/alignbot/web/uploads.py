@@ -8,10 +8,10 @@ since a path names a file on the server, which a web member has no business choo
 from __future__ import annotations
 
 import io
-import json
-import warnings
+from dataclasses import replace
 
 from alignbot.errors import InputError
+from alignbot.inputs import LIMITS, check_image_data, parse_json
 from alignbot.observation import scene_from_data
 from alignbot.types import Scene
 from alignbot.web.config import MIB, WebConfig
@@ -36,38 +36,16 @@ def check_image_bytes(data: bytes, config: WebConfig) -> bytes:
             f"the image is {_megabytes(len(data))}; the limit is "
             f"{_megabytes(config.max_upload_bytes)}: send a smaller photo"
         )
-    from PIL import Image
-
-    allowed = ", ".join(config.image_formats)
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("error", Image.DecompressionBombWarning)
-            with Image.open(io.BytesIO(data)) as image:
-                image_format = image.format or "unknown"
-                if image_format not in config.image_formats:
-                    raise InputError(f"images must be {allowed}, not {image_format}")
-                if image.width * image.height > config.max_image_pixels:
-                    raise InputError(
-                        f"the image is {image.width}x{image.height} pixels: send a smaller one"
-                    )
-                image.load()  # a full decode: truncated or corrupt files fail here
-    except InputError:
-        raise
-    except Exception as exc:  # Pillow raises many kinds (OSError, SyntaxError, bomb errors...)
-        raise InputError(f"the file is not a readable image ({allowed})") from exc
+    limits = replace(LIMITS, max_image_pixels=config.max_image_pixels)
+    check_image_data(io.BytesIO(data), "the image", limits, config.image_formats)
     return data
 
 
 def parse_scene_text(text: str, source: str, config: WebConfig) -> Scene:
     if len(text.encode("utf-8")) > config.max_scene_bytes:
         raise TooLarge(f"the {source} is over {_megabytes(config.max_scene_bytes)}")
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as error:
-        raise InputError(
-            f"the {source} is not JSON (line {error.lineno} column {error.colno}: {error.msg})"
-        ) from None
-    return scene_from_data(data, source)
+    limits = replace(LIMITS, max_json_bytes=config.max_scene_bytes)
+    return scene_from_data(parse_json(text, f"the {source}", limits), source)
 
 
 def parse_scene_bytes(data: bytes, source: str, config: WebConfig) -> Scene:
