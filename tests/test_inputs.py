@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 from pathlib import Path
 
@@ -43,16 +44,16 @@ def test_any_text_parses_or_gives_an_input_error(text: str) -> None:
         data = parse_json(text, "x")
     except InputError:
         return
-    try:
+    with contextlib.suppress(InputError):
         scene_from_data(data, "x")
-    except InputError:
-        pass
 
 
 json_values = st.recursive(
     st.none() | st.booleans() | st.integers() | st.floats(allow_nan=False) | st.text(max_size=20),
-    lambda children: st.lists(children, max_size=4)
-    | st.dictionaries(st.sampled_from(["name", "objects", "states", "x"]), children, max_size=4),
+    lambda children: (
+        st.lists(children, max_size=4)
+        | st.dictionaries(st.sampled_from(["name", "objects", "states", "x"]), children, max_size=4)
+    ),
     max_leaves=30,
 )
 
