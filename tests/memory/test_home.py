@@ -36,3 +36,15 @@ def test_a_file_is_not_a_home(tmp_path: Path) -> None:
     with pytest.raises(InputError, match="is a file, not a folder") as info:
         resolve_home(target)
     assert "\n" not in str(info.value)
+
+
+def test_new_home_and_database_are_private(tmp_path: Path) -> None:
+    import stat
+
+    from alignbot.memory.store import Store
+
+    home = tmp_path / "private-home"
+    with Store.open(home):
+        pass
+    assert stat.S_IMODE(home.stat().st_mode) == 0o700
+    assert stat.S_IMODE((home / "alignbot.db").stat().st_mode) == 0o600

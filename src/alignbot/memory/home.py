@@ -22,10 +22,21 @@ def resolve_home(value: str | Path | None = None) -> Path:
             f"data home {home} is a file, not a folder: pass --home DIR or set {HOME_ENV}"
         )
     try:
-        home.mkdir(parents=True, exist_ok=True)
+        home.mkdir(mode=0o700, parents=True, exist_ok=True)
+        make_private(home, 0o700)
     except OSError as exc:
         reason = exc.strerror or str(exc)
         raise InputError(
             f"cannot create the data home {home} ({reason}): pass --home DIR or set {HOME_ENV}"
         ) from exc
     return home.resolve()
+
+
+def make_private(path: Path, mode: int) -> None:
+    """Tighten ``path`` to ``mode`` when it is ours: the home holds password hashes and
+    everything the household said, so nobody else on the machine may read it."""
+    try:
+        if path.exists() and path.stat().st_uid == os.getuid():
+            os.chmod(path, mode)
+    except OSError:  # a read-only or foreign home stays as it is; reading it still works
+        pass

@@ -25,7 +25,7 @@ from typing import Any, Self, cast
 from alignbot.errors import AlignbotError, InputError
 from alignbot.memory import codec
 from alignbot.memory.codec import Member, new_id
-from alignbot.memory.home import resolve_home
+from alignbot.memory.home import make_private, resolve_home
 from alignbot.memory.images import ImageStore
 from alignbot.memory.migrations import migrate
 from alignbot.types import Action, Case, Cue, Dialogue, Reminder, Scene, Turn, TurnRole, utc_now
@@ -95,6 +95,8 @@ class Store:
             with _setup_lock(self.home):
                 self._configure(busy_timeout_ms)
                 migrate(self._conn, where=str(self.path))
+            for suffix in ("", "-wal", "-shm"):
+                make_private(Path(f"{self.path}{suffix}"), 0o600)
         except sqlite3.DatabaseError as exc:
             self._conn.close()
             raise InputError(f"{self.path} is not a usable alignbot database ({exc})") from exc
