@@ -8,7 +8,14 @@ from typing import Annotated
 
 import typer
 
-from alignbot.cli import dialogue_cmds, memory_cmds, run_cmds, train_cmds, web_cmds
+from alignbot.cli import (
+    dialogue_cmds,
+    language_cmds,
+    memory_cmds,
+    run_cmds,
+    train_cmds,
+    web_cmds,
+)
 from alignbot.cli.common import Globals
 from alignbot.errors import AlignbotError, InputError
 
@@ -41,6 +48,7 @@ def main(
 
 
 dialogue_cmds.register(app)
+language_cmds.register(app)
 memory_cmds.register(app)
 run_cmds.register(app)
 train_cmds.register(app)
