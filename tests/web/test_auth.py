@@ -133,12 +133,26 @@ def test_wrong_password_and_unknown_member_look_the_same(client: TestClient) -> 
     assert api.status_code == 401
 
 
-def test_repeated_failures_are_throttled(client: TestClient) -> None:
-    for _ in range(5):
-        client.post("/api/login", json={"name": "carol", "password": "guess-guess"})
-    answer = client.post("/api/login", json={"name": "carol", "password": PASSWORDS["carol"]})
-    assert answer.status_code == 429
-    assert api_login(client, "bob")  # other names are not affected
+def test_repeated_failures_are_throttled_per_address(client: TestClient) -> None:
+    names = ["carol", "dave", "erin", "frank", "gina"]  # spraying names from one address
+    for name in names:
+        client.post("/api/login", json={"name": name, "password": "guess-guess"})
+    answer = client.post("/api/login", json={"name": "bob", "password": PASSWORDS["bob"]})
+    assert answer.status_code == 429  # this address is paused, whatever the name
+    elsewhere = TestClient(client.app, client=("203.0.113.7", 5000))
+    assert api_login(elsewhere, "carol")  # the owner elsewhere is never locked out
+
+
+def test_a_name_attacked_from_many_places_is_slowed_not_refused() -> None:
+    from alignbot.web.auth import LoginThrottle
+
+    throttle = LoginThrottle(attempts=3, window_s=60, max_delay_s=2)
+    for i in range(6):
+        throttle.failed(f"198.51.100.{i}", "Carol")
+    assert throttle.delay("carol") == 2 and throttle.delay("bob") == 0
+    assert not throttle.blocked("192.0.2.1")  # a fresh address may still try (slowly)
+    throttle.succeeded("192.0.2.1", "carol")
+    assert throttle.delay("carol") == 0
 
 
 def test_member_without_password_cannot_sign_in(home: Path, client: TestClient) -> None:

@@ -32,6 +32,7 @@ from alignbot.web.auth import (
     api_auth,
     check_credentials,
     clear_session,
+    client_address,
     read_session,
     set_session,
     signed_in_session,
@@ -91,9 +92,10 @@ async def login(body: LoginBody, request: Request) -> Response:
     if not request.headers.get("content-type", "").startswith("application/json"):
         raise HTTPException(415, "send the credentials as application/json")
     state = web_state(request)
-    member = await check_credentials(state, body.name, body.password)
+    address = client_address(request)
+    member = await check_credentials(state, body.name, body.password, address)
     if member is None:
-        if state.throttle.blocked(body.name.strip()):
+        if state.throttle.blocked(address):
             raise HTTPException(429, "too many failed sign-ins: wait a few minutes")
         raise HTTPException(401, "wrong name or password")
     session = signed_in_session(read_session(request), member)

@@ -7,6 +7,7 @@ Form posts carry the session's CSRF token in a hidden field, API writes in ``X-C
 
 from __future__ import annotations
 
+import asyncio
 import hmac
 import threading
 import time
@@ -44,34 +45,55 @@ class SignInRequired(Exception):
 
 
 class LoginThrottle:
-    """At most ``attempts`` failed sign-ins per name within ``window_s`` seconds."""
+    """Failed sign-ins counted per client address, and per name across addresses.
 
-    def __init__(self, attempts: int, window_s: float) -> None:
-        self.attempts, self.window_s = attempts, window_s
-        self._failures: dict[str, deque[float]] = {}
+    An address with ``attempts`` failures within ``window_s`` seconds is refused until the
+    window passes: spraying many names from one place is stopped. A name that fails from many
+    places is only slowed down (a growing delay before each check), never refused, so an
+    attacker elsewhere cannot lock the real owner out of their own account.
+    """
+
+    def __init__(self, attempts: int, window_s: float, max_delay_s: float = 4.0) -> None:
+        self.attempts, self.window_s, self.max_delay_s = attempts, window_s, max_delay_s
+        self._by_address: dict[str, deque[float]] = {}
+        self._by_name: dict[str, deque[float]] = {}
         self._lock = threading.Lock()
 
-    def _recent(self, name: str, now: float) -> deque[float]:
-        times = self._failures.setdefault(name, deque())
+    def _recent(self, table: dict[str, deque[float]], key: str, now: float) -> deque[float]:
+        times = table.setdefault(key, deque())
         while times and now - times[0] > self.window_s:
             times.popleft()
         return times
 
-    def blocked(self, name: str) -> bool:
+    def blocked(self, address: str) -> bool:
         with self._lock:
-            return len(self._recent(name.lower(), time.monotonic())) >= self.attempts
+            return len(self._recent(self._by_address, address, time.monotonic())) >= self.attempts
 
-    def failed(self, name: str) -> None:
+    def delay(self, name: str) -> float:
+        """Seconds to wait before checking a password for ``name`` (0 while few failed)."""
+        with self._lock:
+            failures = len(self._recent(self._by_name, name.lower(), time.monotonic()))
+        excess = failures - self.attempts
+        return 0.0 if excess < 0 else min(self.max_delay_s, 0.25 * 2**excess)
+
+    def failed(self, address: str, name: str) -> None:
         now = time.monotonic()
         with self._lock:
-            if len(self._failures) > MAX_TRACKED:  # many made-up names: forget the stale ones
-                for key in [k for k in self._failures if not self._recent(k, now)]:
-                    del self._failures[key]
-            self._recent(name.lower(), now).append(now)
+            for table in (self._by_address, self._by_name):
+                if len(table) > MAX_TRACKED:  # many made-up keys: forget the stale ones
+                    for key in [k for k in table if not self._recent(table, k, now)]:
+                        del table[key]
+            self._recent(self._by_address, address, now).append(now)
+            self._recent(self._by_name, name.lower(), now).append(now)
 
-    def succeeded(self, name: str) -> None:
+    def succeeded(self, address: str, name: str) -> None:
         with self._lock:
-            self._failures.pop(name.lower(), None)
+            self._by_address.pop(address, None)
+            self._by_name.pop(name.lower(), None)
+
+
+def client_address(request: Request) -> str:
+    return request.client.host if request.client else "unknown"
 
 
 def web_state(request: Request) -> WebState:
@@ -119,18 +141,23 @@ def check_token(session: Session | None, token: str | None) -> None:
         raise HTTPException(403, "missing or wrong CSRF token: reload the page and try again")
 
 
-async def check_credentials(state: WebState, name: str, password: str) -> Member | None:
+async def check_credentials(
+    state: WebState, name: str, password: str, address: str
+) -> Member | None:
     """The member if the password is theirs; the KDF runs off the store's thread."""
     name = name.strip()
-    if not name or state.throttle.blocked(name):
+    if not name or state.throttle.blocked(address):
         return None
+    wait = state.throttle.delay(name)
+    if wait:
+        await asyncio.sleep(wait)
     member = await state.services.call(lambda b: b.store.member(name))
     stored = member.password_hash if member else None
     ok = await run_in_threadpool(verify_password, password, stored)
     if not ok:
-        state.throttle.failed(name)
+        state.throttle.failed(address, name)
         return None
-    state.throttle.succeeded(name)
+    state.throttle.succeeded(address, name)
     return member
 
 

@@ -33,6 +33,7 @@ from alignbot.web.auth import (
     check_credentials,
     check_token,
     clear_session,
+    client_address,
     page_auth,
     read_session,
     resolve,
@@ -142,10 +143,13 @@ async def login(request: Request) -> Response:
     form = await read_form(request, session)
     name, password = text_field(form, "name"), form.get("password")
     state = web_state(request)
-    member = await check_credentials(state, name, password if isinstance(password, str) else "")
+    address = client_address(request)
+    member = await check_credentials(
+        state, name, password if isinstance(password, str) else "", address
+    )
     target = safe_next(text_field(form, "next"))
     if member is None:
-        blocked = state.throttle.blocked(name)
+        blocked = state.throttle.blocked(address)
         error = (
             "Too many failed attempts: wait a few minutes."
             if blocked
