@@ -1,0 +1,78 @@
+"""The labelled reminder corpus the heads are trained from (``language/data/reminders/*.jsonl``).
+
+One JSON object a line: ``text``, ``user``, ``kind`` (preference, correction, context, unknown),
+``type`` (a constraint type or null), ``strength`` (only, rather or null), ``condition`` (true
+when the sentence limits the rule to a time, a person present or a task) and ``source``.
+scripts/language_corpus.py rebuilds the files from their sources.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+from alignbot.errors import InputError
+from alignbot.language.heads import NONE
+
+DONT_TYPES = frozenset({"avoid", "keep_apart"})
+DO_TYPES = frozenset({"prefer", "place", "require_before", "require_after", "require_at_end"})
+
+
+@dataclass(frozen=True)
+class Example:
+    text: str
+    user: str
+    kind: str
+    type: str  # NONE when the sentence gives no constraint
+    strength: str  # NONE when unsaid
+    condition: bool
+    source: str
+
+    @property
+    def polarity(self) -> str | None:
+        """do / dont for rules that say what to do; None for facts and chatter."""
+        if self.type in DONT_TYPES:
+            return "dont"
+        return "do" if self.type in DO_TYPES else None
+
+    def label(self, head: str) -> str | None:
+        if head == "polarity":
+            return self.polarity
+        if head == "condition":
+            return "yes" if self.condition else "no"
+        return str(getattr(self, head))
+
+
+def data_folder() -> Path:
+    return Path(str(resources.files("alignbot.language") / "data" / "reminders"))
+
+
+def load_corpus(folder: Path | None = None) -> list[Example]:
+    """Every example of every ``*.jsonl`` file of ``folder`` (default: the package's)."""
+    folder = folder or data_folder()
+    files = sorted(folder.glob("*.jsonl"))
+    if not files:
+        raise InputError(f"no labelled *.jsonl files in {folder}")
+    examples = []
+    for path in files:
+        for number, line in enumerate(path.read_text().splitlines(), 1):
+            if not line.strip():
+                continue
+            try:
+                item = json.loads(line)
+                examples.append(
+                    Example(
+                        text=item["text"],
+                        user=item.get("user") or "sam",
+                        kind=item["kind"],
+                        type=item.get("type") or NONE,
+                        strength=item.get("strength") or NONE,
+                        condition=bool(item.get("condition")),
+                        source=item.get("source") or path.stem,
+                    )
+                )
+            except (ValueError, KeyError) as exc:
+                raise InputError(f"{path}:{number}: not a labelled example ({exc})") from None
+    return examples
