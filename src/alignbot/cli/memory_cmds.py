@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
@@ -120,11 +120,33 @@ def import_records(
 
         reports = [run_import(store, path, reader if interpret else None) for path in files]
     summary = [r.model_dump(mode="json") if hasattr(r, "model_dump") else vars(r) for r in reports]
+    problems = sum(len(item["errors"]) for item in summary)
     if as_json:
         print_json(summary)
-        return
-    for path, item in zip(files, summary, strict=True):
-        typer.echo(f"{path}: {item}")
+    else:
+        for path, item in zip(files, summary, strict=True):
+            typer.echo(_import_line(path, item))
+            for problem in item["errors"]:
+                typer.echo(f"  {_problem_text(problem)}", err=True)
+    if problems:  # a file that was not (wholly) a record file is a failure, not a success
+        raise typer.Exit(1)
+
+
+def _import_line(path: Path, item: dict[str, Any]) -> str:
+    counts = (
+        f"{len(item['dialogue_ids'])} dialogues, {len(item['reminder_ids'])} reminders, "
+        f"{len(item['case_ids'])} cases"
+    )
+    extra = f", {item['duplicates']} already there" if item["duplicates"] else ""
+    bad = f", {len(item['errors'])} records refused" if item["errors"] else ""
+    return f"{path}: imported {counts}{extra}{bad}"
+
+
+def _problem_text(problem: Any) -> str:
+    fields = problem if isinstance(problem, dict) else vars(problem)
+    line, index = fields.get("line"), fields.get("index", 0)
+    where = f"line {line}" if line else f"record {index + 1}"
+    return f"{where}: {fields.get('reason', 'unreadable')}"
 
 
 def register(app: typer.Typer) -> None:
