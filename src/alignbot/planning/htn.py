@@ -10,8 +10,11 @@ so a plan GTPyhop returns executes in the validator as it is.
 from __future__ import annotations
 
 import contextlib
+import functools
 import io
+import logging
 import threading
+import time
 from collections.abc import Callable, Sequence
 from functools import lru_cache
 from typing import Any
@@ -21,6 +24,7 @@ from alignbot.domain.world import WorldState, apply
 from alignbot.types import Action
 
 Task = tuple[Any, ...]
+log = logging.getLogger(__name__)
 _LOCK = threading.Lock()
 WAIT_MINUTES = "5"
 
@@ -33,8 +37,27 @@ def _gtpyhop() -> Any:
 
 
 # --- actions ---------------------------------------------------------------------------------
+class SearchTimeout(Exception):
+    """The search ran past its deadline (checked at every step, on any thread)."""
+
+
+def _check_deadline(state: Any) -> None:
+    if time.monotonic() > state.deadline:
+        raise SearchTimeout
+
+
+def _with_deadline(method: Callable[..., Any]) -> Callable[..., Any]:
+    @functools.wraps(method)  # GTPyhop knows methods by their names
+    def checked(state: Any, *args: Any) -> Any:
+        _check_deadline(state)
+        return method(state, *args)
+
+    return checked
+
+
 def _make_action(verb: str) -> Callable[..., Any]:
     def action(state: Any, *args: str) -> Any:
+        _check_deadline(state)
         following, problem = apply(state.w, Action(action=verb, args=tuple(args)))
         if problem is not None:
             return False
@@ -290,7 +313,7 @@ def household_domain() -> Any:
         domain = gtpyhop.Domain("alignbot_household")
         gtpyhop.declare_actions(*(_make_action(verb) for verb in ACTIONS if verb != "done"))
         for task, methods in _GOAL_METHODS.items():
-            gtpyhop.declare_task_methods(task, *methods)
+            gtpyhop.declare_task_methods(task, *(_with_deadline(m) for m in methods))
     return domain
 
 
@@ -308,13 +331,19 @@ def find_plan(
     """Steps reaching ``facts`` in order from ``world``, or None when no decomposition works."""
     gtpyhop = _gtpyhop()
     domain = household_domain()
-    state = gtpyhop.State("s", w=world, banned=banned)
+    # GTPyhop's own time limit uses SIGALRM (main thread only): the deadline is checked by our
+    # actions and methods instead, so a web worker's search is bounded too
+    state = gtpyhop.State(
+        "s", w=world, banned=banned, deadline=time.monotonic() + timeout_ms / 1000
+    )
     todo = [goal_task(fact) for fact in facts]
-    # GTPyhop enforces its time limit with SIGALRM, which Python allows on the main thread only
-    limit = timeout_ms if threading.current_thread() is threading.main_thread() else None
-    with contextlib.redirect_stdout(io.StringIO()):
-        session = gtpyhop.PlannerSession(domain=domain, verbose=0, structured_logging=False)
-        result = session.find_plan(state, todo, timeout_ms=limit)
+    try:
+        with contextlib.redirect_stdout(io.StringIO()):
+            session = gtpyhop.PlannerSession(domain=domain, verbose=0, structured_logging=False)
+            result = session.find_plan(state, todo)
+    except SearchTimeout:
+        log.warning("the task search ran past %d ms and was stopped", timeout_ms)
+        return None
     plan = getattr(result, "plan", None)
     if not getattr(result, "success", False) or plan is None or plan is False:
         return None
