@@ -4,12 +4,8 @@ from __future__ import annotations
 
 import base64
 import json
-import threading
 
 from fastapi.testclient import TestClient
-
-from alignbot.dialogue.session import AssistantConfig
-from alignbot.web.services import off_main_thread
 
 from .helpers import api_login, page_login, png
 from .test_browser import KITCHEN
@@ -110,19 +106,3 @@ def test_forms_drive_the_same_loop(client: TestClient) -> None:
     assert done.status_code == 303
     assert "Saved as case" in client.get(url).text
     assert TASK in client.get("/history").text
-
-
-def test_the_planner_time_limit_is_off_only_off_the_main_thread() -> None:
-    config = AssistantConfig()
-    assert off_main_thread(config) is config  # pytest runs tests on the main thread
-    result: list[AssistantConfig] = []
-    worker = threading.Thread(target=lambda: result.append(off_main_thread(config)))
-    worker.start()
-    worker.join()
-    assert result[0].backend_options["planner"] == {"timeout_ms": 0}
-    assert config.backend_options == {}
-    chosen = AssistantConfig(backend_options={"planner": {"timeout_ms": 500}})
-    worker = threading.Thread(target=lambda: result.append(off_main_thread(chosen)))
-    worker.start()
-    worker.join()
-    assert result[1] is chosen

@@ -8,9 +8,7 @@ and awaits it. SQLite serialises writers anyway, and a household is a handful of
 from __future__ import annotations
 
 import asyncio
-import dataclasses
 import logging
-import threading
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -24,23 +22,6 @@ if TYPE_CHECKING:
 
 log = logging.getLogger(__name__)
 T = TypeVar("T")
-
-
-def off_main_thread(config: AssistantConfig) -> AssistantConfig:
-    """The config to use on this (worker) thread.
-
-    GTPyhop enforces the symbolic planner's time limit with SIGALRM, which only the main thread
-    may set; on any other thread every plan fails. Here the symbolic planner runs without that
-    limit (its task methods are finite), unless a ``timeout_ms`` was given explicitly.
-    """
-    if threading.current_thread() is threading.main_thread() or config.planner != "symbolic":
-        return config
-    options = {part: dict(values) for part, values in config.backend_options.items()}
-    if "timeout_ms" in options.setdefault("planner", {}):
-        return config
-    options["planner"]["timeout_ms"] = 0
-    log.debug("symbolic planner on a worker thread: GTPyhop's SIGALRM time limit is off")
-    return dataclasses.replace(config, backend_options=options)
 
 
 class Backend:
@@ -58,8 +39,8 @@ class Backend:
         if self._assistant is None:
             from alignbot.dialogue.session import Assistant, AssistantConfig
 
-            config = off_main_thread(self._assistant_config or AssistantConfig())
-            self._assistant = Assistant(self.store, config)
+            # the planner's search deadline holds on this worker thread too (planning/htn.py)
+            self._assistant = Assistant(self.store, self._assistant_config or AssistantConfig())
         return self._assistant
 
     def close(self) -> None:
