@@ -123,13 +123,35 @@ def clauses(text: str) -> list[str]:
         text,
     )
     found: list[str] = []
-    for part in parts:
+    for part in _rejoin_lists(parts):
         pieces = re.split(r"\s+and\s+(?=(?:then\s+)?(?:" + "|".join(sorted(VERBS)) + r")\b)", part)
         for piece in pieces:
             piece = _POLITE.sub("", piece.strip()).strip(" ,")
             if piece:
                 found.append(piece)
     return found
+
+
+_NOT_A_NOUN_PHRASE = {
+    "is", "are", "am", "was", "were", "i", "we", "he", "she", "they", "you", "it's", "i'm",
+    "we're", "they're", "want", "wants", "need", "needs", "like", "have", "has", "will", "can",
+    "could", "should", "must", "coming", "going", "gonna", "if", "when", "because", "so", "but",
+}
+
+
+def _rejoin_lists(parts: list[str]) -> list[str]:
+    """ "put away the apple, the milk, the bread": commas in a list do not end the clause."""
+    joined: list[str] = []
+    for part in parts:
+        words = part.split()
+        noun_phrase = bool(words) and words[0] not in VERBS and not (
+            set(words) & _NOT_A_NOUN_PHRASE or _POLITE.match(part) or _WANT.match(part)
+        )
+        if joined and noun_phrase and joined[-1].split()[0] in VERBS:
+            joined[-1] = f"{joined[-1]}, {part}"
+        else:
+            joined.append(part)
+    return joined
 
 
 def is_context(clause: str) -> bool:

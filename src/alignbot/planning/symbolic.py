@@ -190,7 +190,11 @@ class SymbolicPlanner:
         if goal is None:
             facts = _goal_from_case(request.cases, world)
             if not facts:
-                reason = "; ".join(reading.problems) or "the task names nothing to do"
+                reason = (
+                    reading.explanation
+                    or "; ".join(reading.problems)
+                    or "the task names nothing to do"
+                )
                 result.error = f"cannot plan this: {reason}"
                 return result
             return self._finish(result, world, [facts], None, constraints)

@@ -18,6 +18,8 @@ from dataclasses import dataclass, field
 from alignbot.domain.goals import Goal, GoalLiteral, ObjectQuery, candidates
 from alignbot.domain.matching import tokens
 from alignbot.domain.world import WorldState
+from alignbot.language.grounding import split_determiner
+from alignbot.language.requests import SAID, ClauseReading, RequestReader, offers, trim
 from alignbot.planning.phrases import (
     clauses,
     generic_items,
@@ -40,6 +42,7 @@ class TaskReading:
 
     goal: Goal
     problems: list[str] = field(default_factory=list)
+    explanation: str = ""  # what was understood and what can be done, when it cannot be planned
 
     @property
     def ok(self) -> bool:
@@ -356,27 +359,119 @@ _CLAUSES: list[tuple[re.Pattern[str], Callable[[_Reader, re.Match[str]], None]]]
 ]
 
 
-def read_task(task: str, world: WorldState, placement: Placement | None = None) -> TaskReading:
-    """The goal a request asks for in this world."""
+def read_task(
+    task: str,
+    world: WorldState,
+    placement: Placement | None = None,
+    language: RequestReader | None = None,
+) -> TaskReading:
+    """The goal a request asks for in this world.
+
+    Each clause is read by the grammar first (fast, no model); a clause it cannot read, or whose
+    objects match nothing here, goes to the trained reader (shape head + grounding), whose
+    reading is rephrased plainly and built into literals the same way.
+    """
     reader = _Reader(world, placement)
+    language = language or RequestReader(world)
     text = normalise(task)
     reader.securing = bool(re.search(r"\b(?:safe|secure|lock|childproof)\b", text))
     parts = clauses(text)
     if not parts:
         reader.problems.append("the task is empty")
-    unread = []
+    pending: list[ClauseReading] = []  # "I'm parched": a request only if nothing else is
+    failed: list[ClauseReading] = []
     for clause in parts:
-        if not reader.clause(clause):
-            unread.append(clause)
-    # context around a request ("I'm thirsty, ...") is fine; an unreadable request is not
-    for clause in unread:
-        if not reader.literals or not is_context(clause):
-            reader.problems.append(f'cannot read "{clause}" as a household task')
+        outcome = _read_clause(reader, language, clause)
+        if isinstance(outcome, ClauseReading):
+            pending_one = outcome.indirect and not outcome.problems
+            (pending if pending_one else failed).append(outcome)
+    if not reader.literals:
+        for reading in pending[:1]:
+            if reading.phrasing and reader.clause(reading.phrasing):
+                reading.problems += _missing(world, reader.literals)
+            if reading.problems or not reader.literals:
+                reader.literals.clear()
+                failed.append(reading)
+    understood: list[ClauseReading] = []
+    for reading in failed:
+        # context around a request ("the kids are coming") is fine; an unread request is not
+        if reader.literals and (reading.intent in (None, "none") or is_context(reading.clause)):
+            continue
+        reader.problems += reading.problems or [f'cannot read "{reading.clause}" as a household task']
+        understood.append(reading)
     for literal in reader.literals:
         for query in (literal.target, literal.place):
             if query is not None and not candidates(world, query):
                 reader.problems.append(f'nothing in the scene matches "{query.text}"')
     return TaskReading(
-        goal=Goal(literals=reader.literals, description=task),
+        goal=Goal(literals=list(dict.fromkeys(reader.literals)), description=task),
         problems=list(dict.fromkeys(reader.problems)),
+        explanation=explain(world, understood, language) if understood else "",
     )
+
+
+def _missing(world: WorldState, literals: list[GoalLiteral]) -> list[str]:
+    queries = [q for lit in literals for q in (lit.target, lit.place) if q is not None]
+    return [f"there is no {q.text} here" for q in queries if not candidates(world, q)]
+
+
+def _grounded(world: WorldState, literals: list[GoalLiteral]) -> bool:
+    return bool(literals) and all(
+        candidates(world, q) for lit in literals for q in (lit.target, lit.place) if q is not None
+    )
+
+
+def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> ClauseReading | None:
+    """Grammar, then grammar with grounded words, then the trained reader; None when read."""
+    mark, problems, last = len(reader.literals), len(reader.problems), reader.last_object
+    clause = language.fix_typos(trim(clause))
+    if reader.clause(clause):
+        new = reader.literals[mark:]
+        if (not new or _grounded(reader.world, new)) and len(reader.problems) == problems:
+            return None  # read, and what it names is here ("pick up the toys" adds nothing)
+        regrounded = [_reground(lit, language) for lit in new]
+        if _grounded(reader.world, regrounded):
+            reader.literals[mark:] = regrounded
+            del reader.problems[problems:]
+            return None
+    del reader.literals[mark:], reader.problems[problems:]
+    reader.last_object = last
+    reading = language.read(clause)
+    if reading.indirect and not reading.problems:
+        return reading  # "I'm parched": used only if no other clause asks for something
+    if reading.phrasing and not reading.problems and reader.clause(reading.phrasing):
+        if _grounded(reader.world, reader.literals[mark:]):
+            return None
+        reading.problems += _missing(reader.world, reader.literals[mark:])
+    del reader.literals[mark:], reader.problems[problems:]
+    reader.last_object = last
+    return reading
+
+
+def _reground(literal: GoalLiteral, language: RequestReader) -> GoalLiteral:
+    """The literal with phrases that match nothing here replaced by what they name."""
+
+    def fix(query: ObjectQuery | None) -> ObjectQuery | None:
+        if query is None or candidates(language.world, query):
+            return query
+        found = language.ground_phrase(query.text, movable=query.movable)
+        if found is None or not found.sure:
+            return query
+        return query.model_copy(update={"text": split_determiner(found.text)[1]})
+
+    return literal.model_copy(update={"target": fix(literal.target), "place": fix(literal.place)})
+
+
+def explain(world: WorldState, readings: list[ClauseReading], language: RequestReader) -> str:
+    """ "I understood: bring you a beer, but there is no beer here; I can bring: cola, ..." """
+    said = [r.said() for r in readings if r.said()]
+    if not said:
+        return ""
+    first = readings[0]
+    problems = "; ".join(dict.fromkeys(p for r in readings for p in r.problems))
+    text = f"I understood: {'; '.join(said)}" + (f", but {problems}" if problems else "")
+    options = offers(world, first, language.grounder)
+    if options and first.intent:
+        verb = SAID.get(first.intent, "do").split()[0]
+        text += f"; I can {verb}: {', '.join(options)}"
+    return text

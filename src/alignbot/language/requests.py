@@ -1,0 +1,345 @@
+"""Reading a request clause the grammar could not: trained shape + grounded slots.
+
+The head (``intents``) says which task shape a clause asks for; the object and place phrases
+are found by grounding spans of the clause in the scene (``grounding``), so colloquial verbs
+("pop the coke in the fridge"), typos and trailing words ("to chill", "pls") do not matter.
+The reading is rewritten into a plain phrasing ("put the cola in the fridge") that the goal
+builder (``planning.tasks``) turns into goal literals, so both readers build goals one way.
+What was understood is kept, so that a request that cannot be done is answered with what the
+robot understood and what it can do instead.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Any
+
+from alignbot.domain.matching import tokens
+from alignbot.domain.world import WorldState
+from alignbot.planning.phrases import VERBS
+from alignbot.language.grounding import Grounder, Grounding, english_words, split_determiner
+from alignbot.language.intents import IntentGuess, RequestHead, default_head
+
+PRONOUNS = {"it", "them", "that", "this", "those", "these", "one"}
+_PLACE_PREPS = {"in", "into", "inside", "on", "onto", "to", "under", "in to", "on to"}
+_FILLER = {
+    "pls", "plz", "please", "thanks", "thx", "ta", "cheers", "mate", "now", "asap", "quickly",
+    "quick", "real", "for", "me", "us", "over", "here", "there", "up", "away", "down", "back",
+    "out", "too", "again", "then", "off", "so", "would", "you", "could", "kindly", "just",
+}
+_NO_OBJECT_NEEDED = {"coffee", "boil", "toast", "secure", "give_drink", "give_snack"}
+_DETERMINERS = {"a", "an", "the", "some", "any", "all", "my", "every", "each", "both", "your"}
+_LEADING = {"me", "us", "him", "her", "them", "you", "i", "can", "could", "have", "get", "up"}
+_GENERIC_WANTS = {
+    "a", "an", "some", "something", "drink", "drinks", "beverage", "snack", "snacks", "bite", "to",
+    "eat", "food", "sip", "refreshment", "nibble", "treat", "coffee", "cup", "of", "me", "do",
+    "make", "have", "could", "i", "with", "get", "toast", "water", "boiling", "hot", "nice",
+}
+_BINS = ("bin", "trash", "garbage", "rubbish", "waste")
+_FRY = re.compile(r"\b(?:fry|fried|saute|sautee|stir)\b")
+# what each shape is, said back to the member
+SAID = {
+    "give": "bring you {obj}",
+    "give_drink": "bring you a drink",
+    "give_snack": "bring you a snack",
+    "put": "put {obj} in or on {place}",
+    "put_away": "put away {obj}",
+    "boil": "boil water",
+    "heat": "heat {obj}",
+    "cook": "cook {obj}",
+    "cut": "cut {obj}",
+    "coffee": "make coffee",
+    "toast": "make toast",
+    "open": "open {obj}",
+    "close": "close {obj}",
+    "switch_on": "switch on {obj}",
+    "switch_off": "switch off {obj}",
+    "throw_away": "throw away {obj}",
+    "fill": "fill {obj}",
+    "secure": "make the room safe",
+}
+
+
+@dataclass
+class ClauseReading:
+    clause: str
+    guess: IntentGuess | None
+    phrasing: str | None = None  # the plain request the goal builder reads
+    targets: list[Grounding] = field(default_factory=list)
+    place: Grounding | None = None
+    problems: list[str] = field(default_factory=list)
+
+    @property
+    def intent(self) -> str | None:
+        return self.guess.intent if self.guess else None
+
+    @property
+    def indirect(self) -> bool:
+        """ "I'm parched": a want said without naming anything."""
+        return self.intent in ("give_drink", "give_snack") and not self.targets
+
+    def said(self) -> str:
+        """ "bring you a beer": what the reader understood, in the member's words."""
+        if self.intent is None or self.intent == "none":
+            return ""
+        objs = [g.phrase for g in self.targets] or ["things"]
+        template = SAID.get(self.intent, self.intent.replace("_", " ") + " {obj}")
+        place = self.place.phrase if self.place else "somewhere"
+        return template.format(obj=_listed(objs), place=place)
+
+
+def _listed(items: list[str]) -> str:
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
+
+
+def _words(text: str) -> list[str]:
+    return re.findall(r"[a-z0-9'-]+|,|&", text.lower())
+
+
+_TRAILING = re.compile(
+    r"(?:[\s,]+(?:over here|over there|over to (?:me|us)|to (?:me|us)|for (?:me|us)|right now|"
+    r"when you can|if you can|if you don't mind|if poss(?:ible)?|thank you|pls|plz|please|"
+    r"thanks|thx|ty|ta|cheers|mate|now|asap|quickly|x+|:\)))+$"
+)
+
+
+def trim(phrase: str) -> str:
+    """Trailing filler ("bring it over to me pls" -> "bring it")."""
+    return _TRAILING.sub("", phrase).strip(" ,")
+
+
+class RequestReader:
+    """Reads clauses in one world with the trained head and the grounder."""
+
+    def __init__(
+        self,
+        world: WorldState,
+        head: RequestHead | None = None,
+        grounder: Grounder | None = None,
+        encoder: Any | None = None,
+    ) -> None:
+        self.world = world
+        self.head = head or default_head()
+        self.grounder = grounder or Grounder(world, encoder)
+
+    @property
+    def available(self) -> bool:
+        return self.head is not None and self.grounder._encoder_or_none() is not None
+
+    def guess(self, clause: str) -> IntentGuess | None:
+        encoder = self.grounder._encoder_or_none()
+        if self.head is None or encoder is None:
+            return None
+        return self.head.predict(encoder.encode([clause.lower()]))[0]
+
+    def read(self, clause: str, guess: IntentGuess | None = None) -> ClauseReading:
+        guess = guess or self.guess(clause)
+        reading = ClauseReading(clause=clause, guess=guess)
+        if guess is None:
+            reading.problems.append(f'cannot read "{clause}" (the language model is not installed)')
+            return reading
+        if guess.intent == "none":
+            reading.problems.append(f'"{clause}" is not a household task I can do')
+            return reading
+        target_words, place_words = self._slots(clause, guess.intent)
+        reading.targets = self._targets(target_words, guess.intent)
+        if place_words:
+            reading.place = self._span(place_words, movable=False)
+        reading.phrasing = self._phrasing(reading, clause)
+        if not guess.sure:
+            reading.problems.append(
+                f'I am not sure what "{clause}" asks: {reading.said() or guess.intent}?'
+            )
+        return reading
+
+    # -- slots -----------------------------------------------------------------------------
+    def _slots(self, clause: str, intent: str) -> tuple[list[str], list[str]]:
+        """The words naming what is acted on, and (for put/give/throw) where it goes."""
+        words = _words(clause)
+        if intent in ("put", "give", "throw_away", "coffee", "cook"):
+            for i, word in enumerate(words):
+                if i > 0 and word in _PLACE_PREPS:
+                    rest = words[i + 1 :]
+                    if rest and rest[0] not in ("me", "us", "you", "him", "her"):
+                        return words[:i], rest
+                    return words[:i], []
+        for i, word in enumerate(words):  # "the snacks from the counter": the source is context
+            if i > 0 and word in ("from", "off", "with"):
+                return words[:i], []
+        return words, []
+
+    def _targets(self, words: list[str], intent: str) -> list[Grounding]:
+        items = _split_items(words)
+        found = []
+        # shapes whose words need not name a thing here ("do me a coffee", "I'm parched")
+        optional = intent in _NO_OBJECT_NEEDED
+        for item in items:
+            if item and item[-1] in PRONOUNS or (len(item) == 1 and item[0] in PRONOUNS):
+                found.append(Grounding(phrase="it", text="it", how="pronoun", sure=True))
+                continue
+            movable = intent in ("give", "put", "put_away", "throw_away")
+            if optional and set(item) <= _GENERIC_WANTS:
+                continue  # "a bite to eat", "something to drink": the shape says it
+            grounding = self._span(item, movable=movable, first=not found)
+            if grounding is not None:
+                found.append(grounding)
+        return found
+
+    def ground_phrase(self, text: str, movable: bool = False) -> Grounding | None:
+        """The best grounded span of an object phrase (trailing words are dropped)."""
+        return self._span(_words(text), movable=movable)
+
+    def fix_typos(self, clause: str) -> str:
+        """Misspelt verbs ("brng me ...") corrected, so the grammar can read the clause."""
+        from rapidfuzz import fuzz, process
+
+        english = english_words()
+        words = clause.split()
+        if not words or words[0] in VERBS or words[0] in english or len(words[0]) < 4:
+            return clause
+        best = process.extractOne(words[0], sorted(VERBS), scorer=fuzz.ratio, score_cutoff=75)
+        return " ".join([best[0], *words[1:]]) if best else clause
+
+    def _span(
+        self, words: list[str], movable: bool, first: bool = False, semantic: bool = True
+    ) -> Grounding | None:
+        """The grounded span of ``words`` that covers most of them (cheap matches first)."""
+        words = [w for w in words if w not in (",", "&")]
+        if not words:
+            return None
+        best: tuple[int, int, Grounding] | None = None
+        content = [bool(tokens(w)) and w not in _FILLER and w not in _DETERMINERS for w in words]
+        for i in range(1 if first and len(words) > 1 else 0, len(words)):  # words[0]: the verb
+            for j in range(len(words), i, -1):
+                if not (content[i] and content[j - 1]):
+                    continue
+                phrase = " ".join(words[i:j])
+                grounding = self.grounder.ground(phrase, movable=movable, semantic=False)
+                if grounding.names and (best is None or j - i > best[1] - best[0]):
+                    best = (i, j, grounding)
+        if best is not None:
+            start, end, grounding = best
+            covered = sum(content[start:end])
+            if semantic and covered < sum(content[1 if first else 0 :]):
+                # "a diet coke": words the match left out may pick one of the matches
+                whole = self.grounder.ground(
+                    trim(" ".join(_object_words(words, first))), movable=movable
+                )
+                if whole.sure and whole.names and set(whole.names) <= set(grounding.names):
+                    return whole
+            return _with_determiner(words, start, grounding)
+        if not semantic:
+            return None
+        # nothing matched by words: the encoder, on the phrase minus the verb and the filler
+        phrase = trim(" ".join(_object_words(words, first)))
+        if not split_determiner(phrase)[1]:
+            return None
+        return self.grounder.ground(phrase, movable=movable)
+
+    # -- the plain phrasing ----------------------------------------------------------------
+    def _phrasing(self, r: ClauseReading, clause: str) -> str | None:
+        intent = r.intent or ""
+        sure = [g for g in r.targets if g.sure]
+        objs = _listed([g.text for g in sure]) if sure else ""
+        place = r.place.text if r.place is not None and r.place.sure else ""
+        if any(not g.sure for g in r.targets) or (r.place is not None and not r.place.sure):
+            r.problems += [_not_here(g) for g in [*r.targets, r.place] if g and not g.sure]
+            return None
+        if intent in ("give_drink", "give_snack", "give"):
+            default = {"give_drink": "a drink", "give_snack": "a snack"}.get(intent, "")
+            thing = objs or default
+            if not thing:
+                r.problems.append(f'what should I bring for "{clause}"?')
+                return None
+            return f"bring me {thing}" + (f" to {place}" if place else "")
+        if intent == "put":
+            if objs and place:
+                return f"put {objs} in {place}"
+            return f"put away {objs}" if objs else None
+        if intent == "put_away":
+            return f"put away {objs}".strip() if objs or not r.place else f"tidy up {place}"
+        if intent == "throw_away":
+            return self._throw(r, objs)
+        if intent == "boil":
+            vessel = [g.text for g in sure if "water" not in g.text]
+            return f"boil water in {vessel[0]}" if vessel else "boil water"
+        if intent == "coffee":
+            return f"make coffee in {place}" if place else "make coffee"
+        if intent == "toast":
+            return f"toast {objs}" if objs else "make toast"
+        if intent == "secure":
+            return "make the room safe"
+        if intent == "cook" and _FRY.search(clause):
+            return f"saute {objs}" if objs else None
+        verbs = {"switch_on": "switch on", "switch_off": "switch off"}
+        if not objs:
+            r.problems.append(f'what should I {SAID.get(intent, intent).split()[0]} in "{clause}"?')
+            return None
+        return f"{verbs.get(intent, intent)} {objs}"
+
+    def _throw(self, r: ClauseReading, objs: str) -> str | None:
+        for word in _BINS:
+            bin_ = self.grounder.ground(word, semantic=False)
+            if bin_.names:
+                return f"put {objs} in the {bin_.names[0]}" if objs else None
+        r.problems.append("there is no bin here to throw things away in")
+        return None
+
+
+def _with_determiner(words: list[str], start: int, grounding: Grounding) -> Grounding:
+    before = [w for w in words[:start] if w in _DETERMINERS]
+    if before and not split_determiner(grounding.text)[0]:
+        det = before[-1]
+        if not grounding.text.startswith(det + " "):
+            grounding.text = f"{det} {grounding.text}"
+            grounding.phrase = f"{det} {grounding.phrase}"
+    return grounding
+
+
+def _object_words(words: list[str], first: bool) -> list[str]:
+    """From the first determiner on, else past the verb and any "me"/"us"."""
+    for i, word in enumerate(words):
+        if word in _DETERMINERS:
+            return words[i:]
+    start = 1 if first and len(words) > 1 else 0
+    while start < len(words) - 1 and words[start] in _LEADING:
+        start += 1
+    end = len(words)
+    while end > start + 1 and words[end - 1] in _FILLER:
+        end -= 1
+    return words[start:end]
+
+
+def _split_items(words: list[str]) -> list[list[str]]:
+    items: list[list[str]] = [[]]
+    for word in words:
+        if word in (",", "&", "and"):
+            items.append([])
+        else:
+            items[-1].append(word)
+    return [item for item in items if item]
+
+
+def _not_here(g: Grounding) -> str:
+    core = split_determiner(g.phrase)[1] or g.phrase
+    return f'there is no {core} here'
+
+
+def offers(world: WorldState, reading: ClauseReading, grounder: Grounder) -> list[str]:
+    """What the robot could do instead: objects of the kind asked for that the scene has."""
+    movable = reading.intent in ("give", "give_drink", "give_snack", "put", "throw_away")
+    pool = sorted(
+        n
+        for n, o in world.objects.items()
+        if not o.implicit and (not movable or "movable" in o.affordances)
+    )
+    asked = [g for g in reading.targets if not g.sure and g.names]
+    if asked:  # the unsure best guesses, and things of their kind
+        category = world.objects[asked[0].names[0]].category
+        near = [n for n in pool if category and world.objects[n].category == category]
+        return list(dict.fromkeys([*asked[0].names, *near]))[:6]
+    kind = {"give_drink": "drink", "give_snack": "snack"}.get(reading.intent or "")
+    if kind:
+        return grounder.matches(kind, movable=True)[:6]
+    return pool[:6]
