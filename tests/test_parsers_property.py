@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 from pathlib import Path
 
@@ -52,10 +53,8 @@ def test_plan_json_steps_parse_or_fail_cleanly(items: list[object]) -> None:
 @QUICK
 @given(json_values)
 def test_suite_data_parses_or_fails_cleanly(data: object) -> None:
-    try:
+    with contextlib.suppress(AlignbotError):
         parse_suite(data, "suite.yaml")
-    except AlignbotError:
-        pass
 
 
 @settings(
