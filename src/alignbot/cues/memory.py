@@ -123,7 +123,7 @@ class MemoryCueGenerator:
         if world is not None and families(request.task) & {"tidying", "storing"}:
             cues += self._extended_placements(reminders, world, request.task)
         cues.sort(key=lambda cue: -cue.score)
-        return _dedupe(cues)[: self.max_cues]
+        return _within_budget(_dedupe(cues), self.max_cues, world)
 
     def _extended_placements(
         self, reminders: Sequence[Reminder], world: WorldState, task: str
@@ -244,6 +244,29 @@ def _best_home(scores: np.ndarray, rules: Sequence[Reminder]) -> tuple[Reminder,
     if best_score < SIMILAR_ENOUGH or best_score - runner_up < CLEAR_MARGIN:
         return None
     return best_rule, best_score
+
+
+def _within_budget(cues: list[Cue], budget: int, world: WorldState | None) -> list[Cue]:
+    """The best ``budget`` cues, but never without a placement or identity for a scene object.
+
+    Which objects the plan touches is only known after planning, so every placement or
+    identity grounded in a scene object is kept; the budget drops only the others.
+    """
+    if world is None:
+        return cues[:budget]
+    kept = [c for c in cues if _names_scene_object(c, world)]
+    others = [c for c in cues if not _names_scene_object(c, world)]
+    chosen = {id(c) for c in kept} | {id(c) for c in others[: max(budget - len(kept), 0)]}
+    return [c for c in cues if id(c) in chosen]
+
+
+def _names_scene_object(cue: Cue, world: WorldState) -> bool:
+    c = cue.constraint
+    if c is None or c.type not in ("place", "identify"):
+        return False
+    if not matching(world, c.subject):
+        return False
+    return c.type == "identify" or bool(c.obj and matching(world, c.obj))
 
 
 def _dedupe(cues: Sequence[Cue]) -> list[Cue]:
