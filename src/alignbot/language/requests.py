@@ -85,6 +85,8 @@ class ClauseReading:
             return ""
         objs = [g.phrase for g in self.targets] or ["things"]
         template = SAID.get(self.intent, self.intent.replace("_", " ") + " {obj}")
+        if self.targets and self.intent in ("give_drink", "give_snack"):
+            template = SAID["give"]
         place = self.place.phrase if self.place else "somewhere"
         return template.format(obj=_listed(objs), place=place)
 
@@ -181,7 +183,9 @@ class RequestReader:
             movable = intent in ("give", "put", "put_away", "throw_away")
             if optional and set(item) <= _GENERIC_WANTS:
                 continue  # "a bite to eat", "something to drink": the shape says it
-            grounding = self._span(item, movable=movable, first=not found)
+            # "I'm starving": without a determiner no phrase names a thing to look for
+            semantic = not optional or bool(set(item) & _DETERMINERS)
+            grounding = self._span(item, movable=movable, first=not found, semantic=semantic)
             if grounding is not None:
                 found.append(grounding)
         return found

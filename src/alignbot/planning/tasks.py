@@ -425,6 +425,7 @@ def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> Claus
     """Grammar, then grammar with grounded words, then the trained reader; None when read."""
     mark, problems, last = len(reader.literals), len(reader.problems), reader.last_object
     clause = language.fix_typos(trim(clause))
+    grammar: tuple[list[GoalLiteral], list[str]] | None = None
     if reader.clause(clause):
         new = reader.literals[mark:]
         if (not new or _grounded(reader.world, new)) and len(reader.problems) == problems:
@@ -434,6 +435,7 @@ def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> Claus
             reader.literals[mark:] = regrounded
             del reader.problems[problems:]
             return None
+        grammar = (reader.literals[mark:], reader.problems[problems:])
     del reader.literals[mark:], reader.problems[problems:]
     reader.last_object = last
     reading = language.read(clause)
@@ -444,6 +446,11 @@ def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> Claus
             return None
         reading.problems += _missing(reader.world, reader.literals[mark:])
     del reader.literals[mark:], reader.problems[problems:]
+    if grammar is not None and grammar[1]:
+        # the grammar read it and said what is missing ("no reminder says where ..."): keep that
+        reader.literals += grammar[0]
+        reader.problems += grammar[1]
+        return None
     reader.last_object = last
     return reading
 
