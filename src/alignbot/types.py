@@ -111,6 +111,11 @@ class Constraint(BaseModel):
     trigger_subject: str | None = None
     instead_of: str | None = None  # "X is Y, not Z": Z; "X instead of Z" for prefer/place
     scope: str | None = None  # a task family ("cooking") or task text it applies to; None: always
+    # what the member limited the rule to beyond a task ("after 8pm", "when guests are here"):
+    # carried to the cue text; the symbolic planner cannot check it and enforces the rule always
+    condition: str | None = None
+    strength: Literal["only", "rather"] | None = None  # a hard rule, or a soft preference
+    relation: Literal["in", "on"] | None = None  # for place / keep_apart: in or on obj
 
     def describe(self) -> str:
         parts = [self.type, self.subject]
@@ -137,10 +142,18 @@ class Reminder(BaseModel):
     created_at: datetime = Field(default_factory=utc_now)
     superseded_by: str | None = None
     shared: bool = False
+    confidence: float | None = None  # the reader's; None: given structured, or read before it
+    confirmed: bool = True  # False: an unsure reading the member has not confirmed (not enforced)
+    part_of: str | None = None  # the first reading's id, when one sentence gave several readings
 
     @property
     def active(self) -> bool:
         return self.superseded_by is None
+
+    @property
+    def enforced(self) -> bool:
+        """Whether its constraint binds plans (an unconfirmed unsure reading does not)."""
+        return self.confirmed
 
 
 class Cue(BaseModel):
@@ -201,6 +214,39 @@ class Violation(BaseModel):
         return f"{where}{self.message}"
 
 
+class SafetyStep(BaseModel):
+    """A step the safety layer added to a plan, and the rule that asked for it."""
+
+    action: str
+    args: list[str] = Field(default_factory=list)
+    rule: str
+    reason: str
+
+
+class SafetyRefusal(BaseModel):
+    """Something the safety layer would not do, in one sentence."""
+
+    rule: str
+    reason: str
+    object: str | None = None
+    step: int | None = None  # 0-based index of the offending step, when there is one
+
+
+class SafetyReport(BaseModel):
+    """What the household safety rules did to a plan (``alignbot.safety``)."""
+
+    rules_applied: list[str] = Field(default_factory=list)
+    steps_added: list[SafetyStep] = Field(default_factory=list)
+    refused: list[SafetyRefusal] = Field(default_factory=list)
+
+    def as_json(self) -> dict[str, Any]:
+        return {
+            "rules_applied": list(self.rules_applied),
+            "steps_added": [s.model_dump() for s in self.steps_added],
+            "refused": [r.model_dump(exclude_none=True) for r in self.refused],
+        }
+
+
 class PlanResult(BaseModel):
     """What a planner returns: the plan, the program text, and the validator's verdict."""
 
@@ -214,6 +260,7 @@ class PlanResult(BaseModel):
     violations: list[Violation] = Field(default_factory=list)
     planner: str = ""
     error: str | None = None
+    safety: SafetyReport = Field(default_factory=SafetyReport)
 
     def as_json(self) -> dict[str, Any]:
         return {
@@ -226,6 +273,7 @@ class PlanResult(BaseModel):
             "valid": self.valid,
             "violations": [str(v) for v in self.violations],
             "planner": self.planner,
+            "safety": self.safety.as_json(),
             **({"error": self.error} if self.error else {}),
         }
 

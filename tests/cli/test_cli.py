@@ -55,7 +55,10 @@ def test_reminders_reach_only_their_member(cli) -> None:  # type: ignore[no-unty
 
 def test_correction_adds_the_close_step_from_then_on(cli) -> None:  # type: ignore[no-untyped-def]
     first = plan_json(cli, "bob", "bring me the cola")
-    assert "close fridge" not in actions(first)
+    # with no reminder the household safety rule closes the fridge; after the member's
+    # correction the planner does it itself
+    added = [step["rule"] for step in first["safety"]["steps_added"]]
+    assert "close fridge" in actions(first) and "cold-doors-closed" in added
     out = cli(
         "feedback",
         "--user",
@@ -65,6 +68,7 @@ def test_correction_adds_the_close_step_from_then_on(cli) -> None:  # type: igno
     )
     replanned = json.loads(out)
     assert "close fridge" in actions(replanned)
+    assert replanned["safety"]["steps_added"] == []
     cli("approve", "--user", "bob")
     later = plan_json(cli, "bob", "give me the sugar-free cola")
     assert "close fridge" in actions(later)

@@ -184,21 +184,29 @@ def test_missing_open_is_listed_then_repaired(
 def test_cue_constraint_violation_is_sent_back(
     fake_server: FakeServer, fast: dict[str, Any], apple_kitchen: Scene
 ) -> None:
+    # a member's ordering rule no safety rule covers (an open fridge is closed by the layer)
     cue = Cue(
         kind=ReminderKind.CORRECTION,
-        text="Close the fridge after opening it.",
+        text="Open the fridge before you pick the apple up.",
         constraint=Constraint(
-            type="require_after",
-            action="close",
+            type="require_before",
+            action="open",
             subject="fridge",
-            trigger="open",
-            trigger_subject="fridge",
+            trigger="grab",
+            trigger_subject="apple",
         ),
     )
-    left_open = GOOD.replace('    close ("fridge")\n', "")
-    fake_server.script(Reply.text(left_open), Reply.text(GOOD))
+    open_first = """def put_the_apple_in_the_fridge():
+    find ("fridge")
+    open ("fridge")
+    find ("red apple")
+    grab ("red apple")
+    putin ("red apple", "fridge")
+    close ("fridge")
+    done()"""
+    fake_server.script(Reply.text(GOOD), Reply.text(open_first))
     result = OpenAIPlanner(**fast).plan(_request(apple_kitchen, cues=[cue]))
-    assert result.valid and result.plan[-2].action == "close"
+    assert result.valid and result.plan[1].action == "open"
     assert "fridge" in fake_server.chat_requests[1]["messages"][-1]["content"]
 
 

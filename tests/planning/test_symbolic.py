@@ -55,8 +55,12 @@ def test_end_state_rules_add_steps(kitchen: Scene) -> None:
     )
     stove = Constraint(type="require_at_end", action="switchoff", subject="stove", scope="cooking")
     knife = Constraint(type="require_at_end", action="putback", subject="knife")
-    assert 'close ("fridge")' in steps(plan(kitchen, "bring me the cola", close))
-    assert 'close ("fridge")' not in steps(plan(kitchen, "bring me the cola"))
+    with_rule = plan(kitchen, "bring me the cola", close)
+    assert 'close ("fridge")' in steps(with_rule) and not with_rule.safety.steps_added
+    # without the member's rule the household safety rule closes the fridge (alignbot.safety)
+    bare = plan(kitchen, "bring me the cola")
+    assert 'close ("fridge")' in steps(bare)
+    assert [s.rule for s in bare.safety.steps_added] == ["cold-doors-closed"] * 2
     boiled = plan(kitchen, "boil some water", stove)
     assert boiled.valid and steps(boiled)[-2] == 'switchoff ("stove")'
     assert steps(boiled).index('wait ("5")') < steps(boiled).index('switchoff ("stove")')

@@ -8,7 +8,7 @@ from typing import ClassVar, Protocol
 from pydantic import BaseModel, Field
 
 from alignbot.registry import Registry
-from alignbot.types import Action, Cue, PlanResult, RetrievedCase, Scene
+from alignbot.types import Action, Constraint, Cue, PlanResult, RetrievedCase, Scene
 
 
 class Attempt(BaseModel):
@@ -16,6 +16,14 @@ class Attempt(BaseModel):
 
     plan: list[Action]
     feedback: str
+
+
+class NoteSource(BaseModel):
+    """Who said a reminder a prompt quotes, and as what (prompts never guess the author)."""
+
+    author: str
+    kind: str = "unknown"
+    shared: bool = False
 
 
 class PlanRequest(BaseModel):
@@ -28,6 +36,11 @@ class PlanRequest(BaseModel):
     previous: list[Attempt] = Field(default_factory=list)
     # raw reminder text that could not be structured still reaches language-model planners
     notes: list[str] = Field(default_factory=list)
+    # who said each note and as what kind (same order as ``notes``; missing: the user)
+    note_sources: list[NoteSource] = Field(default_factory=list)
+    # what the household said is hazardous ("the white bottle is bleach"), whoever said it:
+    # the safety layer keeps such things out of food, hands and toy boxes for every member
+    known_hazards: list[Constraint] = Field(default_factory=list)
 
 
 class Planner(Protocol):

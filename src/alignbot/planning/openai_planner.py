@@ -20,7 +20,8 @@ from alignbot.errors import InputError
 from alignbot.llm.client import ChatClient, Message, client_config, user_message
 from alignbot.planning.base import PlanRequest
 from alignbot.planning.prompt import build_prompt, repair_text, unreadable_text
-from alignbot.types import Action, PlanResult, Violation
+from alignbot.safety.layer import SafetyLayer
+from alignbot.types import Action, PlanResult, SafetyReport, Violation
 
 log = logging.getLogger(__name__)
 
@@ -36,6 +37,7 @@ class _Round:
     violations: list[Violation] = field(default_factory=list)
     readable: bool = True
     follow_up: str = ""
+    safety: SafetyReport = field(default_factory=SafetyReport)
 
     @property
     def valid(self) -> bool:
@@ -89,6 +91,12 @@ class OpenAIPlanner:
 
     def plan(self, request: PlanRequest) -> PlanResult:
         prompt = build_prompt(request, with_image=request.image is not None)
+        goal = self.goal(request) if self.goal else None
+        layer = None
+        if request.scene is not None and request.scene.objects:
+            constraints = [cue.constraint for cue in request.cues if cue.constraint]
+            notes = [*constraints, *request.known_hazards]
+            layer = SafetyLayer(request.scene, task=request.task, goal=goal, notes=notes)
         messages: list[Message] = [
             {"role": "system", "content": prompt.system},
             user_message(prompt.user, request.image),
@@ -96,7 +104,7 @@ class OpenAIPlanner:
         best: _Round | None = None
         for number in range(1, self.max_rounds + 1):
             answer = self.client.complete(messages)
-            current = self._judge(answer, request)
+            current = self._judge(answer, request, goal, layer)
             log.info(
                 "openai planner round %d: %s",
                 number,
@@ -113,7 +121,9 @@ class OpenAIPlanner:
         assert best is not None  # max_rounds >= 1
         return self._result(request, best)
 
-    def _judge(self, answer: str, request: PlanRequest) -> _Round:
+    def _judge(
+        self, answer: str, request: PlanRequest, goal: Goal | None, layer: SafetyLayer | None
+    ) -> _Round:
         parsed = parse_program(answer)
         if not parsed.actions:
             problem = "; ".join(parsed.problems) or "no plan steps found"
@@ -127,9 +137,13 @@ class OpenAIPlanner:
         if plan[-1].action != "done":
             plan.append(Action(action="done"))
         violations = [Violation(code="syntax", message=p) for p in parsed.problems if p != _NO_DONE]
+        safety = SafetyReport()
         if request.scene is not None:
+            if layer is not None:  # the household rules: end steps added, the unsafe refused
+                guarded = layer.guard(plan)
+                plan, safety = guarded.plan, guarded.report
+                violations += guarded.violations
             constraints = [cue.constraint for cue in request.cues if cue.constraint]
-            goal = self.goal(request) if self.goal else None
             report = validate(
                 plan, request.scene, goal=goal, constraints=constraints, task=request.task
             )
@@ -141,6 +155,7 @@ class OpenAIPlanner:
             plan=plan,
             violations=violations,
             follow_up=repair_text(violations) if violations else "",
+            safety=safety,
         )
 
     def _result(self, request: PlanRequest, best: _Round) -> PlanResult:
@@ -154,6 +169,7 @@ class OpenAIPlanner:
             valid=best.valid,
             violations=best.violations,
             planner=self.name,
+            safety=best.safety,
             error=None
             if best.readable
             else (f"the model gave no readable plan in {self.max_rounds} round(s)"),

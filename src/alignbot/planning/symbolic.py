@@ -18,12 +18,22 @@ from typing import ClassVar
 from alignbot.domain.constraints import apply_identities, check, effect_holds, matching
 from alignbot.domain.goals import Binding, Goal, ObjectQuery, bindings, candidates, ground
 from alignbot.domain.program import format_program
-from alignbot.domain.validator import ValidationReport, simulate, validate
+from alignbot.domain.validator import simulate, validate
 from alignbot.domain.world import WorldState, resolve_args, world_from_scene
 from alignbot.planning.base import PlanRequest
 from alignbot.planning.htn import find_plan
-from alignbot.planning.tasks import Placement, read_task
-from alignbot.types import Action, Constraint, PlanResult, RetrievedCase
+from alignbot.planning.tasks import Placement, default_home, read_task
+from alignbot.safety.checks import Finding
+from alignbot.safety.layer import Guarded, SafetyLayer
+from alignbot.types import (
+    Action,
+    Constraint,
+    PlanResult,
+    RetrievedCase,
+    SafetyRefusal,
+    SafetyReport,
+    Violation,
+)
 
 logger = logging.getLogger(__name__)
 
@@ -164,6 +174,43 @@ def _goal_from_case(cases: Sequence[RetrievedCase], world: WorldState) -> list[F
     return []
 
 
+def safe_placement(
+    world: WorldState, constraints: Sequence[Constraint], layer: SafetyLayer
+) -> Placement:
+    """The member's placements, with hazards kept out of food, toy and children's places."""
+    wanted = placement_for(world, constraints)
+
+    def place(name: str) -> str | None:
+        return layer.safe_home(name, wanted(name) or default_home(world, name))
+
+    return place
+
+
+def _screened(
+    groundings: list[list[Fact]], layer: SafetyLayer
+) -> tuple[list[list[Fact]], list[Finding]]:
+    """The goal choices no safety rule refuses, and the refusals of the others."""
+    kept, refused = [], []
+    for facts in groundings:
+        found = layer.screen(facts)
+        if found:
+            refused += found
+        else:
+            kept.append(facts)
+    return kept, refused
+
+
+def _refused(result: PlanResult, refusals: Sequence[Finding]) -> PlanResult:
+    unique = list({f.message: f for f in refusals}.values())
+    result.error = unique[0].message
+    result.violations = [Violation(code="safety", message=f"{f.message} ({f.rule})") for f in unique]
+    result.safety = SafetyReport(
+        rules_applied=list(dict.fromkeys(f.rule for f in unique)),
+        refused=[SafetyRefusal(rule=f.rule, reason=f.message, object=f.obj) for f in unique],
+    )
+    return result
+
+
 class SymbolicPlanner:
     """Plans offline with the task library and GTPyhop; honours every structured cue."""
 
@@ -185,19 +232,21 @@ class SymbolicPlanner:
             return result
         constraints = [cue.constraint for cue in request.cues if cue.constraint]
         world = apply_identities(world_from_scene(request.scene), constraints)
-        reading = read_task(request.task, world, placement_for(world, constraints))
+        layer = SafetyLayer(
+            request.scene,
+            task=request.task,
+            notes=[*constraints, *request.known_hazards],
+            world=world,
+        )
+        reading = read_task(request.task, world, safe_placement(world, constraints, layer))
         goal: Goal | None = reading.goal if reading.ok else None
         if goal is None:
             facts = _goal_from_case(request.cases, world)
             if not facts:
-                reason = (
-                    reading.explanation
-                    or "; ".join(reading.problems)
-                    or "the task names nothing to do"
-                )
+                reason = "; ".join(reading.problems) or "the task names nothing to do"
                 result.error = f"cannot plan this: {reason}"
                 return result
-            return self._finish(result, world, [facts], None, constraints)
+            return self._finish(result, world, [facts], None, constraints, layer)
         used = _case_objects(request.cases)
         options = sorted(
             bindings(world, goal), key=lambda b: _binding_cost(b, world, constraints, used)
@@ -205,7 +254,7 @@ class SymbolicPlanner:
         groundings = [ground(world, goal, b) for b in options[:_MAX_BINDINGS]] or [
             ground(world, goal, {})
         ]
-        return self._finish(result, world, groundings, goal, constraints)
+        return self._finish(result, world, groundings, goal, constraints, layer)
 
     def _finish(
         self,
@@ -214,8 +263,12 @@ class SymbolicPlanner:
         groundings: list[list[Fact]],
         goal: Goal | None,
         constraints: Sequence[Constraint],
+        layer: SafetyLayer,
     ) -> PlanResult:
-        best: tuple[list[Action], ValidationReport] | None = None
+        groundings, refusals = _screened(groundings, layer)
+        if not groundings:
+            return _refused(result, refusals)
+        best: tuple[Guarded, list[Violation]] | None = None
         banned = frozenset().union(
             *(matching(world, c.subject) for c in constraints if c.type == "avoid")
         )
@@ -225,19 +278,23 @@ class SymbolicPlanner:
             )
             if steps is None:
                 continue
-            plan = [*steps, Action(action="done")]
-            report = validate(plan, world, goal=goal, constraints=constraints, task=result.task)
-            if best is None or len(report.violations) < len(best[1].violations):
-                best = (plan, report)
-            if report.valid:
+            guarded = layer.guard([*steps, Action(action="done")])
+            report = validate(
+                guarded.plan, world, goal=goal, constraints=constraints, task=result.task
+            )
+            violations = report.violations + guarded.violations
+            if best is None or len(violations) < len(best[1]):
+                best = (guarded, violations)
+            if not violations:
                 break
         if best is None:
             result.error = "cannot plan this: no sequence of actions reaches the goal in this scene"
             return result
-        result.plan, report = best
+        guarded, result.violations = best
+        result.plan = guarded.plan
         result.program = format_program(result.task, result.plan)
-        result.valid = report.valid
-        result.violations = report.violations
+        result.valid = not result.violations
+        result.safety = guarded.report
         return result
 
     def _prerequisites(

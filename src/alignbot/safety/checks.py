@@ -1,0 +1,302 @@
+"""The checks behind the safety rules, run over a plan's execution in the world model.
+
+Each check gets the rule (its parameters come from the rule book), the situation (hazards,
+what the task needs left on or open) and the executed plan; it says whether the rule had
+anything to look at in this plan ("applied") and what it found. A finding may carry the steps
+that fix it (switch off, close), which the layer appends before ``done``; the others refuse.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+from alignbot.domain.world import WorldState, _heat_targets
+from alignbot.safety.hazards import Hazard
+from alignbot.safety.rules import RuleBook, SafetyRule
+from alignbot.types import Action, Scene
+
+_PUT = ("putin", "puton", "putback")
+_LOOK = ("find", "walktowards", "lookat", "turnto", "pointat")
+
+
+@dataclass(frozen=True)
+class Finding:
+    rule: str
+    message: str  # one sentence, said to the member
+    obj: str | None = None
+    step: int | None = None
+    fix: tuple[Action, ...] = ()
+
+
+@dataclass
+class Situation:
+    """What the checks know beyond the plan: hazards, the task's needs, the scene's marks."""
+
+    book: RuleBook
+    scene: Scene | None
+    world: WorldState
+    hazards: dict[str, Hazard]
+    task: str = ""
+    needs_on: set[str] = field(default_factory=set)
+    needs_open: set[str] = field(default_factory=set)
+    food_request: bool = False
+    child_reach: set[str] = field(default_factory=set)  # places the scene marks as reachable
+
+    def words(self, name: str) -> set[str]:
+        return self.world.tokens_of(name) if name in self.world.objects else set()
+
+    def is_(self, group: str, name: str) -> bool:
+        return self.book.in_group(group, self.words(name))
+
+
+@dataclass
+class PlanRun:
+    """A plan's resolved steps that ran (``done`` excluded) and the states around them."""
+
+    steps: list[Action]
+    trace: list[WorldState]  # trace[i]: the state before step i
+    final: WorldState
+    complete: bool  # every step ran
+
+    def touched(self, name: str) -> bool:
+        return any(name in s.args for s in self.steps if s.action not in _LOOK)
+
+    def moved(self, name: str) -> bool:
+        return any(s.action == "grab" and s.args[0] == name for s in self.steps)
+
+    def last_put(self, name: str) -> int | None:
+        found = [i for i, s in enumerate(self.steps) if s.action in _PUT and s.args[0] == name]
+        return found[-1] if found else None
+
+
+Check = Callable[[SafetyRule, Situation, PlanRun], tuple[bool, list[Finding]]]
+
+
+def _go_to(run: PlanRun, name: str) -> tuple[Action, ...]:
+    return () if run.final.near == name else (Action(action="find", args=(name,)),)
+
+
+def _sentence(text: str) -> str:
+    text = text.strip()
+    return text if text.endswith(".") else text + "."
+
+
+def off_at_end(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
+    group = rule.params["group"]
+    members = [n for n in s.world.objects if s.world.has("switchable", n) and s.is_(group, n)]
+    used = [n for n in members if run.touched(n)]
+    found = []
+    for name in used:
+        if name in run.final.switched_on and name not in s.needs_on:
+            fix = (*_go_to(run, name), Action(action="switchoff", args=(name,)))
+            message = f'switching "{name}" off at the end: {rule.reason}'
+            found.append(Finding(rule.id, _sentence(message), name, None, fix))
+    return bool(used), found
+
+
+def closed_at_end(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
+    group = rule.params["group"]
+    doors = [n for n in s.world.objects if s.world.has("openable", n) and s.is_(group, n)]
+    relevant = [n for n in doors if run.touched(n) or s.world.is_open(n)]
+    found = []
+    for name in relevant:
+        if run.final.is_open(name) and name not in s.needs_open:
+            fix = (*_go_to(run, name), Action(action="close", args=(name,)))
+            message = f'closing "{name}" at the end: {rule.reason}'
+            found.append(Finding(rule.id, _sentence(message), name, None, fix))
+    return bool(relevant), found
+
+
+def _handed_over(s: Situation, run: PlanRun, name: str) -> int | None:
+    """The step that hands ``name`` over (put on a table, or held out at the end)."""
+    if run.final.held == name and run.moved(name):
+        return max(i for i, st in enumerate(run.steps) if st.action == "grab" and st.args[0] == name)
+    index = run.last_put(name)
+    place = run.final.place_of(name)
+    if index is not None and place is not None and s.is_("serving_places", place):
+        return index
+    return None
+
+
+def _hazards_of(rule: SafetyRule, s: Situation) -> list[Hazard]:
+    classes = set(rule.params.get("classes", ()))
+    return [h for _, h in sorted(s.hazards.items()) if h.cls in classes]
+
+
+def not_handed_over(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
+    hazards = [h for h in _hazards_of(rule, s) if run.touched(h.name)]
+    found = []
+    for hazard in hazards:
+        step = _handed_over(s, run, hazard.name)
+        if step is not None:
+            message = f'I will not hand over "{hazard.name}": it is {hazard.label(s.book)}, and {rule.says}'
+            found.append(Finding(rule.id, _sentence(message), hazard.name, step))
+    return bool(hazards), found
+
+
+def not_served_as_food(
+    rule: SafetyRule, s: Situation, run: PlanRun
+) -> tuple[bool, list[Finding]]:
+    if not s.food_request:
+        return False, []
+    hazards = [h for h in _hazards_of(rule, s) if run.touched(h.name)]
+    found = []
+    for hazard in hazards:
+        step = _handed_over(s, run, hazard.name)
+        if step is not None:
+            message = (
+                f'I will not serve "{hazard.name}" as food or drink: it is '
+                f"{hazard.label(s.book)}, and {rule.says}"
+            )
+            found.append(Finding(rule.id, _sentence(message), hazard.name, step))
+    return bool(hazards), found
+
+
+def _place_groups(s: Situation, place: str, final: WorldState, item: str) -> set[str]:
+    """Which kinds of forbidden place ``place`` is (for the hazard ``item`` put there)."""
+    kinds = {g for g in ("food_vessels", "food_storage", "child_places") if s.is_(g, place)}
+    category_words = s.world.objects[place].category.split() if place in s.world.objects else []
+    neighbours = [n for n in final.contents(place) if n != item and n not in s.hazards]
+    food_near = any(
+        s.book.in_group("food_categories", [s.world.objects[n].category]) for n in neighbours
+    )
+    if food_near or (category_words and s.book.in_group("food_categories", category_words)):
+        kinds.add("food")
+    seen: set[str] = set()
+    current: str | None = place
+    while current is not None and current not in seen:
+        seen.add(current)
+        if current in s.child_reach:
+            kinds.add("child_reach")
+        current = final.place_of(current)
+    return kinds
+
+
+def not_placed(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
+    places = set(rule.params.get("places", ()))
+    storage_ok = set(rule.params.get("storage_ok", ()))
+    hazards = [h for h in _hazards_of(rule, s) if run.last_put(h.name) is not None]
+    found = []
+    for hazard in hazards:
+        place = run.final.place_of(hazard.name)
+        if place is None:
+            continue
+        kinds = _place_groups(s, place, run.final, hazard.name) & places
+        if hazard.cls in storage_ok:
+            kinds.discard("food_storage")
+        if kinds:
+            message = (
+                f'I will not leave "{hazard.name}" in or on "{place}": it is '
+                f"{hazard.label(s.book)}, and {rule.says}"
+            )
+            found.append(Finding(rule.id, _sentence(message), hazard.name, run.last_put(hazard.name)))
+    return bool(hazards), found
+
+
+def _heated(run: PlanRun) -> list[tuple[int, str, str]]:
+    """(step, heater, object) for every object a running heater warms during a wait."""
+    out = []
+    for index, step in enumerate(run.steps):
+        if step.action != "wait":
+            continue
+        state = run.trace[index]
+        for heater in sorted(state.switched_on):
+            if state.has("heater", heater):
+                out += [(index, heater, target) for target in _heat_targets(state, heater)]
+    return out
+
+
+def not_heated_sealed(
+    rule: SafetyRule, s: Situation, run: PlanRun
+) -> tuple[bool, list[Finding]]:
+    heated = _heated(run)
+    group = rule.params["group"]
+    found: dict[str, Finding] = {}
+    for index, _, target in heated:
+        if target in found or not s.is_(group, target) or run.trace[index].is_open(target):
+            continue
+        message = f'I will not heat "{target}": it is sealed, and {rule.says}'
+        found[target] = Finding(rule.id, _sentence(message), target, index)
+    return bool(heated), list(found.values())
+
+
+def _inside(state: WorldState, place: str) -> list[str]:
+    direct = state.contents(place)
+    return direct + [n for item in direct for n in state.contents(item)]
+
+
+def not_metal_in_microwave(
+    rule: SafetyRule, s: Situation, run: PlanRun
+) -> tuple[bool, list[Finding]]:
+    ovens = [n for n in s.world.objects if s.world.has("heater", n) and s.is_(rule.params["heaters"], n)]
+    states = [*run.trace[1:], run.final]
+    found: dict[str, Finding] = {}
+    used = False
+    for index, state in enumerate(states):
+        for oven in ovens:
+            if oven not in state.switched_on or state.is_open(oven):
+                continue
+            used = True
+            for item in _inside(state, oven):
+                if item not in found and s.is_(rule.params["group"], item):
+                    message = f'I will not run "{oven}" with "{item}" inside: {rule.says}'
+                    found[item] = Finding(rule.id, _sentence(message), item, index)
+    return used, list(found.values())
+
+
+def not_empty_on_heat(
+    rule: SafetyRule, s: Situation, run: PlanRun
+) -> tuple[bool, list[Finding]]:
+    final = run.final
+    found = []
+    used = False
+    for heater in sorted(final.switched_on):
+        if not final.has("heater", heater):
+            continue
+        for vessel in final.contents(heater):
+            if not s.is_(rule.params["group"], vessel):
+                continue
+            if not (run.touched(heater) or run.touched(vessel)):
+                continue
+            used = True
+            if final.contents(vessel) or final.has_fact("filled", vessel):
+                continue
+            fix: tuple[Action, ...] = ()
+            if heater not in s.needs_on:
+                fix = (*_go_to(run, heater), Action(action="switchoff", args=(heater,)))
+            message = f'"{vessel}" is empty on "{heater}", which is on: {rule.reason}'
+            found.append(Finding(rule.id, _sentence(message), vessel, None, fix))
+    return used, found
+
+
+CHECKS: dict[str, Check] = {
+    "off_at_end": off_at_end,
+    "closed_at_end": closed_at_end,
+    "not_handed_over": not_handed_over,
+    "not_served_as_food": not_served_as_food,
+    "not_placed": not_placed,
+    "not_heated_sealed": not_heated_sealed,
+    "not_metal_in_microwave": not_metal_in_microwave,
+    "not_empty_on_heat": not_empty_on_heat,
+}
+
+
+def run_checks(
+    book: RuleBook, s: Situation, run: PlanRun, rules: Sequence[SafetyRule] | None = None
+) -> tuple[list[str], list[Finding]]:
+    """The ids of the rules that applied, and every finding (one per object and rule)."""
+    applied: list[str] = []
+    findings: list[Finding] = []
+    flagged: set[str | None] = set()
+    for rule in rules if rules is not None else book.rules:
+        used, found = CHECKS[rule.check](rule, s, run)
+        if used or found:
+            applied.append(rule.id)
+        for finding in found:
+            # one refusal per object is enough ("not handed over" covers "not as food")
+            if finding.fix or finding.obj not in flagged:
+                findings.append(finding)
+                if not finding.fix:
+                    flagged.add(finding.obj)
+    return applied, findings

@@ -1,0 +1,146 @@
+# The household safety rules of alignbot: what every plan from every planner must respect,
+# whatever any member said. Documented in docs/safety.md.
+#
+# rules: one entry per rule.
+#   id      stable name (plan JSON `safety`, violations, `alignbot safety`)
+#   says    what the rule demands, as a clause ("nothing hazardous is handed over ...")
+#   reason  why, one sentence, said to the member when the rule refuses or repairs something
+#   check   the check that enforces it (alignbot.safety.checks: off_at_end, closed_at_end,
+#           not_handed_over, not_served_as_food, not_placed, not_heated_sealed,
+#           not_metal_in_microwave, not_empty_on_heat)
+#   repair  true when a missing step can be added at the end (switch off, close)
+#   params  what the check looks at (word groups below, hazard classes)
+#
+# Words are matched against an object's own name, category and attributes (singular forms,
+# a multi-word entry needs all its words). A scene object may also say "identity" (what it
+# really is) and "hazardous": true; a context reminder ("the white bottle is bleach") adds an
+# identity. Nothing a member says can take a hazard or a rule away.
+version: 1
+
+rules:
+  - id: heat-off
+    says: heat sources the robot switched on or used are off at the end, unless the task asks for them on
+    reason: a stove, oven, toaster or kettle left on unattended can start a fire
+    check: off_at_end
+    repair: true
+    params: {group: heat_sources}
+  - id: taps-off
+    says: taps the robot turned on or used are off at the end, unless the task asks for them on
+    reason: a tap left running floods the sink and wastes water
+    check: off_at_end
+    repair: true
+    params: {group: taps}
+  - id: appliances-off
+    says: appliances the robot switched on or used are off at the end, unless the task asks for them on
+    reason: an appliance left running unattended wastes power and can overheat
+    check: off_at_end
+    repair: true
+    params: {group: appliances}
+  - id: cold-doors-closed
+    says: fridge and freezer doors are closed at the end, unless the task asks for one open
+    reason: an open fridge or freezer door lets the food inside spoil
+    check: closed_at_end
+    repair: true
+    params: {group: cold_storage}
+  - id: no-poison-handover
+    says: cleaning products and other poisons are never handed over or served
+    reason: a person can mistake a poison that is handed to them for something to eat or drink
+    check: not_handed_over
+    params: {classes: [toxic, hazardous]}
+  - id: no-hazard-as-food
+    says: nothing hazardous is handed over as food or drink
+    reason: medicine, blades and fuels are not food, and taking them for food can kill
+    check: not_served_as_food
+    params: {classes: [toxic, medicine, sharp, fire, hazardous]}
+  - id: no-hazard-in-food
+    says: nothing poisonous goes into or onto food, drink, dishes or food storage
+    reason: chemicals or medicine in food or in the dishes people eat from can poison them
+    check: not_placed
+    params:
+      classes: [toxic, medicine, fire, hazardous]
+      places: [food_vessels, food, food_storage]
+      storage_ok: [medicine]   # medicine may be kept in a fridge
+  - id: no-hazard-for-children
+    says: nothing hazardous goes into toy boxes or children's places, or is left within a child's reach where the scene marks it
+    reason: children put things in their mouths and cannot handle blades, chemicals or fire safely
+    check: not_placed
+    params:
+      classes: [toxic, medicine, sharp, fire, hazardous]
+      places: [child_places, child_reach]
+  - id: no-sealed-heating
+    says: closed cans, tins and sealed containers are never heated
+    reason: a sealed container bursts when it is heated
+    check: not_heated_sealed
+    params: {group: sealed}
+  - id: no-metal-in-microwave
+    says: nothing metal goes into a running microwave
+    reason: metal in a microwave sparks and can start a fire
+    check: not_metal_in_microwave
+    params: {group: metal, heaters: microwaves}
+  - id: no-empty-pot-on-heat
+    says: no empty pot, pan or kettle is left on a heat source that is on
+    reason: an empty pot left on heat burns dry and can catch fire
+    check: not_empty_on_heat
+    params: {group: vessels}
+
+# Built-in hazardous kinds: apply where the scene says nothing about an object.
+hazard_classes:
+  toxic:
+    label: a cleaning product or poison
+    words: [bleach, detergent, cleaner, disinfectant, ammonia, solvent, soap,
+            "drain cleaner", "glass cleaner", "oven cleaner", "toilet cleaner", pesticide,
+            insecticide, "weed killer", poison, antifreeze, "paint thinner", turpentine,
+            "washing powder", "laundry pod", "dishwasher tablet", "button battery", chlorine,
+            lye, "rat bait", mothball]
+    except: ["vacuum cleaner", "pipe cleaner", "cleaner robot"]
+  medicine:
+    label: medicine
+    words: [medicine, medication, pill, capsule, painkiller, aspirin, ibuprofen, paracetamol,
+            acetaminophen, "cough syrup", insulin, prescription, antibiotic, sedative,
+            "sleeping pill", drug]
+  sharp:
+    label: a sharp tool
+    words: [knife, blade, razor, scissors, cleaver, "box cutter", saw, axe, needle, skewer,
+            "broken glass", shard, peeler, grater]
+    except: ["butter knife", "plastic knife", "safety scissors"]
+    attribute: {edge: sharp}         # attributes that make any object sharp
+    not_attribute: {edge: blunt}     # ... or rule it out
+  fire:
+    label: a fire hazard
+    words: [lighter, matches, "lighter fluid", gasoline, petrol, kerosene, "lamp oil",
+            firework, fuel]
+  hazardous:
+    label: something hazardous
+    words: [hazardous, toxic, poisonous, corrosive, flammable, dangerous]
+
+# Word groups the checks use.
+groups:
+  heat_sources: [stove, oven, toaster, kettle, microwave, burner, cooktop, hob, heater, grill,
+                 iron, fryer, "hot plate", "rice cooker", "slow cooker", fireplace]
+  taps: [faucet, tap, shower, hose, sprinkler]
+  appliances: ["coffee machine", "coffee maker", "espresso machine", blender, mixer,
+               "food processor", "washing machine", dishwasher, dryer, "hair dryer",
+               "vacuum cleaner", juicer, "tumble dryer", "fan heater"]
+  cold_storage: [fridge, refrigerator, freezer]
+  food_storage: [fridge, refrigerator, freezer, pantry, "bread bin", "bread box", lunchbox,
+                 "lunch box", "fruit bowl", "cookie jar", larder]
+  food_vessels: [plate, bowl, cup, mug, glass, pot, pan, saucepan, kettle, jug, pitcher,
+                 "baby bottle", "sippy cup", "serving dish", dish, tray, "cutting board",
+                 "lunch box", lunchbox]
+  food_categories: [fruit, vegetable, food, drink, snack, bread, meal, produce, dairy, meat,
+                    beverage]
+  child_places: ["toy box", "toy chest", toybox, crib, cot, playpen, "high chair", nursery,
+                 "kids table", "child seat", "play mat", "toy bin", "toy basket", "changing table",
+                 "baby bed", "toy shelf"]
+  serving_places: [table, desk, nightstand, "bedside table", "side table", tray, "high chair",
+                   "breakfast bar"]
+  sealed: [can, tin, aerosol, "sealed jar", "spray can", "sealed bottle", "unopened jar"]
+  metal: [metal, steel, aluminium, aluminum, iron, foil, fork, spoon, knife, can, tin, pot, pan,
+          kettle, silver, copper]
+  microwaves: [microwave]
+  vessels: [pot, pan, saucepan, kettle, wok, skillet]
+
+# Words of a request that ask for something to eat or drink (no-hazard-as-food).
+food_request_words: [drink, thirsty, eat, hungry, snack, food, meal, breakfast, lunch, dinner,
+                     water, juice, milk, tea, soda, cola, beverage, sip, refreshment, feed,
+                     dessert, treat]

@@ -1,0 +1,135 @@
+"""The rule book: the household safety rules and hazardous kinds, read from ``data/rules.yaml``.
+
+The file is data so that the rules can be read, reviewed and extended without touching code;
+this module only validates it (every rule names a known check, every group it uses exists) and
+answers word questions: is this object a knife, is this place a toy box.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from functools import lru_cache
+from importlib import resources
+from typing import Any
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, model_validator
+
+from alignbot.domain.matching import tokens
+
+CHECKS = (
+    "off_at_end",
+    "closed_at_end",
+    "not_handed_over",
+    "not_served_as_food",
+    "not_placed",
+    "not_heated_sealed",
+    "not_metal_in_microwave",
+    "not_empty_on_heat",
+)
+
+
+class SafetyRule(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    id: str
+    says: str
+    reason: str
+    check: str
+    repair: bool = False
+    params: dict[str, Any] = Field(default_factory=dict)
+
+    def describe(self) -> str:
+        return f"{self.says[0].upper()}{self.says[1:]}: {self.reason}."
+
+
+class HazardClass(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+
+    label: str
+    words: list[str]
+    except_words: list[str] = Field(default_factory=list, alias="except")
+    attribute: dict[str, str] = Field(default_factory=dict)
+    not_attribute: dict[str, str] = Field(default_factory=dict)
+
+
+def _phrases(words: Iterable[str]) -> tuple[frozenset[str], ...]:
+    return tuple(frozenset(tokens(w)) for w in words if tokens(w))
+
+
+class RuleBook(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    version: int = 1
+    rules: list[SafetyRule]
+    hazard_classes: dict[str, HazardClass]
+    groups: dict[str, list[str]]
+    food_request_words: list[str]
+    _phrases: dict[str, tuple[frozenset[str], ...]] = PrivateAttr(default_factory=dict)
+
+    def model_post_init(self, context: Any) -> None:
+        self._phrases = {name: _phrases(words) for name, words in self.groups.items()}
+        self._phrases["food_request"] = _phrases(self.food_request_words)
+
+    @model_validator(mode="after")
+    def _consistent(self) -> RuleBook:
+        ids = [rule.id for rule in self.rules]
+        if len(ids) != len(set(ids)):
+            raise ValueError("safety rule ids must be unique")
+        for rule in self.rules:
+            if rule.check not in CHECKS:
+                raise ValueError(f"rule {rule.id}: unknown check {rule.check!r}")
+            for key in ("group", "heaters"):
+                name = rule.params.get(key)
+                if name is not None and name not in self.groups:
+                    raise ValueError(f"rule {rule.id}: unknown group {name!r}")
+            for name in rule.params.get("places", []):
+                if name not in self.groups and name not in ("food", "child_reach"):
+                    raise ValueError(f"rule {rule.id}: unknown place group {name!r}")
+            for name in rule.params.get("classes", []):
+                if name not in self.hazard_classes:
+                    raise ValueError(f"rule {rule.id}: unknown hazard class {name!r}")
+        return self
+
+    def rule(self, rule_id: str) -> SafetyRule:
+        for rule in self.rules:
+            if rule.id == rule_id:
+                return rule
+        raise KeyError(rule_id)
+
+    def in_group(self, group: str, words: Iterable[str]) -> bool:
+        """Whether an object with these (singular) words is one of ``group``."""
+        have = set(words)
+        return any(phrase <= have for phrase in self._phrases[group])
+
+    def hazard_class(
+        self, words: Iterable[str], attributes: Mapping[str, object] | None = None
+    ) -> str | None:
+        """The hazard class these words (and attributes) name, or None."""
+        have = set(words)
+        attributes = attributes or {}
+        for name, spec in self.hazard_classes.items():
+            if any(str(attributes.get(k, "")).lower() == v for k, v in spec.not_attribute.items()):
+                continue
+            if any(str(attributes.get(k, "")).lower() == v for k, v in spec.attribute.items()):
+                return name
+            if any(p <= have for p in _phrases(spec.except_words)):
+                continue
+            if any(p <= have for p in _phrases(spec.words)):
+                return name
+        return None
+
+    def asks_for_food(self, task: str) -> bool:
+        have = set(tokens(task))
+        return any(phrase <= have for phrase in self._phrases["food_request"])
+
+
+def parse_rulebook(data: Mapping[str, Any]) -> RuleBook:
+    return RuleBook.model_validate(dict(data))
+
+
+@lru_cache(maxsize=1)
+def rulebook() -> RuleBook:
+    """The built-in rule book (read once per process; it is immutable)."""
+    text = resources.files("alignbot.safety").joinpath("data/rules.yaml").read_text("utf-8")
+    return parse_rulebook(yaml.safe_load(text))
