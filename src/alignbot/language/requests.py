@@ -36,6 +36,8 @@ _GENERIC_WANTS = {
     "eat", "food", "sip", "refreshment", "nibble", "treat", "coffee", "cup", "of", "me", "do",
     "make", "have", "could", "i", "with", "get", "toast", "water", "boiling", "hot", "nice",
 }
+# "a glass of wine": the wine is asked for, not the glass
+_CONTAINER_OF = re.compile(r"\b(?:glass|cup|mug|can|bottle|tin|carton|slice|piece|bowl|plate) of\b ?")
 _BINS = ("bin", "trash", "garbage", "rubbish", "waste")
 _FRY = re.compile(r"\b(?:fry|fried|saute|sautee|stir)\b")
 # what each shape is, said back to the member
@@ -142,7 +144,11 @@ class RequestReader:
             reading.problems.append(f'cannot read "{clause}" (the language model is not installed)')
             return reading
         if guess.intent == "none":
-            reading.problems.append(f'"{clause}" is not a household task I can do')
+            things = ", ".join(sorted(n for n, o in self.world.objects.items() if not o.implicit)[:5])
+            reading.problems.append(
+                f'"{clause}" is not a household task; I can fetch, put away, cook, open, close '
+                f"or switch things here (such as {things})"
+            )
             return reading
         target_words, place_words = self._slots(clause, guess.intent)
         reading.targets = self._targets(target_words, guess.intent)
@@ -209,7 +215,7 @@ class RequestReader:
         self, words: list[str], movable: bool, first: bool = False, semantic: bool = True
     ) -> Grounding | None:
         """The grounded span of ``words`` that covers most of them (cheap matches first)."""
-        words = [w for w in words if w not in (",", "&")]
+        words = _CONTAINER_OF.sub("", " ".join(w for w in words if w not in (",", "&"))).split()
         if not words:
             return None
         best: tuple[int, int, Grounding] | None = None

@@ -102,9 +102,14 @@ _WHERE = re.compile(
 )
 
 
+_TEXT_SPEAK = {"u": "you", "ur": "your", "r": "are", "pls": "please", "plz": "please", "teh": "the"}
+
+
 def normalise(task: str) -> str:
     text = " ".join(task.lower().replace("’", "'").split())
     text = re.sub(r"[.!?]+$", "", text).strip()
+    for short, full in _TEXT_SPEAK.items():  # "can u get me ur keys"
+        text = re.sub(rf"\b{short}\b", full, text)
     text = re.sub(r",?\s*\bplease\b,?", " ", text)
     text = re.sub(r"\b(?:for me|for us|for him|for her|for them)\b", " ", text)
     text = re.sub(
