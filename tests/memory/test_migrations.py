@@ -99,6 +99,8 @@ def test_concurrent_first_opens_migrate_once(home: Path) -> None:
     for thread in threads:
         thread.join()
     assert errors == []
-    assert [row[0] for row in _rows(home.resolve() / "alignbot.db")] == [LATEST_VERSION]
+    # every migration recorded exactly once, however many openers raced
+    applied = [row[0] for row in _rows(home.resolve() / "alignbot.db")]
+    assert applied == [m.version for m in MIGRATIONS]
     with Store.open(home) as store:
         assert len(store.members()) == 6

@@ -296,8 +296,9 @@ def test_scene_grounds_descriptions_but_keeps_categories(
     assert interpreter.interpret(red.cue, user="bob", scene=pantry).constraint == red.constraint
 
 
-def test_registered_as_offline() -> None:
-    assert isinstance(INTERPRETERS.create("offline"), OfflineInterpreter)
+def test_registered_as_grammar() -> None:
+    # the trained reader took the name "offline" (issue 9); the grammar stays as "grammar"
+    assert isinstance(INTERPRETERS.create("grammar"), OfflineInterpreter)
 
 
 def test_fast_enough(interpreter: OfflineInterpreter) -> None:

@@ -104,7 +104,8 @@ class MemoryCueGenerator:
         self.similarity = NameSimilarity(cache_dir) if semantic else None
 
     def generate(self, request: CueRequest) -> list[Cue]:
-        reminders = [r for r in request.reminders if r.active]
+        # an unsure reading the member has not confirmed reaches the planner as a note only
+        reminders = [_enforceable(r) for r in request.reminders if r.active]
         world = world_from_scene(request.scene) if request.scene and request.scene.objects else None
         if world is not None:
             identities = [
@@ -211,6 +212,12 @@ class MemoryCueGenerator:
             reminder_id=reminder.id,
             score=score,
         )
+
+
+def _enforceable(reminder: Reminder) -> Reminder:
+    if reminder.confirmed or reminder.constraint is None:
+        return reminder
+    return reminder.model_copy(update={"constraint": None, "cue": reminder.text})
 
 
 def rule_key(c: Constraint) -> tuple[object, ...]:

@@ -87,25 +87,79 @@ class Assistant:
         turn_id: str | None = None,
         shared: bool = False,
     ) -> Reminder:
-        """Interpret and store a reminder; contradicted earlier ones are marked superseded."""
+        """Interpret and store a reminder; its first reading (``readings_of`` gives them all)."""
+        return self.remind_readings(
+            user, text, task=task, scene=scene, kind=kind, turn_id=turn_id, shared=shared
+        )[0]
+
+    def remind_readings(
+        self,
+        user: str,
+        text: str,
+        *,
+        task: str | None = None,
+        scene: Scene | None = None,
+        kind: ReminderKind | None = None,
+        turn_id: str | None = None,
+        shared: bool = False,
+    ) -> list[Reminder]:
+        """Interpret and store a reminder, one row per constraint the sentence gives.
+
+        A reading the interpreter is unsure of is stored unconfirmed (not enforced) until
+        ``confirm``; a confirmed one supersedes the earlier reminders it contradicts.
+        """
         user, text = _required(user, "user"), _required(text, "reminder text")
-        reading = self.interpreter.interpret(text, user=user, task=task, scene=scene)
-        reminder = Reminder(
-            id=new_id("r"),
-            user=user,
-            text=text,
-            kind=kind or reading.kind,
-            cue=reading.cue or text,
-            constraint=reading.constraint,
-            task=task,
-            turn_id=turn_id,
-            shared=shared,
-        )
-        existing = self.store.reminders(user, include_shared=False)
-        self.store.add_reminder(reminder)
+        interpretation = self.interpreter.interpret(text, user=user, task=task, scene=scene)
+        threshold = float(getattr(self.interpreter, "threshold", 0.0))
+        stored: list[Reminder] = []
+        for reading in interpretation.every():
+            sure = reading.constraint is None or reading.confidence >= threshold
+            reminder = Reminder(
+                id=new_id("r"),
+                user=user,
+                text=text,
+                kind=kind or reading.kind,
+                cue=reading.cue or text,
+                constraint=reading.constraint,
+                task=task,
+                turn_id=turn_id,
+                shared=shared,
+                confidence=round(reading.confidence, 4),
+                confirmed=sure,
+                part_of=stored[0].id if stored else None,
+            )
+            siblings = {r.id for r in stored}  # readings of one sentence never replace each other
+            existing = [
+                r for r in self.store.reminders(user, include_shared=False) if r.id not in siblings
+            ]
+            self.store.add_reminder(reminder)
+            if sure:
+                self._supersede(reminder, existing)
+            stored.append(reminder)
+        return stored
+
+    def readings_of(self, reminder: Reminder) -> list[Reminder]:
+        """Every reading stored from the sentence ``reminder`` was read from, first first."""
+        first_id = reminder.part_of or reminder.id
+        first = self.store.reminder(first_id) or reminder
+        others = self.store.reminders(first.user, include_shared=False, active_only=False)
+        return [first, *[r for r in others if r.part_of == first_id]]
+
+    def confirm(self, reminders: Sequence[Reminder], yes: bool = True) -> list[Reminder]:
+        """The member's answer to "Did I get that right?": yes enforces the readings, no keeps
+        them stored but not enforced."""
+        updated = []
+        for reminder in reminders:
+            existing = self.store.reminders(reminder.user, include_shared=False)
+            saved = self.store.update_reminder(reminder.model_copy(update={"confirmed": yes}))
+            if yes and not reminder.confirmed:
+                self._supersede(saved, [r for r in existing if r.id != saved.id])
+            updated.append(saved)
+        return updated
+
+    def _supersede(self, reminder: Reminder, existing: Sequence[Reminder]) -> None:
         for old_id in superseded_by(reminder, existing):
             self.store.supersede(old_id, reminder.id)
-        return reminder
 
     # --- planning --------------------------------------------------------------------------
     def plan(self, user: str, task: str, scene: Scene | None, image: Path | None = None) -> Turnout:

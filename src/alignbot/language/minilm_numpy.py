@@ -54,6 +54,9 @@ class NumpyMiniLM:
         self.layers = int(config["num_hidden_layers"])
         self.eps = float(config.get("layer_norm_eps", 1e-12))
         self.w: dict[str, Any] = load_file(path / "model.safetensors")
+        for name in [n for n in self.w if n.endswith(".weight") and self.w[n].ndim == 2]:
+            if "embeddings" not in name:  # x @ W.T: keep W.T contiguous for BLAS
+                self.w[name] = np.ascontiguousarray(self.w[name].T)
         self.tokenizer = Tokenizer.from_file(str(path / "tokenizer.json"))
         self.tokenizer.enable_truncation(max_length=max_length)
         self.tokenizer.enable_padding(pad_id=0, pad_token="[PAD]")  # noqa: S106 (a token)
@@ -83,7 +86,9 @@ class NumpyMiniLM:
         return x
 
     def _dense(self, x: np.ndarray, name: str) -> np.ndarray:
-        return x @ self.w[name + ".weight"].T + self.w[name + ".bias"]
+        weight = self.w[name + ".weight"]  # stored transposed: in x out
+        flat = x.reshape(-1, x.shape[-1]) @ weight + self.w[name + ".bias"]
+        return flat.reshape(*x.shape[:-1], weight.shape[1])
 
     def _layer(self, x: np.ndarray, bias: np.ndarray, p: str) -> np.ndarray:
         b, n, d = x.shape

@@ -31,7 +31,8 @@ CASE_SELECT = f"SELECT {CASE_COLUMNS} FROM cases"
 INSERT_CASE = f"INSERT INTO cases ({CASE_COLUMNS}) VALUES (?,?,?,?,?,?,?,?,?,?)"
 INSERT_REMINDER = (
     "INSERT INTO reminders (id, user, text, kind, cue, constraint_json, task, turn_id, "
-    "created_at, superseded_by, shared) VALUES (?,?,?,?,?,?,?,?,?,?,?)"
+    "created_at, superseded_by, shared, confidence, confirmed, part_of) "
+    "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?)"
 )
 INSERT_DIALOGUE = (
     "INSERT INTO dialogues (id, user, task, scene_json, image_hash, status, final_plan_json, "
@@ -137,6 +138,9 @@ def reminder_row(reminder: Reminder) -> tuple[Any, ...]:
         ts(reminder.created_at),
         reminder.superseded_by,
         int(reminder.shared),
+        reminder.confidence,
+        int(reminder.confirmed),
+        reminder.part_of,
     )
 
 
@@ -154,6 +158,9 @@ def reminder_from_row(row: sqlite3.Row) -> Reminder:
         created_at=dt(row["created_at"]),
         superseded_by=row["superseded_by"],
         shared=bool(row["shared"]),
+        confidence=row["confidence"],
+        confirmed=bool(row["confirmed"]),
+        part_of=row["part_of"],
     )
 
 

@@ -122,7 +122,18 @@ CREATE TABLE record_imports (
 );
 """
 
-MIGRATIONS: tuple[Migration, ...] = (Migration(1, "initial schema", _SCHEMA_V1),)
+# issue 9: a reading's confidence, whether it is enforced (an unsure reading waits for the
+# member's yes), and the first reading of the sentence it came from (one row per reading)
+_READINGS_V2 = """
+ALTER TABLE reminders ADD COLUMN confidence REAL;
+ALTER TABLE reminders ADD COLUMN confirmed INTEGER NOT NULL DEFAULT 1;
+ALTER TABLE reminders ADD COLUMN part_of TEXT;
+"""
+
+MIGRATIONS: tuple[Migration, ...] = (
+    Migration(1, "initial schema", _SCHEMA_V1),
+    Migration(2, "reminder readings: confidence, confirmed, part_of", _READINGS_V2),
+)
 
 LATEST_VERSION = MIGRATIONS[-1].version
 

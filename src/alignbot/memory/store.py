@@ -314,13 +314,15 @@ class Store:
         return updated
 
     def update_reminder(self, reminder: Reminder) -> Reminder:
-        """Save edits to a reminder's text, kind, cue, constraint, task and shared flag."""
-        (_, _, text, kind, cue, constraint, task, _, _, _, shared) = codec.reminder_row(reminder)
+        """Save edits to a reminder's text, kind, cue, constraint, task, shared flag and
+        confirmation (a confirmed reading is enforced)."""
+        row = codec.reminder_row(reminder)
+        text, kind, cue, constraint, task, shared, confirmed = (*row[2:7], row[10], row[12])
         with self.transaction() as conn:
             cursor = conn.execute(
                 "UPDATE reminders SET text = ?, kind = ?, cue = ?, constraint_json = ?, task = ?, "
-                "shared = ? WHERE id = ?",
-                (text, kind, cue, constraint, task, shared, reminder.id),
+                "shared = ?, confirmed = ? WHERE id = ?",
+                (text, kind, cue, constraint, task, shared, confirmed, reminder.id),
             )
             if cursor.rowcount == 0:
                 raise InputError(f"no reminder '{reminder.id}' to update")

@@ -89,7 +89,7 @@ def _task_nouns(task: str | None) -> tuple[str, ...]:
 
 
 class OfflineInterpreter:
-    name: ClassVar[str] = "offline"
+    name: ClassVar[str] = "grammar"
 
     def __init__(self, **_: object) -> None:
         pass

@@ -1,0 +1,75 @@
+"""Surface parts of a reminder the heads do not decide: instruction spans, conditions, in/on.
+
+``instruction_spans`` cuts a sentence where it plainly starts a new instruction ("..., and also
+...", "; ...", "... plus ...", a new sentence, "and" before an imperative); the reader keeps the
+cut only when each part reads as a rule of its own. ``condition`` finds the time of day, the
+people present or the occasion a rule is limited to; ``relation`` says in or on for a place.
+"""
+
+from __future__ import annotations
+
+import re
+
+_IMPERATIVE = (
+    r"(?:please |pls |plz |also |and |then )*(?:never|don'?t|do not|always|only|keep|put|"
+    r"close|open|switch|turn|shut|store|leave|make sure|give|bring|hand|use|serve|no|"
+    r"pop|stick|place|wipe|take|get|remember)\b"
+)
+_CUTS = re.compile(
+    r"\s*(?:;|,?\s+and also\b|,\s*also\b|,?\s+plus\b|\.\s+also\b|"
+    r"(?<=[.!?])\s+(?=" + _IMPERATIVE + r")|"
+    r",?\s+and\s+(?=" + _IMPERATIVE + r")|,\s+(?=(?:never|don'?t|always|and never)\b))",
+    re.IGNORECASE,
+)
+_TIME = (
+    r"(?:after|before|past|until|by|from) (?:\d{1,2}(?::\d\d)? ?(?:am|pm|o'?clock)?|noon|"
+    r"midnight|dinner|lunch|breakfast|bedtime|dark)|"
+    r"(?:in the|this|every) (?:morning|afternoon|evening|night)s?|at (?:night|weekends?|bedtime)|"
+    r"on (?:weekends?|weekdays|school nights|sundays|mondays|fridays|saturdays)|"
+    r"(?:it'?s|it is) (?:late|after \d{1,2} ?(?:am|pm)?|past \d{1,2})"
+)
+_PRESENCE = (
+    r"(?:when|if|while|whenever) (?:we have |there are |there is )?(?:guests|visitors|company|"
+    r"friends|the (?:kids|children|grandkids|baby)|my \w+|grandma|grandpa|\w+'s kids)"
+    r"(?: (?:are|is|come|comes|visit|visits|stay|stays|over|here|around|home|in|staying|visiting)"
+    r"| (?:are|is) (?:over|here|around|home|visiting|staying))*"
+)
+_CONDITION = re.compile(
+    r"\b(?:(?:if|when|once) )?(?:" + _TIME + r")\b|\b" + _PRESENCE + r"\b", re.IGNORECASE
+)
+_RELATION = {"in": "in", "into": "in", "inside": "in", "on": "on", "onto": "on", "on top of": "on"}
+_NEGATIVE_DETERMINER = re.compile(
+    r"^(?:no|any|nothing(?: with| that has| containing)?|anything(?: with| that has)?|"
+    r"none of the|not the|never the|off(?: the| my)?)\s+",
+    re.IGNORECASE,
+)
+
+
+def instruction_spans(text: str) -> list[str]:
+    """The sentence cut at the places a new instruction plainly begins (never empty parts)."""
+    parts = [p.strip(" ,.;") for p in _CUTS.split(text)]
+    return [p for p in parts if len(p.split()) >= 2] or [text.strip()]
+
+
+def condition(text: str) -> str | None:
+    """The condition a rule is limited to ("after 8pm", "when guests are over"), if any."""
+    found = [m.group(0).strip() for m in _CONDITION.finditer(text)]
+    if not found:
+        return None
+    return " and ".join(dict.fromkeys(found))
+
+
+def relation(text: str, obj: str | None) -> str | None:
+    """``in`` or ``on`` as the sentence places things at ``obj`` (None when unsaid)."""
+    if not obj:
+        return None
+    head = re.escape(obj.split()[-1].rstrip("s"))
+    pattern = r"\b(on top of|into|inside|onto|in|on)\s+(?:the |my |a |your |our |that )?(?:[\w-]+ ){0,3}?" + head
+    match = re.search(pattern, text, re.IGNORECASE)
+    return _RELATION[match.group(1).lower()] if match else None
+
+
+def clean_subject(subject: str) -> str:
+    """A description without the negative determiner the sentence put on it ("no meat")."""
+    cleaned = _NEGATIVE_DETERMINER.sub("", subject.strip())
+    return cleaned or subject

@@ -1,0 +1,228 @@
+"""The default offline reminder reader: trained heads decide, the grammar proposes spans.
+
+For the sentence and for each instruction span of it (language/clauses.py), the heads give the
+kind, the constraint type, the polarity, the strength and whether a condition is present, each
+with a probability; the grammar (reminders/offline.py) proposes a constraint with its subject
+and object. Where the two agree the reading keeps the head's probability; where the heads name
+another type the grammar's spans are carried over when that is safe (prefer -> avoid, place ->
+keep_apart, an end-of-task rule without its trigger), at a lower confidence; never from a
+"don't" to a "do". A reading below ``CONFIDENT`` is stored but not enforced until the member
+confirms it (docs/language.md).
+"""
+
+from __future__ import annotations
+
+import functools
+import logging
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import ClassVar
+
+from alignbot.errors import InputError
+from alignbot.language.clauses import clean_subject, condition, instruction_spans, relation
+from alignbot.language.corpus import DO_TYPES, DONT_TYPES
+from alignbot.language.encoder import shared_encoder
+from alignbot.language.features import featurize
+from alignbot.language.heads import NONE, Heads, Prediction
+from alignbot.reminders.base import Interpretation
+from alignbot.reminders.offline import OfflineInterpreter, clean_text
+from alignbot.reminders.realize import realize
+from alignbot.types import Constraint, ReminderKind, Scene
+
+log = logging.getLogger(__name__)
+CONFIDENT = 0.6  # at or above: enforced at once; below: stored, shown, asked back
+TRAINED = Path(__file__).parent / "trained"
+_SAFE_CHANGES = {  # grammar's type -> types the heads may turn it into, keeping its spans
+    "prefer": {"avoid"},
+    "place": {"keep_apart"},
+    "require_after": {"require_at_end"},
+    "require_at_end": {"require_after"},
+    "identify": {"avoid"},
+}
+_TO_DONT = {"prefer": "avoid", "place": "keep_apart"}
+_NEGATOR = (
+    r"\b(?:never|don'?t|dont|do not|no|nothing|not|without|must not|shouldn'?t|hands off|"
+    r"keep off|stay away from)\b"
+)
+_NOT_NEGATING = re.compile(r"\b(?:don'?t|do not|never) (?:forget|leave\b.*\bout)", re.IGNORECASE)
+_PRONOUNS = frozenset({"it", "them", "that", "this", "there", "one", "those", "these"})
+_REPORT = re.compile(r"^(?:you|u) (?:\w+ )?(?:tried|put|gave|brought|left|forgot|used|handed)\b")
+
+
+@functools.cache
+def load_heads(folder: Path = TRAINED) -> Heads:
+    if not (folder / "heads.npz").exists():
+        raise InputError(
+            f"no trained reminder heads in {folder}: run `alignbot language train --out {folder}`"
+        )
+    return Heads.load(folder)
+
+
+@dataclass(frozen=True)
+class _Span:
+    text: str
+    prediction: dict[str, Prediction]
+
+
+class LanguageInterpreter:
+    name: ClassVar[str] = "offline"
+
+    def __init__(
+        self, heads_dir: str | Path | None = None, threshold: float = CONFIDENT, **_: object
+    ) -> None:
+        self.heads_dir = Path(heads_dir) if heads_dir else TRAINED
+        self.threshold = threshold
+        self.grammar = OfflineInterpreter()
+
+    def interpret(
+        self, text: str, *, user: str, task: str | None = None, scene: Scene | None = None
+    ) -> Interpretation:
+        if not isinstance(text, str) or not text.strip():
+            raise InputError("the reminder text is empty; say what the robot should remember")
+        spans = instruction_spans(text)
+        texts = [text, *spans] if len(spans) > 1 else [text]
+        predictions = load_heads(self.heads_dir).predict(
+            featurize(texts, shared_encoder().encode(texts))
+        )
+        whole = self._read(_Span(text, predictions[0]), user, task, scene)
+        if len(spans) > 1:
+            parts = [
+                self._read(_Span(span, p), user, task, scene)
+                for span, p in zip(spans, predictions[1:], strict=True)
+            ]
+            several = _several(parts, spans)
+            if len(several) >= 2:
+                first = several[0]
+                confidence = min(r.confidence for r in several)
+                return first.model_copy(update={"readings": several, "confidence": confidence})
+        return whole
+
+    def _read(
+        self, span: _Span, user: str, task: str | None, scene: Scene | None
+    ) -> Interpretation:
+        guess = self.grammar.interpret(span.text, user=user, task=task, scene=scene)
+        p = span.prediction
+        kind = _kind(p["kind"], guess.constraint is not None)
+        if guess.constraint is None:
+            # nothing to enforce; the confidence says how sure the heads are there is nothing
+            return Interpretation(
+                kind=kind, cue=guess.cue, constraint=None, confidence=p["type"].p(NONE)
+            )
+        constraint, confidence = _reconcile(guess.constraint, p, span.text)
+        constraint = _details(constraint, p, span.text)
+        if p["condition"].p("yes") > 0.5 and not (constraint.condition or constraint.scope):
+            confidence *= max(0.5, 1.0 - p["condition"].p("yes"))  # a limit we did not find
+        cue = self._cue(constraint, guess, user, kind, scene, span.text)
+        return Interpretation(
+            kind=kind, cue=cue, constraint=constraint, confidence=round(confidence, 4)
+        )
+
+    def _cue(
+        self,
+        c: Constraint,
+        guess: Interpretation,
+        user: str,
+        kind: ReminderKind,
+        scene: Scene | None,
+        text: str,
+    ) -> str:
+        bare = c.model_copy(update={"condition": None, "strength": None, "relation": None})
+        if bare == guess.constraint:
+            cue = guess.cue
+        else:
+            made = realize(bare, user, kind, scene)
+            back = self.grammar.constraint(made, user=user, scene=scene) if made else None
+            cue = made if made and back == bare else clean_text(text)
+        if c.condition and c.condition.lower() not in cue.lower():
+            cue = f"{cue.rstrip('.!')} {c.condition[:1].lower()}{c.condition[1:]}."
+        return cue
+
+
+def _kind(prediction: Prediction, structured: bool) -> ReminderKind:
+    label = prediction.label
+    if label == ReminderKind.UNKNOWN.value and structured:  # a rule is never mere chatter
+        ranked = sorted(prediction.distribution.items(), key=lambda item: -item[1])
+        label = next(k for k, _ in ranked if k != ReminderKind.UNKNOWN.value)
+    return ReminderKind(label)
+
+
+def _negated(subject: str, text: str) -> bool:
+    """Whether a negator governs the subject in the sentence ("no meat", "never ... knives")."""
+    if _NOT_NEGATING.search(text):
+        return False
+    for word in subject.split():  # every word of it, so "the chipped mug" is not "the white mug"
+        stem = re.escape(word[:5])
+        if not re.search(_NEGATOR + r"[^,.;!?]{0,40}?\b" + stem, text, re.IGNORECASE):
+            return False
+    return bool(subject.split())
+
+
+def _reconcile(c: Constraint, p: dict[str, Prediction], text: str) -> tuple[Constraint, float]:
+    """The constraint the heads and the grammar settle on, and how sure that reading is."""
+    c = c.model_copy(update={"subject": clean_subject(c.subject)})
+    head = p["type"]
+    if head.label == c.type:
+        confidence = head.probability
+    elif head.label in _SAFE_CHANGES.get(c.type, set()) and head.probability >= 0.5 and (
+        head.label not in DONT_TYPES or _negated(c.subject, text)
+    ):
+        c = _retype(c, head.label)
+        confidence = 0.85 * head.probability
+    else:  # the heads doubt the grammar's type: keep its reading, at the heads' belief in it
+        confidence = head.p(c.type)
+    if {c.subject, c.obj} & _PRONOUNS:  # the grammar could not tell what "it" is
+        confidence *= 0.4
+    dont = p["polarity"].p("dont")
+    negated = _negated(c.subject, text)
+    # turn a "do" into a "don't" only where a negator governs the subject in the words
+    if c.type in _TO_DONT and negated and dont >= 0.5:
+        c = _retype(c, _TO_DONT[c.type])  # the safe direction: read a "don't" as a don't
+        confidence = 0.85 * dont
+    elif c.type in DO_TYPES and (dont > 0.5 or negated):
+        confidence *= min(1.0 - dont, 0.5) if negated else 1.0 - dont
+    elif c.type in DONT_TYPES and dont < 0.5:
+        confidence *= max(dont, 0.3)
+    return c, confidence
+
+
+def _retype(c: Constraint, new_type: str) -> Constraint:
+    update: dict[str, object] = {"type": new_type}
+    if new_type == "avoid" and c.type == "prefer":
+        update.update(obj=None, instead_of=None)  # "prefer X among drinks" -> never X
+    if new_type == "avoid" and c.type == "identify":
+        update.update(obj=None, instead_of=None)
+    if new_type == "require_at_end":
+        update.update(trigger=None, trigger_subject=None)
+    return c.model_copy(update=update)
+
+
+def _details(c: Constraint, p: dict[str, Prediction], text: str) -> Constraint:
+    strength = p["strength"]
+    update: dict[str, object] = {
+        "condition": condition(text),
+        "strength": strength.label if strength.label != NONE and strength.probability > 0.5 else None,
+    }
+    if c.type in {"place", "keep_apart"}:
+        update["relation"] = relation(text, c.obj)
+    return c.model_copy(update=update)
+
+
+def _several(parts: list[Interpretation], spans: list[str]) -> list[Interpretation]:
+    """The parts that are rules of their own: a report of the mistake ("you tried to put the
+    plates in the shut cabinet") folds into the rule that fixes it; repeats count once."""
+    kept: list[Interpretation] = []
+    seen: set[tuple[object, ...]] = set()
+    for index, part in enumerate(parts):
+        c = part.constraint
+        if c is None:
+            continue
+        others = " ".join(s for i, s in enumerate(spans) if i != index).lower()
+        named = [w.split()[-1][:5] for w in (c.subject, c.obj or "") if w]
+        if _REPORT.match(spans[index].lower()) and any(n in others for n in named):
+            continue
+        key = (c.type, c.subject, c.obj, c.action, c.trigger)
+        if key not in seen:
+            seen.add(key)
+            kept.append(part)
+    return kept
