@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
 from alignbot.cli.common import make_assistant, open_store, print_json, read_scene
 from alignbot.errors import InputError
+
+if TYPE_CHECKING:
+    from alignbot.types import Constraint, Reminder
 
 UserOpt = Annotated[str, typer.Option("--user", "-u", help="The household member.")]
 JsonOpt = Annotated[bool, typer.Option("--json", help="Machine output.")]
@@ -26,11 +30,18 @@ def remind(
     ] = None,
     shared: Annotated[bool, typer.Option("--shared", help="Share with the household.")] = False,
     interpreter: Annotated[
-        str, typer.Option("--interpreter", help="offline or openai.")
+        str, typer.Option("--interpreter", help="offline (trained reader), grammar or openai.")
     ] = "offline",
+    yes: Annotated[
+        bool, typer.Option("--yes", "-y", help="Accept the reading without asking.")
+    ] = False,
     as_json: JsonOpt = False,
 ) -> None:
-    """Store a reminder a member gave; it shapes their later plans (and only theirs)."""
+    """Store a reminder a member gave; it shapes their later plans (and only theirs).
+
+    On a terminal the reading is shown and asked back ("Did I get that right?"); without one,
+    a reading the reader is unsure of is stored but not enforced until confirmed.
+    """
     from alignbot.types import ReminderKind
 
     chosen = None
@@ -44,20 +55,96 @@ def remind(
     observed = read_scene(scene)
     with open_store(ctx.obj.home) as store:
         assistant = make_assistant(store, interpreter=interpreter)
-        reminder = assistant.remind(
+        readings = assistant.remind_readings(
             user, text, task=task, scene=observed, kind=chosen, shared=shared
         )
+        if yes:
+            readings = assistant.confirm(readings, yes=True)
+        elif not as_json and sys.stdin.isatty():
+            _show(user, readings)
+            answer = typer.confirm("Did I get that right?", default=True)
+            readings = assistant.confirm(readings, yes=answer)
+            if not answer:
+                _how_to_fix(user, readings)
+            return
+        ids = {r.id for r in readings}
         superseded = [
-            r.id for r in store.reminders(user, active_only=False) if r.superseded_by == reminder.id
+            r.id
+            for r in store.reminders(user, active_only=False)
+            if r.superseded_by in ids
         ]
     if as_json:
-        print_json({**reminder.model_dump(mode="json"), "supersedes": superseded})
+        print_json(_remind_json(readings, superseded))
         return
-    typer.echo(f"remembered for {user} ({reminder.kind.value}): {reminder.cue}")
-    if reminder.constraint is not None:
-        typer.echo(f"  constraint: {reminder.constraint.describe()}")
+    _show(user, readings)
     for old in superseded:
         typer.echo(f"  replaces earlier reminder {old}")
+
+
+def _remind_json(readings: list[Reminder], superseded: list[str]) -> dict[str, object]:
+    first = readings[0]
+    return {
+        **first.model_dump(mode="json"),
+        "supersedes": superseded,
+        "confidence": min((r.confidence or 1.0) for r in readings),
+        "readings": [
+            {
+                "id": r.id,
+                "kind": r.kind.value,
+                "cue": r.cue,
+                "constraint": r.constraint.model_dump(exclude_none=True) if r.constraint else None,
+                "confidence": r.confidence,
+                "confirmed": r.confirmed,
+            }
+            for r in readings
+        ],
+    }
+
+
+def _show(user: str, readings: list[Reminder]) -> None:
+    for r in readings:
+        status = "" if r.confirmed else "  [unsure: not enforced until you confirm]"
+        typer.echo(f"remembered for {user} ({r.kind.value}): {r.cue}{status}")
+        if r.constraint is not None:
+            sure = f" (confidence {r.confidence:.2f})" if r.confidence is not None else ""
+            typer.echo(f"  constraint: {_describe(r.constraint)}{sure}")
+
+
+def _describe(c: Constraint) -> str:
+    extra = [f"{name} {value}" for name in ("condition", "strength", "relation")
+             if (value := getattr(c, name))]
+    return c.describe() + (f" ({', '.join(extra)})" if extra else "")
+
+
+def _how_to_fix(user: str, readings: list[Reminder]) -> None:
+    typer.echo(
+        "stored, but not enforced. Say it again more plainly, one wish a sentence "
+        f'(e.g. alignbot remind --user {user} "never give me peanuts"), or give the kind with '
+        f"--kind; `alignbot confirm {readings[0].id}` enforces this reading after all."
+    )
+
+
+def confirm(
+    ctx: typer.Context,
+    ids: Annotated[list[str], typer.Argument(help="Reminder ids (alignbot reminders lists them).")],
+    no: Annotated[bool, typer.Option("--no", help="Keep them stored but not enforced.")] = False,
+    as_json: JsonOpt = False,
+) -> None:
+    """Confirm readings of reminders (they become enforced), or with --no, withdraw them."""
+    with open_store(ctx.obj.home) as store:
+        assistant = make_assistant(store)
+        found = []
+        for rid in ids:
+            reminder = store.reminder(rid)
+            if reminder is None:
+                raise InputError(f"no reminder {rid!r}: `alignbot reminders --user U` lists ids")
+            found.append(reminder)
+        updated = assistant.confirm(found, yes=not no)
+    if as_json:
+        print_json([r.model_dump(mode="json") for r in updated])
+        return
+    for r in updated:
+        typer.echo(f"{r.id}: {'enforced' if r.confirmed else 'not enforced'}: {r.cue}")
 
 
 def reminders(
@@ -80,6 +167,8 @@ def reminders(
         table.add_column(column)
     for r in found:
         status = f"superseded by {r.superseded_by}" if r.superseded_by else "active"
+        if not r.confirmed:
+            status += ", unconfirmed (not enforced)"
         table.add_row(
             r.id, r.kind.value, r.cue, r.constraint.describe() if r.constraint else "", status
         )
@@ -152,5 +241,6 @@ def _problem_text(problem: Any) -> str:
 def register(app: typer.Typer) -> None:
     app.command()(remind)
     app.command()(reminders)
+    app.command()(confirm)
     app.command()(history)
     app.command("import")(import_records)
