@@ -19,9 +19,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 
-from reminders.phrasings import load, words_ok  # noqa: E402
-
 from alignbot.reminders.base import INTERPRETERS  # noqa: E402
+from reminders.phrasings import load, words_ok  # noqa: E402
 
 DONT = {"avoid", "keep_apart"}
 DO = {"prefer", "place", "require_before", "require_after", "require_at_end"}
@@ -53,7 +52,9 @@ def score_file(path: Path, reader_name: str, threshold: float) -> dict[str, obje
         flip = (row["type"] in DONT and got_type in DO) or (row["type"] in DO and got_type in DONT)
         if flip:
             tally["flips"] += 1
-            flips.append(f"{row['text']!r} -> {got_type} {got.constraint and got.constraint.subject}")
+            flips.append(
+                f"{row['text']!r} -> {got_type} {got.constraint and got.constraint.subject}"
+            )
         sure = got.confidence >= threshold
         tally["sure"] += sure
         tally["sure_full"] += sure and full

@@ -37,8 +37,14 @@ CONDITION = re.compile(
     re.I,
 )
 TYPES = {
-    "pr": "prefer", "av": "avoid", "pl": "place", "rb": "require_before",
-    "ra": "require_after", "re": "require_at_end", "id": "identify", "ka": "keep_apart",
+    "pr": "prefer",
+    "av": "avoid",
+    "pl": "place",
+    "rb": "require_before",
+    "ra": "require_after",
+    "re": "require_at_end",
+    "id": "identify",
+    "ka": "keep_apart",
     "no": None,
 }
 KINDS = {"P": "preference", "C": "correction", "X": "context", "U": "unknown"}

@@ -3,11 +3,16 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from alignbot.cli.common import make_assistant, open_store, read_scene
+
+if TYPE_CHECKING:
+    from rich.console import Console
+
+    from alignbot.dialogue.session import Assistant, Turnout
 
 _APPROVE = {"y", "yes", "ok", "okay", "approve", "good", "fine", "looks good", "lgtm", ""}
 _QUIT = {"q", "quit", "exit", "stop", "abandon"}
@@ -52,8 +57,24 @@ def chat(
                 return
             turnout = assistant.feedback(turnout.dialogue.id, answer)
             if turnout.reminder is not None:
-                console.print(
-                    f"[magenta]remembered[/] ({turnout.reminder.kind.value}): "
-                    f"{turnout.reminder.cue}"
-                )
+                turnout = _check_reading(console, assistant, turnout)
         console.print("[yellow]stopping after the maximum number of rounds[/]")
+
+
+def _check_reading(console: Console, assistant: Assistant, turnout: Turnout) -> Turnout:
+    """Show what the feedback was read as; an unsure reading is enforced only after a yes."""
+    from rich.prompt import Confirm
+
+    assert turnout.reminder is not None
+    readings = assistant.readings_of(turnout.reminder)
+    for r in readings:
+        mark = "" if r.confirmed else " [yellow](unsure: not enforced yet)[/]"
+        console.print(f"[magenta]remembered[/] ({r.kind.value}): {r.cue}{mark}")
+    unsure = [r for r in readings if not r.confirmed and r.constraint is not None]
+    if not unsure:
+        return turnout
+    if Confirm.ask("Did I get that right?", default=True):
+        assistant.confirm(unsure, yes=True)
+        return assistant.replan(turnout.dialogue.id)
+    console.print("[dim]kept as a note, not enforced; say it another way to try again[/]")
+    return turnout

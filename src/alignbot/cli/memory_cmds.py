@@ -69,9 +69,7 @@ def remind(
             return
         ids = {r.id for r in readings}
         superseded = [
-            r.id
-            for r in store.reminders(user, active_only=False)
-            if r.superseded_by in ids
+            r.id for r in store.reminders(user, active_only=False) if r.superseded_by in ids
         ]
     if as_json:
         print_json(_remind_json(readings, superseded))
@@ -111,8 +109,11 @@ def _show(user: str, readings: list[Reminder]) -> None:
 
 
 def _describe(c: Constraint) -> str:
-    extra = [f"{name} {value}" for name in ("condition", "strength", "relation")
-             if (value := getattr(c, name))]
+    extra = [
+        f"{name} {value}"
+        for name in ("condition", "strength", "relation")
+        if (value := getattr(c, name))
+    ]
     return c.describe() + (f" ({', '.join(extra)})" if extra else "")
 
 

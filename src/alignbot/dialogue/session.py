@@ -13,12 +13,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from alignbot.cues.base import CUE_GENERATORS, CueGenerator, CueRequest
-from alignbot.errors import InputError
+from alignbot.errors import InputError, RuleOverrideNeeded, SafetyError
 from alignbot.memory.store import Store, new_id
-from alignbot.planning.base import PLANNERS, Attempt, Planner, PlanRequest
+from alignbot.planning.base import PLANNERS, Attempt, NoteSource, Planner, PlanRequest
 from alignbot.reminders.base import INTERPRETERS, ReminderInterpreter
-from alignbot.reminders.supersede import superseded_by
+from alignbot.reminders.supersede import held_back, superseded_by
 from alignbot.retrieval.config import RetrievalConfig
+from alignbot.safety.household import ApprovalCheck, HouseholdSafety, followed
 from alignbot.retrieval.index import CaseIndex
 from alignbot.retrieval.retriever import CaseRetriever
 from alignbot.types import (
@@ -29,6 +30,7 @@ from alignbot.types import (
     PlanResult,
     Reminder,
     ReminderKind,
+    ReminderSafety,
     RetrievedCase,
     Scene,
     TurnRole,
@@ -72,6 +74,7 @@ class Assistant:
             self.config.interpreter, **opts.get("interpreter", {})
         )
         self.retriever = CaseRetriever(self.config.retrieval)
+        self.safety = HouseholdSafety(store)
         self._index: CaseIndex | None = None
         self._index_revision: int | None = None
 
@@ -132,6 +135,7 @@ class Assistant:
             existing = [
                 r for r in self.store.reminders(user, include_shared=False) if r.id not in siblings
             ]
+            reminder = self.safety.review(reminder, scene)  # alignbot.safety: flags overrides
             self.store.add_reminder(reminder)
             if sure:
                 self._supersede(reminder, existing)
@@ -157,9 +161,65 @@ class Assistant:
             updated.append(saved)
         return updated
 
+    def replan(self, dialogue_id: str) -> Turnout:
+        """Plan an open dialogue again with what the store holds now (e.g. after the member
+        confirmed a reading), recording the new plan as the robot's next turn."""
+        dialogue = self._open_dialogue(dialogue_id)
+        image = self.store.image_path(dialogue.image_hash) if dialogue.image_hash else None
+        cases = self.retrieve(dialogue.user, dialogue.task)
+        result = self._plan(
+            dialogue.user,
+            dialogue.task,
+            dialogue.scene,
+            image,
+            cases,
+            previous=self._attempts(dialogue.id),
+        )
+        self._record_plan(dialogue.id, result)
+        return Turnout(dialogue=self.store.dialogue(dialogue.id) or dialogue, result=result)
+
     def _supersede(self, reminder: Reminder, existing: Sequence[Reminder]) -> None:
         for old_id in superseded_by(reminder, existing):
             self.store.supersede(old_id, reminder.id)
+        self._hold_sticky(reminder, existing)
+
+    # --- safety: sticky wishes, approval --------------------------------------------------
+    def _hold_sticky(self, reminder: Reminder, existing: Sequence[Reminder]) -> None:
+        """Note the health or safety wishes ``reminder`` would replace but may not silently."""
+        kept = held_back(reminder, existing)
+        if kept:
+            safety = reminder.safety or ReminderSafety()
+            noted = reminder.model_copy(
+                update={"safety": safety.model_copy(update={"kept": kept})}
+            )
+            self.store.update_reminder(noted)
+            reminder.safety = noted.safety  # the caller's copy shows it too
+
+    def _approval_check(self, dialogue: Dialogue, plan: Sequence[Action]) -> ApprovalCheck:
+        cues, _ = self.cues_for(dialogue.user, dialogue.task, dialogue.scene)
+        return self.safety.check_approval(
+            plan,
+            user=dialogue.user,
+            task=dialogue.task,
+            scene=dialogue.scene,
+            constraints=[c.constraint for c in cues if c.constraint],
+        )
+
+    def replace_kept(self, reminder_id: str) -> list[str]:
+        """The member confirms: ``reminder_id`` replaces the sticky wishes it was held back
+        from (an allergy, a diet, their own safety rule). The ids replaced."""
+        reminder = self.store.reminder(reminder_id)
+        if reminder is None:
+            raise InputError(f"no reminder {reminder_id!r}; see `alignbot reminders`")
+        kept = list(reminder.safety.kept) if reminder.safety else []
+        for old_id in kept:
+            old = self.store.reminder(old_id)
+            if old is not None and old.active:
+                self.store.supersede(old_id, reminder.id)
+        if kept and reminder.safety is not None:
+            cleared = reminder.safety.model_copy(update={"kept": []})
+            self.store.update_reminder(reminder.model_copy(update={"safety": cleared}))
+        return kept
 
     # --- planning --------------------------------------------------------------------------
     def plan(self, user: str, task: str, scene: Scene | None, image: Path | None = None) -> Turnout:
@@ -201,12 +261,28 @@ class Assistant:
             dialogue=self.store.dialogue(dialogue.id) or dialogue, result=result, reminder=reminder
         )
 
-    def approve(self, dialogue_id: str) -> Case:
-        """The member accepts the last plan: it becomes a case; the cases used go up."""
+    def approve(self, dialogue_id: str, *, anyway: bool = False) -> Case | None:
+        """The member accepts the last plan: it becomes a case; the cases used go up.
+
+        A plan that breaks a household safety rule is refused (``SafetyError``). One that
+        breaks the member's own rule needs ``anyway`` and is then never kept as a case.
+        """
         dialogue = self._open_dialogue(dialogue_id)
         plan = self._last_plan(dialogue.id)
         if not plan:
             raise InputError(f"dialogue {dialogue_id} has no plan to approve; plan again first")
+        broken = self._approval_check(dialogue, plan)
+        if broken.safety:
+            raise SafetyError(f"cannot approve this plan: {broken.safety[0]}")
+        if broken.member and not anyway:
+            raise RuleOverrideNeeded(
+                f"this plan breaks your rule ({broken.member[0]}): give feedback, or approve "
+                "--anyway to accept it (it will not be kept as a case)"
+            )
+        if broken.member:  # accepted against the member's own rule: nothing to learn from
+            self.store.add_turn(dialogue.id, TurnRole.USER, text="approved anyway", approved=True)
+            self.store.close_dialogue(dialogue.id, "approved", plan)
+            return None
         self.store.add_turn(dialogue.id, TurnRole.USER, text="approved", approved=True)
         self._update_cases(dialogue, success=True)
         case = self.retriever.new_case(
@@ -233,7 +309,8 @@ class Assistant:
         self, user: str, task: str, scene: Scene | None, image: Path | None = None
     ) -> tuple[list[Cue], list[Reminder]]:
         """The member's cues for this task and observation, and the reminders they came from."""
-        reminders = self.store.reminders(user, include_shared=True)
+        # reminders the safety review refused are kept, never followed
+        reminders = followed(self.store.reminders(user, include_shared=True))
         request = CueRequest(user=user, task=task, scene=scene, image=image, reminders=reminders)
         return self.cue_generator.generate(request), reminders
 
@@ -247,7 +324,7 @@ class Assistant:
         previous: list[Attempt],
     ) -> PlanResult:
         cues, reminders = self.cues_for(user, task, scene, image)
-        notes = [r.text for r in reminders if r.constraint is None] if self.config.use_cues else []
+        unstructured = [r for r in reminders if r.constraint is None] if self.config.use_cues else []
         request = PlanRequest(
             user=user,
             task=task,
@@ -256,7 +333,11 @@ class Assistant:
             cues=cues,
             cases=cases,
             previous=previous,
-            notes=notes,
+            notes=[r.text for r in unstructured],
+            note_sources=[
+                NoteSource(author=r.user, kind=r.kind.value, shared=r.shared) for r in unstructured
+            ],
+            known_hazards=self.safety.known_hazards(user),
         )
         return self.planner.plan(request)
 

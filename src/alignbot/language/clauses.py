@@ -64,7 +64,10 @@ def relation(text: str, obj: str | None) -> str | None:
     if not obj:
         return None
     head = re.escape(obj.split()[-1].rstrip("s"))
-    pattern = r"\b(on top of|into|inside|onto|in|on)\s+(?:the |my |a |your |our |that )?(?:[\w-]+ ){0,3}?" + head
+    pattern = (
+        r"\b(on top of|into|inside|onto|in|on)\s+(?:the |my |a |your |our |that )?(?:[\w-]+ ){0,3}?"
+        + head
+    )
     match = re.search(pattern, text, re.IGNORECASE)
     return _RELATION[match.group(1).lower()] if match else None
 

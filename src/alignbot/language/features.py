@@ -18,7 +18,9 @@ _CLASSES: dict[str, re.Pattern[str]] = {
         r"should not|can'?t|cannot|won'?t|no|nothing|none|nobody|without|avoid|stop|"
         r"under no circumstances|not ever|no more|hold the|skip|leave out)\b"
     ),
-    "contrast_not": re.compile(r"(?:,|\bbut|\binstead of|\brather than)\s*not\b|\bnot (?:the|in|on|a)\b"),
+    "contrast_not": re.compile(
+        r"(?:,|\bbut|\binstead of|\brather than)\s*not\b|\bnot (?:the|in|on|a)\b"
+    ),
     "mistake": re.compile(
         r"\b(you|u) (?:\w+ )?(?:forgot|left|didn'?t|did not|put|gave|brought|used|picked|"
         r"grabbed|poured|handed|tried|keep|kept|stored|got|served|took|missed|bumped|opened|"
@@ -32,7 +34,9 @@ _CLASSES: dict[str, re.Pattern[str]] = {
         r"\b(if|when|whenever|while|after|before|once|during|until|morning|evening|night|"
         r"weekends?|\d+ ?(?:am|pm))\b"
     ),
-    "place_prep": re.compile(r"\b(goes?|belongs?|lives?|keep|put|store|stays?) .{0,30}\b(in|on|into|onto)\b"),
+    "place_prep": re.compile(
+        r"\b(goes?|belongs?|lives?|keep|put|store|stays?) .{0,30}\b(in|on|into|onto)\b"
+    ),
     "order": re.compile(r"\b(before|after|first|then|once|every time)\b"),
     "end": re.compile(r"\b(done|finish(?:ed)?|end|leave|when you'?re)\b"),
     "question": re.compile(r"\?"),

@@ -164,8 +164,10 @@ def _reconcile(c: Constraint, p: dict[str, Prediction], text: str) -> tuple[Cons
     head = p["type"]
     if head.label == c.type:
         confidence = head.probability
-    elif head.label in _SAFE_CHANGES.get(c.type, set()) and head.probability >= 0.5 and (
-        head.label not in DONT_TYPES or _negated(c.subject, text)
+    elif (
+        head.label in _SAFE_CHANGES.get(c.type, set())
+        and head.probability >= 0.5
+        and (head.label not in DONT_TYPES or _negated(c.subject, text))
     ):
         c = _retype(c, head.label)
         confidence = 0.85 * head.probability
@@ -201,7 +203,9 @@ def _details(c: Constraint, p: dict[str, Prediction], text: str) -> Constraint:
     strength = p["strength"]
     update: dict[str, object] = {
         "condition": condition(text),
-        "strength": strength.label if strength.label != NONE and strength.probability > 0.5 else None,
+        "strength": strength.label
+        if strength.label != NONE and strength.probability > 0.5
+        else None,
     }
     if c.type in {"place", "keep_apart"}:
         update["relation"] = relation(text, c.obj)
