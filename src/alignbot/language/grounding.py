@@ -103,9 +103,7 @@ class Grounder:
     def matches(self, core: str, movable: bool = False) -> list[str]:
         if not core.strip():
             return []
-        return candidates(
-            self.world, ObjectQuery(text=core, quantifier="any", movable=movable)
-        )
+        return candidates(self.world, ObjectQuery(text=core, quantifier="any", movable=movable))
 
     def ground(self, phrase: str, movable: bool = False, semantic: bool = True) -> Grounding:
         det, core = split_determiner(phrase)
@@ -128,7 +126,9 @@ class Grounder:
         for i, word in enumerate(words):
             for key in (word, singular(word)):
                 for alternative in table.get(key, ()):
-                    options.append(("synonym", " ".join([*words[:i], alternative, *words[i + 1 :]])))
+                    options.append(
+                        ("synonym", " ".join([*words[:i], alternative, *words[i + 1 :]]))
+                    )
         fixed = self._fix_typos(words)
         if fixed != words:
             options.append(("fuzzy", " ".join(fixed)))
@@ -163,7 +163,9 @@ class Grounder:
             return unsure
         names, vectors = self._label_vectors(encoder)
         allowed = [
-            i for i, n in enumerate(names) if not movable or "movable" in self.world.objects[n].affordances
+            i
+            for i, n in enumerate(names)
+            if not movable or "movable" in self.world.objects[n].affordances
         ]
         if not allowed:
             return unsure
@@ -172,11 +174,7 @@ class Grounder:
         best = names[allowed[order[0]]]
         top = float(scores[order[0]])
         category = self.world.objects[best].category
-        close = [
-            names[allowed[i]]
-            for i in order[1:]
-            if float(scores[i]) > top - CLEAR_MARGIN
-        ]
+        close = [names[allowed[i]] for i in order[1:] if float(scores[i]) > top - CLEAR_MARGIN]
         rivals = [n for n in close if self.world.objects[n].category != category or not category]
         sure = top >= SURE_SIMILARITY and not rivals
         chosen = [best, *[n for n in close if n not in rivals]]

@@ -17,27 +17,90 @@ from typing import Any
 
 from alignbot.domain.matching import tokens
 from alignbot.domain.world import WorldState
-from alignbot.planning.phrases import VERBS
 from alignbot.language.grounding import Grounder, Grounding, english_words, split_determiner
 from alignbot.language.intents import IntentGuess, RequestHead, default_head
+from alignbot.planning.phrases import VERBS
 
 PRONOUNS = {"it", "them", "that", "this", "those", "these", "one"}
 _PLACE_PREPS = {"in", "into", "inside", "on", "onto", "to", "under", "in to", "on to"}
 _FILLER = {
-    "pls", "plz", "please", "thanks", "thx", "ta", "cheers", "mate", "now", "asap", "quickly",
-    "quick", "real", "for", "me", "us", "over", "here", "there", "up", "away", "down", "back",
-    "out", "too", "again", "then", "off", "so", "would", "you", "could", "kindly", "just",
+    "pls",
+    "plz",
+    "please",
+    "thanks",
+    "thx",
+    "ta",
+    "cheers",
+    "mate",
+    "now",
+    "asap",
+    "quickly",
+    "quick",
+    "real",
+    "for",
+    "me",
+    "us",
+    "over",
+    "here",
+    "there",
+    "up",
+    "away",
+    "down",
+    "back",
+    "out",
+    "too",
+    "again",
+    "then",
+    "off",
+    "so",
+    "would",
+    "you",
+    "could",
+    "kindly",
+    "just",
 }
 _NO_OBJECT_NEEDED = {"coffee", "boil", "toast", "secure", "give_drink", "give_snack"}
 _DETERMINERS = {"a", "an", "the", "some", "any", "all", "my", "every", "each", "both", "your"}
 _LEADING = {"me", "us", "him", "her", "them", "you", "i", "can", "could", "have", "get", "up"}
 _GENERIC_WANTS = {
-    "a", "an", "some", "something", "drink", "drinks", "beverage", "snack", "snacks", "bite", "to",
-    "eat", "food", "sip", "refreshment", "nibble", "treat", "coffee", "cup", "of", "me", "do",
-    "make", "have", "could", "i", "with", "get", "toast", "water", "boiling", "hot", "nice",
+    "a",
+    "an",
+    "some",
+    "something",
+    "drink",
+    "drinks",
+    "beverage",
+    "snack",
+    "snacks",
+    "bite",
+    "to",
+    "eat",
+    "food",
+    "sip",
+    "refreshment",
+    "nibble",
+    "treat",
+    "coffee",
+    "cup",
+    "of",
+    "me",
+    "do",
+    "make",
+    "have",
+    "could",
+    "i",
+    "with",
+    "get",
+    "toast",
+    "water",
+    "boiling",
+    "hot",
+    "nice",
 }
 # "a glass of wine": the wine is asked for, not the glass
-_CONTAINER_OF = re.compile(r"\b(?:glass|cup|mug|can|bottle|tin|carton|slice|piece|bowl|plate) of\b ?")
+_CONTAINER_OF = re.compile(
+    r"\b(?:glass|cup|mug|can|bottle|tin|carton|slice|piece|bowl|plate) of\b ?"
+)
 _BINS = ("bin", "trash", "garbage", "rubbish", "waste")
 _FRY = re.compile(r"\b(?:fry|fried|saute|sautee|stir)\b")
 # what each shape is, said back to the member
@@ -144,7 +207,9 @@ class RequestReader:
             reading.problems.append(f'cannot read "{clause}" (the language model is not installed)')
             return reading
         if guess.intent == "none":
-            things = ", ".join(sorted(n for n, o in self.world.objects.items() if not o.implicit)[:5])
+            things = ", ".join(
+                sorted(n for n, o in self.world.objects.items() if not o.implicit)[:5]
+            )
             reading.problems.append(
                 f'"{clause}" is not a household task; I can fetch, put away, cook, open, close '
                 f"or switch things here (such as {things})"
@@ -183,7 +248,7 @@ class RequestReader:
         # shapes whose words need not name a thing here ("do me a coffee", "I'm parched")
         optional = intent in _NO_OBJECT_NEEDED
         for item in items:
-            if item and item[-1] in PRONOUNS or (len(item) == 1 and item[0] in PRONOUNS):
+            if (item and item[-1] in PRONOUNS) or (len(item) == 1 and item[0] in PRONOUNS):
                 found.append(Grounding(phrase="it", text="it", how="pronoun", sure=True))
                 continue
             movable = intent in ("give", "put", "put_away", "throw_away")
@@ -333,7 +398,7 @@ def _split_items(words: list[str]) -> list[list[str]]:
 
 def _not_here(g: Grounding) -> str:
     core = split_determiner(g.phrase)[1] or g.phrase
-    return f'there is no {core} here'
+    return f"there is no {core} here"
 
 
 def offers(world: WorldState, reading: ClauseReading, grounder: Grounder) -> list[str]:

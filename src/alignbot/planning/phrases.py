@@ -138,9 +138,41 @@ def clauses(text: str) -> list[str]:
 
 
 _NOT_A_NOUN_PHRASE = {
-    "is", "are", "am", "was", "were", "i", "we", "he", "she", "they", "you", "it's", "i'm",
-    "we're", "they're", "want", "wants", "need", "needs", "like", "have", "has", "will", "can",
-    "could", "should", "must", "coming", "going", "gonna", "if", "when", "because", "so", "but",
+    "is",
+    "are",
+    "am",
+    "was",
+    "were",
+    "i",
+    "we",
+    "he",
+    "she",
+    "they",
+    "you",
+    "it's",
+    "i'm",
+    "we're",
+    "they're",
+    "want",
+    "wants",
+    "need",
+    "needs",
+    "like",
+    "have",
+    "has",
+    "will",
+    "can",
+    "could",
+    "should",
+    "must",
+    "coming",
+    "going",
+    "gonna",
+    "if",
+    "when",
+    "because",
+    "so",
+    "but",
 }
 
 
@@ -149,8 +181,10 @@ def _rejoin_lists(parts: list[str]) -> list[str]:
     joined: list[str] = []
     for part in parts:
         words = part.split()
-        noun_phrase = bool(words) and words[0] not in VERBS and not (
-            set(words) & _NOT_A_NOUN_PHRASE or _POLITE.match(part) or _WANT.match(part)
+        noun_phrase = (
+            bool(words)
+            and words[0] not in VERBS
+            and not (set(words) & _NOT_A_NOUN_PHRASE or _POLITE.match(part) or _WANT.match(part))
         )
         if joined and noun_phrase and joined[-1].split()[0] in VERBS:
             joined[-1] = f"{joined[-1]}, {part}"

@@ -397,7 +397,9 @@ def read_task(
         # context around a request ("the kids are coming") is fine; an unread request is not
         if reader.literals and (reading.intent in (None, "none") or is_context(reading.clause)):
             continue
-        reader.problems += reading.problems or [f'cannot read "{reading.clause}" as a household task']
+        reader.problems += reading.problems or [
+            f'cannot read "{reading.clause}" as a household task'
+        ]
         understood.append(reading)
     for literal in reader.literals:
         for query in (literal.target, literal.place):
