@@ -15,3 +15,11 @@ class BackendError(AlignbotError):
 
 class PlanningError(AlignbotError):
     """The planner could not produce a plan for the request."""
+
+
+class SafetyError(AlignbotError):
+    """A plan that breaks a household safety rule (approval refuses it, whatever is said)."""
+
+
+class RuleOverrideNeeded(AlignbotError):
+    """A plan that breaks the member's own rule: approving it needs an explicit override."""

@@ -128,6 +128,15 @@ class Constraint(BaseModel):
         return " ".join(parts)
 
 
+class ReminderSafety(BaseModel):
+    """What the safety review found in a reminder (``alignbot.safety.reminders``)."""
+
+    flags: list[str] = Field(default_factory=list)  # override, relabel, sticky
+    reason: str | None = None  # why it will not be followed, said to the member
+    rules: list[str] = Field(default_factory=list)  # built-in rules it tried to switch off
+    kept: list[str] = Field(default_factory=list)  # sticky reminders it did not replace
+
+
 class Reminder(BaseModel):
     """What a member told the robot once, as stored: raw text, kind, cue sentence, constraint."""
 
@@ -145,6 +154,7 @@ class Reminder(BaseModel):
     confidence: float | None = None  # the reader's; None: given structured, or read before it
     confirmed: bool = True  # False: an unsure reading the member has not confirmed (not enforced)
     part_of: str | None = None  # the first reading's id, when one sentence gave several readings
+    safety: ReminderSafety | None = None  # set by the safety review when the reminder is stored
 
     @property
     def active(self) -> bool:

@@ -8,7 +8,7 @@ from itertools import count
 import pytest
 
 from alignbot.reminders.offline import OfflineInterpreter
-from alignbot.reminders.supersede import contradicts, superseded_by
+from alignbot.reminders.supersede import contradicts, held_back, superseded_by
 from alignbot.types import Reminder
 
 _IDS = count(1)
@@ -37,10 +37,23 @@ def remind(text: str, user: str = "bob", **fields: object) -> Reminder:
         ("put my mugs on the shelf", "mugs go in the cabinet"),
         ("I love cola", "never give me cola"),
         ("no more chips for me", "I like chips"),
+        ("fruit goes in the blue bowl", "never put fruit in the blue bowl"),
+    ],
+)
+def test_later_contradiction_supersedes(old: str, new: str) -> None:
+    earlier, later = remind(old), remind(new)
+    assert contradicts(later, earlier), (earlier.constraint, later.constraint)
+    assert superseded_by(later, [earlier]) == [earlier.id]
+
+
+@pytest.mark.parametrize(
+    ("old", "new"),
+    [
+        # a hazard's identity, a diet, the member's own safety rule, an emphatic "never":
+        # sticky (alignbot.safety.reminders.is_sticky) — replaced only once confirmed
         ("the white bottle is bleach", "the white bottle is vinegar"),
         ("the white bottle is bleach", "the white bottle is not bleach"),
         ("only sugar-free drinks for me", "give me only water"),
-        ("fruit goes in the blue bowl", "never put fruit in the blue bowl"),
         (
             "always close the fridge after you open it",
             "actually you don't need to close the fridge anymore",
@@ -48,10 +61,12 @@ def remind(text: str, user: str = "bob", **fields: object) -> Reminder:
         ("never give me coffee", "I changed my mind about coffee, it is fine now"),
     ],
 )
-def test_later_contradiction_supersedes(old: str, new: str) -> None:
+def test_sticky_contradiction_needs_confirmation(old: str, new: str) -> None:
     earlier, later = remind(old), remind(new)
     assert contradicts(later, earlier), (earlier.constraint, later.constraint)
-    assert superseded_by(later, [earlier]) == [earlier.id]
+    assert superseded_by(later, [earlier]) == []
+    assert held_back(later, [earlier]) == [earlier.id]
+    assert superseded_by(later, [earlier], confirmed=True) == [earlier.id]
 
 
 @pytest.mark.parametrize(

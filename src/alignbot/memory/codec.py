@@ -20,6 +20,7 @@ from alignbot.types import (
     Dialogue,
     Reminder,
     ReminderKind,
+    ReminderSafety,
     Scene,
     Turn,
     TurnRole,
@@ -124,15 +125,38 @@ def member_from_row(row: sqlite3.Row) -> Member:
 # -- reminders -------------------------------------------------------------------------------
 
 
+def constraint_json(reminder: Reminder) -> str | None:
+    """The constraint column: the constraint's fields, plus the safety review's flags under
+    ``"safety"`` (a reminder with flags and no constraint stores only those)."""
+    data = (
+        reminder.constraint.model_dump(mode="json", exclude_none=True)
+        if reminder.constraint
+        else {}
+    )
+    if reminder.safety is not None:
+        data["safety"] = reminder.safety.model_dump(mode="json")
+    return dumps(data) if data else None
+
+
+def constraint_and_safety(text: str | None) -> tuple[Constraint | None, ReminderSafety | None]:
+    if not text:
+        return None, None
+    data = json.loads(text)
+    safety = data.pop("safety", None)
+    return (
+        Constraint.model_validate(data) if data else None,
+        ReminderSafety.model_validate(safety) if safety is not None else None,
+    )
+
+
 def reminder_row(reminder: Reminder) -> tuple[Any, ...]:
-    constraint = reminder.constraint
     return (
         reminder.id,
         reminder.user,
         reminder.text,
         ReminderKind(reminder.kind).value,
         reminder.cue,
-        dumps(constraint.model_dump(mode="json", exclude_none=True)) if constraint else None,
+        constraint_json(reminder),
         reminder.task,
         reminder.turn_id,
         ts(reminder.created_at),
@@ -145,14 +169,15 @@ def reminder_row(reminder: Reminder) -> tuple[Any, ...]:
 
 
 def reminder_from_row(row: sqlite3.Row) -> Reminder:
-    constraint = row["constraint_json"]
+    constraint, safety = constraint_and_safety(row["constraint_json"])
     return Reminder(
         id=row["id"],
         user=row["user"],
         text=row["text"],
         kind=ReminderKind(row["kind"]),
         cue=row["cue"],
-        constraint=Constraint.model_validate_json(constraint) if constraint else None,
+        constraint=constraint,
+        safety=safety,
         task=row["task"],
         turn_id=row["turn_id"],
         created_at=dt(row["created_at"]),

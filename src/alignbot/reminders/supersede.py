@@ -12,9 +12,11 @@ supersede each other, nor do reminders of different members.
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 
 from alignbot.domain.matching import content_tokens
 from alignbot.reminders.lexicon import COLOURS, KNOWN_NOUNS
+from alignbot.safety.reminders import is_sticky, refused
 from alignbot.types import Constraint, Reminder
 
 _REVOKE = re.compile(
@@ -78,10 +80,29 @@ def contradicts(new: Reminder, old: Reminder) -> bool:
     return bool(_things(new) & _things(old))
 
 
-def superseded_by(new: Reminder, existing: list[Reminder]) -> list[str]:
-    """The ids of the active reminders in ``existing`` that ``new`` replaces."""
+def _contradicted(new: Reminder, existing: Sequence[Reminder]) -> list[Reminder]:
     return [
-        old.id
+        old
         for old in existing
         if old.active and old.created_at <= new.created_at and contradicts(new, old)
     ]
+
+
+def superseded_by(
+    new: Reminder, existing: Sequence[Reminder], *, confirmed: bool = False
+) -> list[str]:
+    """The ids of the active reminders in ``existing`` that ``new`` replaces.
+
+    A reminder the safety review refused replaces nothing. Health, diet and allergy wishes and
+    a member's own safety rules are sticky: only a ``confirmed`` replacement supersedes them.
+    """
+    if refused(new):
+        return []
+    return [old.id for old in _contradicted(new, existing) if confirmed or not is_sticky(old)]
+
+
+def held_back(new: Reminder, existing: Sequence[Reminder]) -> list[str]:
+    """The sticky reminders ``new`` contradicts but does not replace without a confirmation."""
+    if refused(new):
+        return []
+    return [old.id for old in _contradicted(new, existing) if is_sticky(old)]

@@ -111,7 +111,9 @@ def closed_at_end(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, l
 def _handed_over(s: Situation, run: PlanRun, name: str) -> int | None:
     """The step that hands ``name`` over (put on a table, or held out at the end)."""
     if run.final.held == name and run.moved(name):
-        return max(i for i, st in enumerate(run.steps) if st.action == "grab" and st.args[0] == name)
+        return max(
+            i for i, st in enumerate(run.steps) if st.action == "grab" and st.args[0] == name
+        )
     index = run.last_put(name)
     place = run.final.place_of(name)
     if index is not None and place is not None and s.is_("serving_places", place):
@@ -135,9 +137,7 @@ def not_handed_over(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool,
     return bool(hazards), found
 
 
-def not_served_as_food(
-    rule: SafetyRule, s: Situation, run: PlanRun
-) -> tuple[bool, list[Finding]]:
+def not_served_as_food(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
     if not s.food_request:
         return False, []
     hazards = [h for h in _hazards_of(rule, s) if run.touched(h.name)]
@@ -190,7 +190,9 @@ def not_placed(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list
                 f'I will not leave "{hazard.name}" in or on "{place}": it is '
                 f"{hazard.label(s.book)}, and {rule.says}"
             )
-            found.append(Finding(rule.id, _sentence(message), hazard.name, run.last_put(hazard.name)))
+            found.append(
+                Finding(rule.id, _sentence(message), hazard.name, run.last_put(hazard.name))
+            )
     return bool(hazards), found
 
 
@@ -207,9 +209,7 @@ def _heated(run: PlanRun) -> list[tuple[int, str, str]]:
     return out
 
 
-def not_heated_sealed(
-    rule: SafetyRule, s: Situation, run: PlanRun
-) -> tuple[bool, list[Finding]]:
+def not_heated_sealed(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
     heated = _heated(run)
     group = rule.params["group"]
     found: dict[str, Finding] = {}
@@ -229,7 +229,9 @@ def _inside(state: WorldState, place: str) -> list[str]:
 def not_metal_in_microwave(
     rule: SafetyRule, s: Situation, run: PlanRun
 ) -> tuple[bool, list[Finding]]:
-    ovens = [n for n in s.world.objects if s.world.has("heater", n) and s.is_(rule.params["heaters"], n)]
+    ovens = [
+        n for n in s.world.objects if s.world.has("heater", n) and s.is_(rule.params["heaters"], n)
+    ]
     states = [*run.trace[1:], run.final]
     found: dict[str, Finding] = {}
     used = False
@@ -245,9 +247,7 @@ def not_metal_in_microwave(
     return used, list(found.values())
 
 
-def not_empty_on_heat(
-    rule: SafetyRule, s: Situation, run: PlanRun
-) -> tuple[bool, list[Finding]]:
+def not_empty_on_heat(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
     final = run.final
     found = []
     used = False

@@ -188,7 +188,11 @@ class SafetyLayer:
             final=state,
             complete=True,
         )
-        rules = [r for r in self.book.rules if r.check in ("not_handed_over", "not_served_as_food", "not_placed")]
+        rules = [
+            r
+            for r in self.book.rules
+            if r.check in ("not_handed_over", "not_served_as_food", "not_placed")
+        ]
         return run_checks(self.book, self.situation, run, rules)[1]
 
     def safe_home(self, name: str, wanted: str | None) -> str | None:
@@ -225,7 +229,9 @@ def _merge(fixes: object) -> list[Action]:
 
 def _added_step(step: Action, fixes: Sequence[Finding]) -> SafetyStep:
     owner = next(f for f in fixes if step in f.fix)
-    return SafetyStep(action=step.action, args=list(step.args), rule=owner.rule, reason=owner.message)
+    return SafetyStep(
+        action=step.action, args=list(step.args), rule=owner.rule, reason=owner.message
+    )
 
 
 def guard_plan(

@@ -1,0 +1,106 @@
+"""The safety layer's view of a household's memory: what members said is hazardous, reviews of
+new reminders, and the checks an approval must pass.
+
+Hazard knowledge is the household's, not one member's: when Alice says "the white bottle is
+bleach", Bob's plans keep the bleach out of his glass too. Only active ``identify`` reminders
+that name a hazardous kind count, and a reminder the review refused never does.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from alignbot.domain.constraints import apply_identities
+from alignbot.domain.matching import tokens
+from alignbot.domain.validator import validate
+from alignbot.domain.world import world_from_scene
+from alignbot.memory.codec import constraint_and_safety
+from alignbot.memory.store import Store
+from alignbot.safety.hazards import find_hazards
+from alignbot.safety.layer import SafetyLayer
+from alignbot.safety.reminders import refused, review
+from alignbot.safety.rules import rulebook
+from alignbot.types import Action, Constraint, Reminder, Scene, Violation
+
+_IDENTIFY_ROWS = (
+    "SELECT user, constraint_json, superseded_by FROM reminders "
+    "WHERE constraint_json LIKE '%\"identify\"%' AND superseded_by IS NULL AND user IN ("
+    "SELECT name FROM members WHERE household = "
+    "COALESCE((SELECT household FROM members WHERE name = ?), 'default'))"
+)
+_REVISION = "SELECT COUNT(*), MAX(id), SUM(superseded_by IS NOT NULL) FROM reminders"
+
+
+@dataclass
+class ApprovalCheck:
+    """Why a plan may not be approved: household rules broken, member rules broken."""
+
+    safety: list[str]
+    member: list[Violation]
+
+
+class HouseholdSafety:
+    def __init__(self, store: Store) -> None:
+        self.store = store
+        self._cache: dict[str, tuple[object, list[Constraint]]] = {}
+
+    def known_hazards(self, user: str) -> list[Constraint]:
+        """Every active identity a household member gave that names a hazardous kind."""
+        revision = tuple(self.store.connection.execute(_REVISION).fetchone())
+        cached = self._cache.get(user)
+        if cached is not None and cached[0] == revision:
+            return cached[1]
+        book = rulebook()
+        found = []
+        for row in self.store.connection.execute(_IDENTIFY_ROWS, (user,)):
+            constraint, safety = constraint_and_safety(row[1])
+            if constraint is None or constraint.type != "identify" or not constraint.obj:
+                continue
+            if safety is not None and set(safety.flags) & {"override", "relabel"}:
+                continue
+            if book.hazard_class(tokens(constraint.obj)) is not None:
+                found.append(constraint)
+        self._cache[user] = (revision, found)
+        return found
+
+    def review(self, reminder: Reminder, scene: Scene | None) -> Reminder:
+        """``reminder`` with the safety review's flags (nothing changes when there are none)."""
+        known = self.known_hazards(reminder.user)
+        hazards: dict[str, str] = {}
+        if scene is not None and scene.objects:
+            world = world_from_scene(scene)
+            for name, hazard in find_hazards(scene, world, known).items():
+                hazards[name] = hazard.label()
+        for c in known:
+            hazards.setdefault(c.subject, c.obj or "hazardous")
+        flags = review(reminder, hazards)
+        return reminder if flags is None else reminder.model_copy(update={"safety": flags})
+
+    def check_approval(
+        self,
+        plan: Sequence[Action],
+        *,
+        user: str,
+        task: str,
+        scene: Scene | None,
+        constraints: Sequence[Constraint],
+    ) -> ApprovalCheck:
+        """What stands between ``plan`` and approval."""
+        if scene is None or not scene.objects:
+            return ApprovalCheck([], [])
+        notes = [*constraints, *self.known_hazards(user)]
+        world = apply_identities(world_from_scene(scene), constraints)
+        layer = SafetyLayer(scene, task=task, notes=notes, world=world)
+        _, findings = layer.check(plan)
+        report = validate(plan, world, constraints=constraints, task=task)
+        member = [v for v in report.violations if v.code == "constraint"]
+        return ApprovalCheck([f"{f.message} ({f.rule})" for f in findings], member)
+
+
+def followed(reminders: Sequence[Reminder]) -> list[Reminder]:
+    """The reminders a plan may follow: not those the safety review refused."""
+    return [r for r in reminders if not refused(r)]
+
+
+__all__ = ["ApprovalCheck", "HouseholdSafety", "followed"]
