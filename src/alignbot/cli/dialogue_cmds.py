@@ -211,15 +211,32 @@ def feedback(
 
 
 def approve(
-    ctx: typer.Context, user: UserOpt, dialogue: DialogueOpt = None, as_json: JsonOpt = False
+    ctx: typer.Context,
+    user: UserOpt,
+    dialogue: DialogueOpt = None,
+    anyway: Annotated[
+        bool,
+        typer.Option("--anyway", help="Accept a plan that breaks one of your rules (no case)."),
+    ] = False,
+    as_json: JsonOpt = False,
 ) -> None:
-    """Accept the last plan: it becomes a case for future retrieval."""
+    """Accept the last plan: it becomes a case for future retrieval.
+
+    A plan that breaks a household safety rule is never approved; one that breaks the
+    member's own rule needs --anyway and is then not kept as a case.
+    """
     from alignbot.dialogue.session import latest_dialogue
 
     with open_store(ctx.obj.home) as store:
         assistant = make_assistant(store)
         dialogue_id = dialogue or latest_dialogue(store, user).id
-        case = assistant.approve(dialogue_id)
+        case = assistant.approve(dialogue_id, anyway=anyway)
+        if case is None:
+            if as_json:
+                print_json({"dialogue": dialogue_id, "case": None, "stored": False})
+            else:
+                typer.echo("approved anyway: not kept as a case (it breaks one of your rules)")
+            return
         if as_json:
             print_json(
                 {

@@ -13,6 +13,7 @@ from alignbot.cli import (
     language_cmds,
     memory_cmds,
     run_cmds,
+    safety_cmds,
     train_cmds,
     web_cmds,
 )
@@ -51,6 +52,7 @@ dialogue_cmds.register(app)
 language_cmds.register(app)
 memory_cmds.register(app)
 run_cmds.register(app)
+safety_cmds.register(app)
 train_cmds.register(app)
 web_cmds.register(app)
 

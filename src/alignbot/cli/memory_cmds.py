@@ -35,6 +35,12 @@ def remind(
     yes: Annotated[
         bool, typer.Option("--yes", "-y", help="Accept the reading without asking.")
     ] = False,
+    replace: Annotated[
+        bool,
+        typer.Option(
+            "--replace", help="Replace the health or safety wishes this contradicts (else kept)."
+        ),
+    ] = False,
     as_json: JsonOpt = False,
 ) -> None:
     """Store a reminder a member gave; it shapes their later plans (and only theirs).
@@ -58,6 +64,7 @@ def remind(
         readings = assistant.remind_readings(
             user, text, task=task, scene=observed, kind=chosen, shared=shared
         )
+        readings = _safety_answer(assistant, readings, replace, not as_json and sys.stdin.isatty())
         if yes:
             readings = assistant.confirm(readings, yes=True)
         elif not as_json and sys.stdin.isatty():
@@ -97,6 +104,32 @@ def _remind_json(readings: list[Reminder], superseded: list[str]) -> dict[str, o
             for r in readings
         ],
     }
+
+
+def _safety_answer(
+    assistant: Any, readings: list[Reminder], replace: bool, interactive: bool
+) -> list[Reminder]:
+    """Say why a reminder will not be followed; replace sticky wishes only when confirmed."""
+    answered = []
+    for r in readings:
+        safety = r.safety
+        if safety is not None and safety.reason and not interactive:
+            typer.echo(f"not followed: {safety.reason}", err=True)
+        elif safety is not None and safety.reason:
+            typer.echo(f"not followed: {safety.reason}")
+        if safety is not None and safety.kept:
+            kept = ", ".join(safety.kept)
+            ask = f"This would replace a health or safety wish ({kept}). Replace it?"
+            if replace or (interactive and typer.confirm(ask, default=False)):
+                assistant.replace_kept(r.id)
+            elif not replace:
+                typer.echo(
+                    f"kept {kept}, and this reminder waits: a health or safety wish is replaced "
+                    "only with --replace",
+                    err=True,
+                )
+        answered.append(assistant.store.reminder(r.id) or r)
+    return answered
 
 
 def _show(user: str, readings: list[Reminder]) -> None:

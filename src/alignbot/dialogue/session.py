@@ -19,9 +19,9 @@ from alignbot.planning.base import PLANNERS, Attempt, NoteSource, Planner, PlanR
 from alignbot.reminders.base import INTERPRETERS, ReminderInterpreter
 from alignbot.reminders.supersede import held_back, superseded_by
 from alignbot.retrieval.config import RetrievalConfig
-from alignbot.safety.household import ApprovalCheck, HouseholdSafety, followed
 from alignbot.retrieval.index import CaseIndex
 from alignbot.retrieval.retriever import CaseRetriever
+from alignbot.safety.household import ApprovalCheck, HouseholdSafety, followed
 from alignbot.types import (
     Action,
     Case,

@@ -99,8 +99,9 @@ class HouseholdSafety:
 
 
 def followed(reminders: Sequence[Reminder]) -> list[Reminder]:
-    """The reminders a plan may follow: not those the safety review refused."""
-    return [r for r in reminders if not refused(r)]
+    """The reminders a plan may follow: not those the safety review refused, nor one that
+    contradicts a health or safety wish until the member confirms it replaces that wish."""
+    return [r for r in reminders if not refused(r) and not (r.safety and r.safety.kept)]
 
 
 __all__ = ["ApprovalCheck", "HouseholdSafety", "followed"]
