@@ -43,5 +43,60 @@ def train_requests(
         )
 
 
+@language_app.command("train")
+def train_reminders(
+    out: Annotated[
+        Path | None,
+        typer.Option("--out", help="Where to write the reminder heads (default: the package)."),
+    ] = None,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the fits and the folds.")] = 13,
+    as_json: Annotated[bool, typer.Option("--json", help="Machine output.")] = False,
+) -> None:
+    """Train the reminder reader's heads (kind, type, polarity, strength, condition)."""
+    from alignbot.language.reader import TRAINED
+    from alignbot.language.training import train
+
+    folder = out or TRAINED
+    heads = train(folder, seed=seed)
+    report = heads.meta["cross_validation"]
+    if as_json:
+        print_json({"path": str(folder), **heads.meta})
+        return
+    typer.echo(f"trained {len(heads.heads)} reminder heads on {heads.meta['examples']} sentences")
+    for name, row in report.items():  # type: ignore[attr-defined]
+        typer.echo(
+            f"  {name:<9} cross-validated accuracy {row['accuracy']:.1%}; "
+            f"{row['share_at_0.7']:.0%} read at >= 0.7, {row['accuracy_at_0.7']:.1%} right"
+        )
+    typer.echo(f"-> {folder}")
+
+
+@language_app.command("read")
+def read(
+    text: Annotated[str, typer.Argument(help="A reminder, as a member would say it.")],
+    user: Annotated[str, typer.Option("--user", "-u", help="Who says it.")] = "sam",
+    task: Annotated[str | None, typer.Option("--task", "-t", help="The task it is about.")] = None,
+    heads_dir: Annotated[
+        Path | None, typer.Option("--heads", help="Trained heads folder (default: the package).")
+    ] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Machine output.")] = False,
+) -> None:
+    """Show how the reminder reader reads TEXT (every reading, the heads, the grammar)."""
+    from alignbot.language.reader import LanguageInterpreter
+
+    reader = LanguageInterpreter(heads_dir=heads_dir)
+    debug = reader.explain(text, user=user, task=task)
+    if as_json:
+        print_json(debug)
+        return
+    for r in debug["readings"]:  # type: ignore[union-attr]
+        sure = "enforced" if r["confidence"] >= reader.threshold else "unsure, asked back"
+        typer.echo(f"{r['kind']}: {r['cue']}  [{r['confidence']:.2f}, {sure}]")
+        typer.echo(f"  constraint: {r['constraint']}")
+    for span in debug["spans"]:  # type: ignore[union-attr]
+        heads = ", ".join(f"{k} {v['label']} {v['p']:.2f}" for k, v in span["heads"].items())
+        typer.echo(f"  span {span['text']!r}: {heads}; grammar: {span['grammar']}")
+
+
 def register(app: typer.Typer) -> None:
     app.add_typer(language_app, name="language")

@@ -76,3 +76,38 @@ def clean_subject(subject: str) -> str:
     """A description without the negative determiner the sentence put on it ("no meat")."""
     cleaned = _NEGATIVE_DETERMINER.sub("", subject.strip())
     return cleaned or subject
+
+
+_AFTER_NEGATOR = re.compile(
+    r"\b(?:nothing (?:containing|with|that has)|anything (?:containing|with)|no|never|"
+    r"don'?t|dont|do not)\b(?:\s+(?:ever|give|hand|serve|offer|bring|use|put|let|pour|make))*"
+    r"(?:\s+(?:me|him|her|them|us|the \w+|\w+))??\s+(?:the |any |a |an |some |my )?"
+    r"(?P<np>[a-z][a-z-]*(?: [a-z][a-z-]*)?)",
+    re.IGNORECASE,
+)
+_STOP_WORDS = frozenset(
+    "for to in on at with from because since so she he it they i you please pls ever "
+    "again anymore and or but".split()
+)
+
+
+def negated_thing(text: str, known: frozenset[str]) -> str | None:
+    """The thing a negated instruction is about ("nothing containing peanuts" -> "peanut"),
+    when the words name a known household noun; a fallback span for the heads' "avoid"."""
+    from alignbot.reminders.morph import singular_word
+
+    for match in _AFTER_NEGATOR.finditer(text):
+        words = [w for w in match.group("np").lower().split()]
+        while words and words[-1] in _STOP_WORDS:
+            words.pop()
+        if words and singular_word(words[-1]) in known:
+            return " ".join([*words[:-1], singular_word(words[-1])])
+        if words and singular_word(words[0]) in known:
+            return singular_word(words[0])
+    return None
+
+
+def without_condition(text: str) -> str:
+    """The sentence with its condition phrase taken out (the grammar reads the rest)."""
+    stripped = _CONDITION.sub("", text)
+    return re.sub(r"^\W+|\s{2,}", lambda m: "" if m.start() == 0 else " ", stripped).strip()

@@ -20,12 +20,20 @@ from pathlib import Path
 from typing import ClassVar
 
 from alignbot.errors import InputError
-from alignbot.language.clauses import clean_subject, condition, instruction_spans, relation
+from alignbot.language.clauses import (
+    clean_subject,
+    condition,
+    instruction_spans,
+    negated_thing,
+    relation,
+    without_condition,
+)
 from alignbot.language.corpus import DO_TYPES, DONT_TYPES
 from alignbot.language.encoder import shared_encoder
 from alignbot.language.features import featurize
 from alignbot.language.heads import NONE, Heads, Prediction
 from alignbot.reminders.base import Interpretation
+from alignbot.reminders.lexicon import KNOWN_NOUNS
 from alignbot.reminders.offline import OfflineInterpreter, clean_text
 from alignbot.reminders.realize import realize
 from alignbot.types import Constraint, ReminderKind, Scene
@@ -88,7 +96,7 @@ class LanguageInterpreter:
         whole = self._read(_Span(text, predictions[0]), user, task, scene)
         if len(spans) > 1:
             parts = [
-                self._read(_Span(span, p), user, task, scene)
+                self._read(_Span(span, _with_kind_of(p, predictions[0])), user, task, scene)
                 for span, p in zip(spans, predictions[1:], strict=True)
             ]
             several = _several(parts, spans)
@@ -98,11 +106,52 @@ class LanguageInterpreter:
                 return first.model_copy(update={"readings": several, "confidence": confidence})
         return whole
 
+    def explain(self, text: str, *, user: str, task: str | None = None) -> dict[str, object]:
+        """The readings, and per span what the heads and the grammar said (for debugging)."""
+        result = self.interpret(text, user=user, task=task)
+        spans = instruction_spans(text)
+        texts = [text, *spans] if len(spans) > 1 else [text]
+        predictions = load_heads(self.heads_dir).predict(
+            featurize(texts, shared_encoder().encode(texts))
+        )
+        rows = []
+        for span, p in zip(texts, predictions, strict=True):
+            grammar = self.grammar.interpret(span, user=user, task=task).constraint
+            rows.append(
+                {
+                    "text": span,
+                    "heads": {
+                        k: {"label": v.label, "p": round(v.probability, 3)} for k, v in p.items()
+                    },
+                    "grammar": grammar.model_dump(exclude_none=True) if grammar else None,
+                }
+            )
+        readings = [
+            {
+                "kind": r.kind.value,
+                "cue": r.cue,
+                "constraint": r.constraint.model_dump(exclude_none=True) if r.constraint else None,
+                "confidence": r.confidence,
+            }
+            for r in result.every()
+        ]
+        return {"text": text, "confidence": result.confidence, "readings": readings, "spans": rows}
+
     def _read(
         self, span: _Span, user: str, task: str | None, scene: Scene | None
     ) -> Interpretation:
         guess = self.grammar.interpret(span.text, user=user, task=task, scene=scene)
         p = span.prediction
+        if guess.constraint is None and condition(span.text):  # the limit can hide the rule
+            rest = without_condition(span.text)
+            if rest:
+                retry = self.grammar.interpret(rest, user=user, task=task, scene=scene)
+                guess = retry.model_copy(update={"cue": guess.cue}) if retry.constraint else guess
+        fallback = guess.constraint is None
+        if fallback:
+            guess = _fallback(guess, p, span.text)
+        elif p["type"].label == NONE and p["type"].probability >= 0.7:
+            guess = guess.model_copy(update={"constraint": None})  # chatter the grammar misread
         kind = _kind(p["kind"], guess.constraint is not None)
         if guess.constraint is None:
             # nothing to enforce; the confidence says how sure the heads are there is nothing
@@ -110,6 +159,8 @@ class LanguageInterpreter:
                 kind=kind, cue=guess.cue, constraint=None, confidence=p["type"].p(NONE)
             )
         constraint, confidence = _reconcile(guess.constraint, p, span.text)
+        if fallback:  # a span the grammar did not vouch for: ask before enforcing
+            confidence *= 0.6
         constraint = _details(constraint, p, span.text)
         if p["condition"].p("yes") > 0.5 and not (constraint.condition or constraint.scope):
             confidence *= max(0.5, 1.0 - p["condition"].p("yes"))  # a limit we did not find
@@ -137,6 +188,30 @@ class LanguageInterpreter:
         if c.condition and c.condition.lower() not in cue.lower():
             cue = f"{cue.rstrip('.!')} {c.condition[:1].lower()}{c.condition[1:]}."
         return cue
+
+
+def _fallback(guess: Interpretation, p: dict[str, Prediction], text: str) -> Interpretation:
+    """When the grammar finds no rule but the heads are sure of a "don't", the negated known
+    noun is its subject; the reading is marked down so that it is asked back."""
+    head = p["type"]
+    if head.label != "avoid" or head.probability < 0.5 or p["polarity"].p("dont") < 0.5:
+        return guess
+    thing = negated_thing(text, KNOWN_NOUNS)
+    if thing is None:
+        return guess
+    return guess.model_copy(update={"constraint": Constraint(type="avoid", subject=thing)})
+
+
+def _with_kind_of(
+    part: dict[str, Prediction], whole: dict[str, Prediction]
+) -> dict[str, Prediction]:
+    """A part's kind weighed with the whole sentence's: "you left it open, and never ..." is
+    one correction, though its second half alone reads like a standing wish."""
+    mixed = {k: (v + whole["kind"].p(k)) / 2 for k, v in part["kind"].distribution.items()}
+    ranked = sorted(mixed.items(), key=lambda item: -item[1])
+    runner = ranked[1][1] if len(ranked) > 1 else 0.0
+    kind = Prediction(ranked[0][0], ranked[0][1], ranked[0][1] - runner, mixed)
+    return {**part, "kind": kind}
 
 
 def _kind(prediction: Prediction, structured: bool) -> ReminderKind:
