@@ -67,7 +67,7 @@ def remind(
         readings = _safety_answer(assistant, readings, replace, not as_json and sys.stdin.isatty())
         if yes:
             readings = assistant.confirm(readings, yes=True)
-        elif not as_json and sys.stdin.isatty():
+        elif not as_json and _interactive():
             _show(user, readings)
             answer = typer.confirm("Did I get that right?", default=True)
             readings = assistant.confirm(readings, yes=answer)
@@ -84,6 +84,11 @@ def remind(
     _show(user, readings)
     for old in superseded:
         typer.echo(f"  replaces earlier reminder {old}")
+
+
+def _interactive() -> bool:
+    """Whether a person can answer at this terminal (no prompt for pipes and scripts)."""
+    return sys.stdin.isatty()
 
 
 def _remind_json(readings: list[Reminder], superseded: list[str]) -> dict[str, object]:

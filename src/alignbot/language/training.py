@@ -55,7 +55,9 @@ def _cross_validated(x: np.ndarray, y: list[str], seed: int) -> dict[str, float]
     }
 
 
-def train_heads(examples: list[Example] | None = None, seed: int = SEED) -> Heads:
+def train_heads(
+    examples: list[Example] | None = None, seed: int = SEED, cross_validate: bool = True
+) -> Heads:
     examples = examples or load_corpus()
     texts = [e.text for e in examples]
     features = featurize(texts, shared_encoder().encode(texts))
@@ -72,7 +74,8 @@ def train_heads(examples: list[Example] | None = None, seed: int = SEED) -> Head
             coef=np.asarray(model.coef_, dtype=np.float32),
             intercept=np.asarray(model.intercept_, dtype=np.float32),
         )
-        report[name] = {"examples": len(y), **_cross_validated(x, y, seed)}
+        checked = _cross_validated(x, y, seed) if cross_validate else {}
+        report[name] = {"examples": len(y), **checked}
         log.info("head %s: %s", name, report[name])
     digest = hashlib.sha256("\n".join(texts).encode()).hexdigest()[:16]
     meta = {
