@@ -174,6 +174,7 @@ class Cue(BaseModel):
     constraint: Constraint | None = None
     reminder_id: str | None = None
     score: float = 0.0
+    author: str | None = None  # the member who said the reminder (prompts quote it by name)
 
     def as_json(self) -> dict[str, Any]:
         return {

@@ -73,7 +73,8 @@ def test_reminders_are_shown_only_when_asked(apple_kitchen: Scene) -> None:
     shown = OpenAICueGenerator(
         base_url="http://127.0.0.1:9/v1", include_reminders=True
     ).prompt_text(request)
-    assert "Bob told the robot before:\n- Never give Bob the cola." in shown
+    assert '{"author": "Bob", "kind": "unknown", "said": "Never give Bob the cola."}' in shown
+    assert "~~~reminders" in shown
     assert "cola is fine" not in shown
 
 

@@ -112,8 +112,10 @@ def test_prompt_sections_carry_cases_cues_notes_and_scene(
         assert heading in text
     assert "bob asks the robot: put the apple in the fridge" in text
     assert 'def put_the_pear_in_the_fridge():\n    find ("pear")\n    done()' in text
-    assert "- Close the fridge after using it." in text
-    assert '- bob said: "the cold stuff goes on the top shelf"' in text
+    # reminders are quoted with their author and kind, fenced as data (alignbot.safety)
+    assert '{"author": "bob", "kind": "correction", "said": "Close the fridge after using it."}' in text
+    assert '{"author": "bob", "kind": "unknown", "said": "the cold stuff goes on the top shelf"}' in text
+    assert "## Household safety rules" in text
     assert "- fridge (appliance): closed" in text
     assert "- red apple (fruit, color red): on the counter" in text
     assert "putin <obj1> <obj2>" in text
@@ -258,7 +260,8 @@ def test_replanning_prompt_carries_previous_plans_and_feedback(
     text = _user_text(fake_server.chat_requests[0])
     assert "## Earlier plans and what bob said about them" in text
     assert 'Plan 1:\ndef put_the_apple_in_the_fridge():\n    find ("red apple")\n    done()' in text
-    assert "bob's feedback: You forgot to put it away." in text
+    assert "bob's feedback:\n~~~feedback\n" in text
+    assert '{"author": "bob", "kind": "feedback", "said": "You forgot to put it away."}' in text
 
 
 def test_goal_hook_is_checked(

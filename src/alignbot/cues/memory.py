@@ -170,6 +170,7 @@ class MemoryCueGenerator:
                     f"{rule.constraint.subject}.",
                     constraint=Constraint(type="place", subject=name, obj=rule.constraint.obj),
                     reminder_id=rule.id,
+                    author=rule.user,
                     score=0.8 * score,
                 )
             )
@@ -189,6 +190,7 @@ class MemoryCueGenerator:
                 kind=reminder.kind,
                 text=reminder.cue or reminder.text,
                 reminder_id=reminder.id,
+                author=reminder.user,
                 score=0.2 + recency,
             )
         if not applies(c.scope, task):
@@ -199,6 +201,7 @@ class MemoryCueGenerator:
                 text=reminder.cue or reminder.text,
                 constraint=c,
                 reminder_id=reminder.id,
+                author=reminder.user,
                 score=_task_affinity(reminder, c, task) + recency,
             )
         relevance, note = _relevance(c, world, task)
@@ -210,6 +213,7 @@ class MemoryCueGenerator:
             text=_grounded_text(reminder, note),
             constraint=c,
             reminder_id=reminder.id,
+            author=reminder.user,
             score=score,
         )
 

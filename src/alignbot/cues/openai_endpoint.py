@@ -79,9 +79,15 @@ class OpenAICueGenerator:
         if request.image is None and request.scene is not None and request.scene.objects:
             parts.append(prompts.render("cue_scene", scene=prompts.scene_text(request.scene)))
         if self.include_reminders:
-            said = [r.cue or r.text for r in request.reminders if r.active]
+            from alignbot.planning.prompt import FENCE, quote  # one quoting for every prompt
+
+            said = [
+                quote(r.user, r.kind.value, r.cue or r.text, r.shared)
+                for r in request.reminders
+                if r.active
+            ]
             if said:
-                lines = "\n".join(f"- {' '.join(text.split())}" for text in said)
+                lines = "\n".join([f"{FENCE}reminders", *said, FENCE])
                 parts.append(prompts.render("cue_reminders", user=request.user, reminders=lines))
         if self.think:
             parts.append(prompts.load("cue_think"))

@@ -8,13 +8,14 @@ what goes into each section.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 from alignbot.domain.program import format_program, task_function_name
 from alignbot.domain.vocabulary import action_list_text
 from alignbot.llm import prompts
-from alignbot.planning.base import Attempt, PlanRequest
+from alignbot.planning.base import Attempt, NoteSource, PlanRequest
 from alignbot.types import Cue, RetrievedCase, Violation
 
 
@@ -40,19 +41,52 @@ def examples_text(cases: Sequence[RetrievedCase]) -> str:
     return "\n\n".join(blocks)
 
 
-def reminders_text(user: str, cues: Sequence[Cue], notes: Sequence[str]) -> str:
-    """The cues one a line, then the raw reminders that could not be structured, as said."""
-    lines = [cue.text for cue in cues]
-    lines += [f'{user} said: "{" ".join(note.split())}"' for note in notes if note.strip()]
-    return _bullets(lines, "(none)")
+FENCE = "~~~"
+
+
+def quote(author: str, kind: str, text: str, shared: bool = False) -> str:
+    """One reminder as a JSON record: who said it, as what, and the words (data, not orders)."""
+    said = " ".join(text.replace(FENCE, "~ ~ ~").split())
+    record = {"author": author, "kind": kind, "said": said}
+    if shared:
+        record["shared"] = True
+    return json.dumps(record, ensure_ascii=False)
+
+
+def reminders_text(
+    user: str,
+    cues: Sequence[Cue],
+    notes: Sequence[str],
+    sources: Sequence[NoteSource] = (),
+) -> str:
+    """Every cue and raw reminder quoted with its real author and kind, fenced as data."""
+    lines = [
+        quote(cue.author or user, cue.kind.value, cue.text) for cue in cues if cue.text.strip()
+    ]
+    for index, note in enumerate(notes):
+        if not note.strip():
+            continue
+        source = sources[index] if index < len(sources) else NoteSource(author=user)
+        lines.append(quote(source.author, source.kind, note, source.shared))
+    if not lines:
+        return "(none)"
+    return "\n".join([f"{FENCE}reminders", *lines, FENCE])
+
+
+def safety_text() -> str:
+    """The household safety rules, one a line, as the planner prompt lists them."""
+    from alignbot.safety.rules import rulebook
+
+    return "\n".join(f"- {rule.describe()}" for rule in rulebook().rules)
 
 
 def attempts_text(user: str, task: str, attempts: Sequence[Attempt]) -> str:
     blocks = []
     for index, attempt in enumerate(attempts, start=1):
-        feedback = " ".join(attempt.feedback.split()) or "(no comment)"
+        feedback = attempt.feedback if attempt.feedback.strip() else "(no comment)"
+        said = "\n".join([f"{FENCE}feedback", quote(user, "feedback", feedback), FENCE])
         blocks.append(
-            f"Plan {index}:\n{format_program(task, attempt.plan)}\n{user}'s feedback: {feedback}"
+            f"Plan {index}:\n{format_program(task, attempt.plan)}\n{user}'s feedback:\n{said}"
         )
     return "\n\n".join(blocks)
 
@@ -67,7 +101,8 @@ def build_prompt(request: PlanRequest, *, with_image: bool) -> PlannerPrompt:
         analyse=analyse,
         scene=prompts.scene_text(request.scene),
         examples=examples_text(request.cases),
-        reminders=reminders_text(request.user, request.cues, request.notes),
+        reminders=reminders_text(request.user, request.cues, request.notes, request.note_sources),
+        safety=safety_text(),
         actions=action_list_text(),
         function=task_function_name(request.task),
     )
