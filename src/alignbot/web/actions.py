@@ -58,6 +58,12 @@ def give_feedback(b: Backend, member: Member, dialogue_id: str, text: str) -> Tu
     return b.assistant.feedback(dialogue_id, text.strip())
 
 
+def confirm_reminder(b: Backend, member: Member, reminder_id: str) -> Reminder:
+    """The member's yes to an unsure reading: it is enforced from now on."""
+    reminder = editable_reminder(b.store, b.roles, member, reminder_id)
+    return b.assistant.confirm([reminder], yes=True)[0]
+
+
 def approve(b: Backend, member: Member, dialogue_id: str) -> Case:
     own_dialogue(b.store, member, dialogue_id)
     return b.assistant.approve(dialogue_id)

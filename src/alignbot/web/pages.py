@@ -385,6 +385,18 @@ async def reminder_save(request: Request, reminder_id: str, auth: Signed) -> Res
     return see_other(f"/reminders/{reminder_id}?saved=1")
 
 
+@router.post("/reminders/{reminder_id}/confirm")
+async def reminder_confirm(request: Request, reminder_id: str, auth: Signed) -> Response:
+    """"Yes, that's right": an unsure reading becomes enforced; back to where it was shown."""
+    form = await read_form(request, auth.session)
+    back = text_field(form, "next")
+    await web_state(request).services.call(
+        lambda b: actions.confirm_reminder(b, auth.member, reminder_id)
+    )
+    local = back.startswith("/") and not back.startswith("//")  # never redirect off-site
+    return see_other(back if local else f"/reminders/{reminder_id}?saved=1")
+
+
 @router.get("/export")
 async def export_page(request: Request, auth: Signed) -> Response:
     members = await web_state(request).services.call(
