@@ -86,7 +86,10 @@ def test_several_instructions_give_several_readings(
 
 
 def test_one_instruction_stays_one_reading(reader: LanguageInterpreter) -> None:
-    text = "You shoved the plates into the cupboard with its door shut. Open it before putting them in."
+    text = (
+        "You shoved the plates into the cupboard with its door shut. "
+        "Open it before putting them in."
+    )
     readings = reader.interpret(text, user="sam").every()
     # the report of the mistake is not a rule of its own (the grammar may not resolve "it")
     assert len([r for r in readings if r.constraint]) <= 1

@@ -89,11 +89,11 @@ def read(
     if as_json:
         print_json(debug)
         return
-    for r in debug["readings"]:  # type: ignore[union-attr]
+    for r in debug["readings"]:
         sure = "enforced" if r["confidence"] >= reader.threshold else "unsure, asked back"
         typer.echo(f"{r['kind']}: {r['cue']}  [{r['confidence']:.2f}, {sure}]")
         typer.echo(f"  constraint: {r['constraint']}")
-    for span in debug["spans"]:  # type: ignore[union-attr]
+    for span in debug["spans"]:
         heads = ", ".join(f"{k} {v['label']} {v['p']:.2f}" for k, v in span["heads"].items())
         typer.echo(f"  span {span['text']!r}: {heads}; grammar: {span['grammar']}")
 

@@ -86,8 +86,8 @@ _AFTER_NEGATOR = re.compile(
     re.IGNORECASE,
 )
 _STOP_WORDS = frozenset(
-    "for to in on at with from because since so she he it they i you please pls ever "
-    "again anymore and or but".split()
+    {"for", "to", "in", "on", "at", "with", "from", "because", "since", "so", "she", "he", "it"}
+    | {"they", "i", "you", "please", "pls", "ever", "again", "anymore", "and", "or", "but"}
 )
 
 
@@ -97,7 +97,7 @@ def negated_thing(text: str, known: frozenset[str]) -> str | None:
     from alignbot.reminders.morph import singular_word
 
     for match in _AFTER_NEGATOR.finditer(text):
-        words = [w for w in match.group("np").lower().split()]
+        words = match.group("np").lower().split()
         while words and words[-1] in _STOP_WORDS:
             words.pop()
         if words and singular_word(words[-1]) in known:

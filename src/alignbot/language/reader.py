@@ -17,7 +17,7 @@ import logging
 import re
 from dataclasses import dataclass
 from pathlib import Path
-from typing import ClassVar
+from typing import Any, ClassVar
 
 from alignbot.errors import InputError
 from alignbot.language.clauses import (
@@ -106,7 +106,7 @@ class LanguageInterpreter:
                 return first.model_copy(update={"readings": several, "confidence": confidence})
         return whole
 
-    def explain(self, text: str, *, user: str, task: str | None = None) -> dict[str, object]:
+    def explain(self, text: str, *, user: str, task: str | None = None) -> dict[str, Any]:
         """The readings, and per span what the heads and the grammar said (for debugging)."""
         result = self.interpret(text, user=user, task=task)
         spans = instruction_spans(text)
