@@ -124,7 +124,7 @@ class MemoryCueGenerator:
         if world is not None and families(request.task) & {"tidying", "storing"}:
             cues += self._extended_placements(reminders, world, request.task)
         cues.sort(key=lambda cue: -cue.score)
-        return _within_budget(_dedupe(cues), self.max_cues, world)
+        return _within_budget(_dedupe(cues), self.max_cues, world, request.task)
 
     def _extended_placements(
         self, reminders: Sequence[Reminder], world: WorldState, task: str
@@ -257,27 +257,39 @@ def _best_home(scores: np.ndarray, rules: Sequence[Reminder]) -> tuple[Reminder,
     return best_rule, best_score
 
 
-def _within_budget(cues: list[Cue], budget: int, world: WorldState | None) -> list[Cue]:
-    """The best ``budget`` cues, but never without a placement or identity for a scene object.
+def _within_budget(cues: list[Cue], budget: int, world: WorldState | None, task: str) -> list[Cue]:
+    """The best ``budget`` cues, but never without a placement or identity the plan may need.
 
-    Which objects the plan touches is only known after planning, so every placement or
-    identity grounded in a scene object is kept; the budget drops only the others.
+    Which objects the plan touches is only known after planning, so these are kept beyond the
+    budget: identities of scene objects, placements of objects the request names, and when
+    the request tidies or stores things, placements of every scene object. The budget drops
+    only the others.
     """
     if world is None:
         return cues[:budget]
-    kept = [c for c in cues if _names_scene_object(c, world)]
-    others = [c for c in cues if not _names_scene_object(c, world)]
+    storing = bool(families(task) & {"tidying", "storing"})
+    named = content_tokens(task)
+
+    def protected(cue: Cue) -> bool:
+        return _names_scene_object(cue, world, storing, named)
+
+    kept = [c for c in cues if protected(c)]
+    others = [c for c in cues if not protected(c)]
     chosen = {id(c) for c in kept} | {id(c) for c in others[: max(budget - len(kept), 0)]}
     return [c for c in cues if id(c) in chosen]
 
 
-def _names_scene_object(cue: Cue, world: WorldState) -> bool:
+def _names_scene_object(cue: Cue, world: WorldState, storing: bool, named: set[str]) -> bool:
     c = cue.constraint
     if c is None or c.type not in ("place", "identify"):
         return False
-    if not matching(world, c.subject):
+    subjects = matching(world, c.subject)
+    if not subjects:
         return False
-    return c.type == "identify" or bool(c.obj and matching(world, c.obj))
+    if c.type == "identify":
+        return True
+    asked = bool(named & (content_tokens(c.subject) | {t for n in subjects for t in tokens(n)}))
+    return (storing or asked) and bool(c.obj and matching(world, c.obj))
 
 
 def _dedupe(cues: Sequence[Cue]) -> list[Cue]:

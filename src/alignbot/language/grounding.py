@@ -129,6 +129,9 @@ class Grounder:
                     options.append(
                         ("synonym", " ".join([*words[:i], alternative, *words[i + 1 :]]))
                     )
+        swapped = [table.get(w, table.get(singular(w), (w,)))[0] for w in words]
+        if len(words) > 1 and swapped != words:  # "diet coke" -> "sugar-free cola"
+            options.append(("synonym", " ".join(swapped)))
         fixed = self._fix_typos(words)
         if fixed != words:
             options.append(("fuzzy", " ".join(fixed)))

@@ -21,86 +21,36 @@ from alignbot.language.grounding import Grounder, Grounding, english_words, spli
 from alignbot.language.intents import IntentGuess, RequestHead, default_head
 from alignbot.planning.phrases import VERBS
 
+
+def _wordset(text: str) -> frozenset[str]:
+    return frozenset(text.split())
+
+
 PRONOUNS = {"it", "them", "that", "this", "those", "these", "one"}
 _PLACE_PREPS = {"in", "into", "inside", "on", "onto", "to", "under", "in to", "on to"}
-_FILLER = {
-    "pls",
-    "plz",
-    "please",
-    "thanks",
-    "thx",
-    "ta",
-    "cheers",
-    "mate",
-    "now",
-    "asap",
-    "quickly",
-    "quick",
-    "real",
-    "for",
-    "me",
-    "us",
-    "over",
-    "here",
-    "there",
-    "up",
-    "away",
-    "down",
-    "back",
-    "out",
-    "too",
-    "again",
-    "then",
-    "off",
-    "so",
-    "would",
-    "you",
-    "could",
-    "kindly",
-    "just",
-}
+_FILLER = _wordset(
+    "pls plz please thanks thx ta cheers mate now asap quickly quick real for me us over here "
+    "there up away down back out too again then off so would you could kindly just"
+)
 _NO_OBJECT_NEEDED = {"coffee", "boil", "toast", "secure", "give_drink", "give_snack"}
 _DETERMINERS = {"a", "an", "the", "some", "any", "all", "my", "every", "each", "both", "your"}
+_DETERMINERS |= {"something", "anything"}
 _LEADING = {"me", "us", "him", "her", "them", "you", "i", "can", "could", "have", "get", "up"}
-_GENERIC_WANTS = {
-    "a",
-    "an",
-    "some",
-    "something",
-    "drink",
-    "drinks",
-    "beverage",
-    "snack",
-    "snacks",
-    "bite",
-    "to",
-    "eat",
-    "food",
-    "sip",
-    "refreshment",
-    "nibble",
-    "treat",
-    "coffee",
-    "cup",
-    "of",
-    "me",
-    "do",
-    "make",
-    "have",
-    "could",
-    "i",
-    "with",
-    "get",
-    "toast",
-    "water",
-    "boiling",
-    "hot",
-    "nice",
-}
+_GENERIC_WANTS = _wordset(
+    "a an some something drink drinks beverage snack snacks bite to eat food sip refreshment "
+    "nibble treat coffee cup of me do make have could i with get toast water boiling hot nice"
+)
 # "a glass of wine": the wine is asked for, not the glass
 _CONTAINER_OF = re.compile(
     r"\b(?:glass|cup|mug|can|bottle|tin|carton|slice|piece|bowl|plate) of\b ?"
 )
+_COLLOQUIAL_VERBS = _wordset(
+    "pop stick chuck bin nuke zap shove toss gimme do kill fire whip fix sort get let run "
+    "start "
+    "stop pour microwave dump ditch discard hang lay slide sit transfer deliver give pass grab "
+    "bring fetch warm heat cook light power unlock"
+)
+_TRAILING_START = _FILLER | _PLACE_PREPS | {"so", "and", "from", "because", "as", "while"}
 _BINS = ("bin", "trash", "garbage", "rubbish", "waste")
 _FRY = re.compile(r"\b(?:fry|fried|saute|sautee|stir)\b")
 # what each shape is, said back to the member
@@ -123,6 +73,22 @@ SAID = {
     "throw_away": "throw away {obj}",
     "fill": "fill {obj}",
     "secure": "make the room safe",
+}
+
+
+# the shapes a goal predicate can come from (the grammar's reading checked against the head's)
+SHAPES_OF = {
+    "at": {"give", "give_drink", "give_snack", "put", "put_away", "throw_away", "secure"},
+    "in": {"cook", "toast", "put"},
+    "heated": {"heat", "cook", "toast"},
+    "cut": {"cut", "cook"},
+    "boiled": {"boil"},
+    "brewed": {"coffee"},
+    "open": {"open"},
+    "closed": {"close", "secure", "put"},
+    "switched_on": {"switch_on", "boil", "cook"},
+    "switched_off": {"switch_off", "secure"},
+    "filled": {"fill", "boil"},
 }
 
 
@@ -230,7 +196,7 @@ class RequestReader:
     def _slots(self, clause: str, intent: str) -> tuple[list[str], list[str]]:
         """The words naming what is acted on, and (for put/give/throw) where it goes."""
         words = _words(clause)
-        if intent in ("put", "give", "throw_away", "coffee", "cook"):
+        if intent in ("put", "put_away", "give", "throw_away", "coffee", "cook"):
             for i, word in enumerate(words):
                 if i > 0 and word in _PLACE_PREPS:
                     rest = words[i + 1 :]
@@ -262,8 +228,22 @@ class RequestReader:
         return found
 
     def ground_phrase(self, text: str, movable: bool = False) -> Grounding | None:
-        """The best grounded span of an object phrase (trailing words are dropped)."""
-        return self._span(_words(text), movable=movable)
+        """What a phrase the grammar found names: its words from the start, up to a trailing
+        "to chill" or "over here" at most (anything else left over means it is not that)."""
+        words = _CONTAINER_OF.sub("", " ".join(_words(text))).split()
+        start = 0
+        while start < len(words) and words[start] in _DETERMINERS:
+            start += 1
+        for end in range(len(words), start, -1):
+            if end < len(words) and words[end] not in _TRAILING_START:
+                continue
+            grounding = self.grounder.ground(" ".join(words[:end]), movable, semantic=False)
+            if grounding.names:
+                return grounding
+        # the encoder, on the words before any "into the box" or "warmed up"
+        head = next((i for i in range(start, len(words)) if words[i] in _TRAILING_START), None)
+        phrase = trim(" ".join(words[: head if head is not None else len(words)]))
+        return self.grounder.ground(phrase, movable=movable) if phrase else None
 
     def fix_typos(self, clause: str) -> str:
         """Misspelt verbs ("brng me ...") corrected, so the grammar can read the clause."""
@@ -285,7 +265,8 @@ class RequestReader:
             return None
         best: tuple[int, int, Grounding] | None = None
         content = [bool(tokens(w)) and w not in _FILLER and w not in _DETERMINERS for w in words]
-        for i in range(1 if first and len(words) > 1 else 0, len(words)):  # words[0]: the verb
+        skip_verb = first and len(words) > 1 and _is_verb(words[0])
+        for i in range(1 if skip_verb else 0, len(words)):
             for j in range(len(words), i, -1):
                 if not (content[i] and content[j - 1]):
                     continue
@@ -293,15 +274,17 @@ class RequestReader:
                 grounding = self.grounder.ground(phrase, movable=movable, semantic=False)
                 if grounding.names and (best is None or j - i > best[1] - best[0]):
                     best = (i, j, grounding)
+        if best is None and skip_verb:  # "light on": no verb after all
+            return self._span(words, movable, first=False, semantic=semantic)
         if best is not None:
             start, end, grounding = best
             covered = sum(content[start:end])
-            if semantic and covered < sum(content[1 if first else 0 :]):
-                # "a diet coke": words the match left out may pick one of the matches
+            if semantic and covered < sum(content[1 if skip_verb else 0 :]):
+                # "a diet coke": words the match left out may pick out one of the matches
                 whole = self.grounder.ground(
                     trim(" ".join(_object_words(words, first))), movable=movable
                 )
-                if whole.sure and whole.names and set(whole.names) <= set(grounding.names):
+                if whole.sure and len(whole.names) == 1 and whole.names[0] in grounding.names:
                     return whole
             return _with_determiner(words, start, grounding)
         if not semantic:
@@ -328,6 +311,8 @@ class RequestReader:
                 r.problems.append(f'what should I bring for "{clause}"?')
                 return None
             return f"bring me {thing}" + (f" to {place}" if place else "")
+        if intent in ("put", "put_away") and objs and place:
+            return f"put {objs} in {place}"  # a place was named: put it there
         if intent == "put":
             if objs and place:
                 return f"put {objs} in {place}"
@@ -377,13 +362,18 @@ def _object_words(words: list[str], first: bool) -> list[str]:
     for i, word in enumerate(words):
         if word in _DETERMINERS:
             return words[i:]
-    start = 1 if first and len(words) > 1 else 0
+    start = 1 if first and len(words) > 1 and _is_verb(words[0]) else 0
     while start < len(words) - 1 and words[start] in _LEADING:
         start += 1
     end = len(words)
     while end > start + 1 and words[end - 1] in _FILLER:
         end -= 1
     return words[start:end]
+
+
+def _is_verb(word: str) -> bool:
+    """The clause's verb, as people say it ("pop", "chuck", "nuke" as well as "put")."""
+    return word in VERBS or word in _COLLOQUIAL_VERBS or word not in english_words()
 
 
 def _split_items(words: list[str]) -> list[list[str]]:
@@ -398,6 +388,8 @@ def _split_items(words: list[str]) -> list[list[str]]:
 
 def _not_here(g: Grounding) -> str:
     core = split_determiner(g.phrase)[1] or g.phrase
+    if g.names:  # similar, not similar enough to act on
+        return f'I am not sure "{core}" means the {g.names[0]}, and see no other {core} here'
     return f"there is no {core} here"
 
 

@@ -102,7 +102,18 @@ _WHERE = re.compile(
 )
 
 
-_TEXT_SPEAK = {"u": "you", "ur": "your", "r": "are", "pls": "please", "plz": "please", "teh": "the"}
+_TEXT_SPEAK = {
+    "u": "you",
+    "ur": "your",
+    "r": "are",
+    "pls": "please",
+    "plz": "please",
+    "teh": "the",
+    "gimme": "give me",
+    "lemme": "let me",
+    "wanna": "want to",
+    "gonna": "going to",
+}
 
 
 def normalise(task: str) -> str:
@@ -173,6 +184,17 @@ _NOT_A_NOUN_PHRASE = {
     "because",
     "so",
     "but",
+    "it",
+    "someone",
+    "somebody",
+    "nobody",
+    "left",
+    "forgot",
+    "did",
+    "didn't",
+    "don't",
+    "isn't",
+    "there's",
 }
 
 

@@ -19,7 +19,14 @@ from alignbot.domain.goals import Goal, GoalLiteral, ObjectQuery, candidates
 from alignbot.domain.matching import tokens
 from alignbot.domain.world import WorldState
 from alignbot.language.grounding import split_determiner
-from alignbot.language.requests import SAID, ClauseReading, RequestReader, offers, trim
+from alignbot.language.requests import (
+    SAID,
+    SHAPES_OF,
+    ClauseReading,
+    RequestReader,
+    offers,
+    trim,
+)
 from alignbot.planning.phrases import (
     clauses,
     generic_items,
@@ -433,7 +440,7 @@ def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> Claus
         if (not new or _grounded(reader.world, new)) and len(reader.problems) == problems:
             return None  # read, and what it names is here ("pick up the toys" adds nothing)
         regrounded = [_reground(lit, language) for lit in new]
-        if _grounded(reader.world, regrounded):
+        if _grounded(reader.world, regrounded) and _head_agrees(language, clause, regrounded):
             reader.literals[mark:] = regrounded
             del reader.problems[problems:]
             return None
@@ -455,6 +462,15 @@ def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> Claus
         return None
     reader.last_object = last
     return reading
+
+
+def _head_agrees(language: RequestReader, clause: str, literals: list[GoalLiteral]) -> bool:
+    """A grammar reading that needed its words regrounded stands unless the head is sure of
+    another shape ("get the soup warmed up": heat, not fetch)."""
+    guess = language.guess(clause)
+    if guess is None or not guess.sure:
+        return True
+    return any(guess.intent in SHAPES_OF.get(lit.predicate, set()) for lit in literals)
 
 
 def _reground(literal: GoalLiteral, language: RequestReader) -> GoalLiteral:
