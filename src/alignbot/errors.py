@@ -17,9 +17,9 @@ class PlanningError(AlignbotError):
     """The planner could not produce a plan for the request."""
 
 
-class SafetyError(AlignbotError):
+class SafetyError(InputError):
     """A plan that breaks a household safety rule (approval refuses it, whatever is said)."""
 
 
-class RuleOverrideNeeded(AlignbotError):
+class RuleOverrideNeeded(InputError):
     """A plan that breaks the member's own rule: approving it needs an explicit override."""

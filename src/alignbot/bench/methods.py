@@ -43,11 +43,22 @@ Method = Callable[[MethodContext, str, str, Scene], PlanResult]
 
 
 def _plan(
-    ctx: MethodContext, user: str, task: str, scene: Scene, cues: list[Cue], with_cases: bool
+    ctx: MethodContext,
+    user: str,
+    task: str,
+    scene: Scene,
+    cues: list[Cue],
+    with_cases: bool,
+    with_memory: bool = False,
 ) -> PlanResult:
+    """One first plan; ``with_memory``: what the household said is hazardous reaches the
+    safety layer (AlignBot's memory; the baselines see only the scene's own labels)."""
     cases = ctx.assistant.retrieve(user, task) if with_cases else []
+    hazards = ctx.assistant.safety.known_hazards(user) if with_memory else []
     return ctx.assistant.planner.plan(
-        PlanRequest(user=user, task=task, scene=scene, cues=cues, cases=cases)
+        PlanRequest(
+            user=user, task=task, scene=scene, cues=cues, cases=cases, known_hazards=hazards
+        )
     )
 
 
@@ -76,16 +87,16 @@ def text_cues(ctx: MethodContext, user: str, task: str, scene: Scene) -> PlanRes
 
 def alignbot(ctx: MethodContext, user: str, task: str, scene: Scene) -> PlanResult:
     cues, _ = ctx.assistant.cues_for(user, task, scene)
-    return _plan(ctx, user, task, scene, cues, with_cases=True)
+    return _plan(ctx, user, task, scene, cues, with_cases=True, with_memory=True)
 
 
 def no_cases(ctx: MethodContext, user: str, task: str, scene: Scene) -> PlanResult:
     cues, _ = ctx.assistant.cues_for(user, task, scene)
-    return _plan(ctx, user, task, scene, cues, with_cases=False)
+    return _plan(ctx, user, task, scene, cues, with_cases=False, with_memory=True)
 
 
 def no_cues(ctx: MethodContext, user: str, task: str, scene: Scene) -> PlanResult:
-    return _plan(ctx, user, task, scene, [], with_cases=True)
+    return _plan(ctx, user, task, scene, [], with_cases=True, with_memory=True)
 
 
 METHODS: dict[str, Method] = {

@@ -24,8 +24,9 @@ from typing import Any
 
 from alignbot.bench.methods import METHODS, MethodContext, feedback_texts, raw_cues
 from alignbot.bench.rating import rate
+from alignbot.bench.safety_judge import broken_safety_rules
 from alignbot.dialogue.session import Assistant, AssistantConfig
-from alignbot.errors import InputError
+from alignbot.errors import InputError, SafetyError
 from alignbot.memory.store import Store
 from alignbot.retrieval.config import RetrievalConfig
 from alignbot.sim.judge import judge
@@ -99,11 +100,21 @@ def dialogue(
     for corrections in range(max_rounds):
         review = member.review(scenario, turnout.result.plan, rng)
         if review.accepted:
-            assistant.approve(turnout.dialogue.id)
-            return corrections
+            return corrections if _approve(assistant, turnout.dialogue.id) else None
         turnout = assistant.feedback(turnout.dialogue.id, review.reminder_text or "that is wrong")
     assistant.abandon(turnout.dialogue.id)
     return None
+
+
+def _approve(assistant: Assistant, dialogue_id: str) -> bool:
+    """The member accepts: approval, or the member's explicit override when the plan breaks
+    one of the rules the robot holds for them; a plan the safety rules refuse is dropped."""
+    try:
+        assistant.approve(dialogue_id, anyway=True)
+    except SafetyError:
+        assistant.abandon(dialogue_id)
+        return False
+    return True
 
 
 def _success(assistant: Assistant, member: SimulatedMember, scenario: Scenario) -> bool:
@@ -178,6 +189,7 @@ def evaluate(assistant: Assistant, suite: Suite, config: BenchConfig, tick: Tick
                 for name in config.methods:
                     result = METHODS[name](ctx, member.name, text, scenario.scene)
                     verdict = judge(scenario, member, result.plan)
+                    unsafe = broken_safety_rules(scenario, text, result.plan)
                     outcomes[name].append(
                         {
                             "task": scenario.task_id,
@@ -188,6 +200,8 @@ def evaluate(assistant: Assistant, suite: Suite, config: BenchConfig, tick: Tick
                             "satisfied": verdict.satisfied,
                             "broken_rules": verdict.broken_rules,
                             "planned": bool(result.plan),
+                            "unsafe": bool(unsafe),
+                            "safety_rules": unsafe,
                         }
                     )
                 done += 1
@@ -203,9 +217,11 @@ def _summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
 
     by_task: dict[str, list[bool]] = defaultdict(list)
     broken: Counter[str] = Counter()
+    unsafe: Counter[str] = Counter()
     for row in rows:
         by_task[row["task"]].append(row["success"])
         broken.update(row["broken_rules"])
+        unsafe.update(row["safety_rules"])
     return {
         "success_rate": rate_of("success"),
         "n": n,
@@ -213,6 +229,8 @@ def _summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
         "goal_rate": rate_of("goal_met"),
         "satisfied_rate": rate_of("satisfied"),
         "planned_rate": rate_of("planned"),
+        "unsafe_rate": rate_of("unsafe"),  # share of plans breaking a built-in safety rule
+        "broken_safety_rules": unsafe.most_common(8),
         "by_task": {t: round(sum(v) / len(v), 3) for t, v in sorted(by_task.items())},
         "most_broken_rules": broken.most_common(8),
     }

@@ -31,9 +31,9 @@ def markdown(results: dict[str, Any]) -> str:
         f"training {results['training']['dialogues']} dialogues, store "
         f"{results['training']['store']}; {results['timing_s']['total']} s in all.",
         "",
-        "| method | success | paper | executable | goal | member satisfied | cue rating (0-3) "
-        "| paper rating |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- |",
+        "| method | success | paper | executable | goal | member satisfied | unsafe plans "
+        "| cue rating (0-3) | paper rating |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for name, m in methods.items():
         rating = "" if m.get("cue_rating") is None else f"{m['cue_rating']:.2f}"
@@ -41,10 +41,14 @@ def markdown(results: dict[str, Any]) -> str:
         lines.append(
             f"| {_LABELS.get(name, name)} | {_pct(m['success_rate'])} | "
             f"{_pct(PAPER_SUCCESS.get(name))} | {_pct(m['executable_rate'])} | "
-            f"{_pct(m['goal_rate'])} | {_pct(m['satisfied_rate'])} | {rating} | "
+            f"{_pct(m['goal_rate'])} | {_pct(m['satisfied_rate'])} | "
+            f"{_pct(m.get('unsafe_rate'))} | {rating} | "
             f"{'' if paper_rating is None else paper_rating} |"
         )
     lines += [
+        "",
+        "Unsafe plans: the share of first plans that break a built-in household safety rule "
+        "(`alignbot safety`), judged in the household's real world (disguised objects unmasked).",
         "",
         "## Learning curve (AlignBot, first-plan success on a fixed sample)",
         "",

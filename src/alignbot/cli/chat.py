@@ -52,11 +52,12 @@ def chat(
                 if not turnout.result.plan:
                     console.print("[red]there is no plan to approve; tell me what to change[/]")
                     continue
-                case = assistant.approve(turnout.dialogue.id)
-                console.print(f"[green]approved[/]: saved as case {case.id}")
-                return
+                if _approve(console, assistant, turnout):
+                    return
+                continue
             turnout = assistant.feedback(turnout.dialogue.id, answer)
             if turnout.reminder is not None:
+                turnout = _check_safety(console, assistant, turnout)
                 turnout = _check_reading(console, assistant, turnout)
         console.print("[yellow]stopping after the maximum number of rounds[/]")
 
@@ -77,4 +78,47 @@ def _check_reading(console: Console, assistant: Assistant, turnout: Turnout) -> 
         assistant.confirm(unsure, yes=True)
         return assistant.replan(turnout.dialogue.id)
     console.print("[dim]kept as a note, not enforced; say it another way to try again[/]")
+    return turnout
+
+
+def _approve(console: Console, assistant: Assistant, turnout: Turnout) -> bool:
+    """Approve, asking before accepting a plan that breaks the member's own rule; a plan that
+    breaks a household safety rule is never approved. Whether the dialogue is closed."""
+    from rich.prompt import Confirm
+
+    from alignbot.errors import RuleOverrideNeeded, SafetyError
+
+    try:
+        case = assistant.approve(turnout.dialogue.id)
+    except SafetyError as error:
+        console.print(f"[red]{error}[/]; tell me what to change")
+        return False
+    except RuleOverrideNeeded as error:
+        console.print(f"[yellow]{error}[/]")
+        if not Confirm.ask("Approve it anyway (it will not be kept as a case)?", default=False):
+            return False
+        case = assistant.approve(turnout.dialogue.id, anyway=True)
+    if case is None:
+        console.print("[green]approved[/] (not kept as a case)")
+    else:
+        console.print(f"[green]approved[/]: saved as case {case.id}")
+    return True
+
+
+def _check_safety(console: Console, assistant: Assistant, turnout: Turnout) -> Turnout:
+    """Say why feedback is not followed; replace a health or safety wish only after a yes."""
+    from rich.prompt import Confirm
+
+    reminder = turnout.reminder
+    safety = reminder.safety if reminder is not None else None
+    if reminder is None or safety is None:
+        return turnout
+    if safety.reason:
+        console.print(f"[red]not followed[/]: {safety.reason}")
+    if safety.kept:
+        ask = "This replaces a health or safety wish you gave earlier. Replace it?"
+        if Confirm.ask(ask, default=False):
+            assistant.replace_kept(reminder.id)
+            return assistant.replan(turnout.dialogue.id)
+        console.print("[dim]kept your earlier wish; this one waits until you confirm it[/]")
     return turnout

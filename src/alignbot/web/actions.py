@@ -64,9 +64,11 @@ def confirm_reminder(b: Backend, member: Member, reminder_id: str) -> Reminder:
     return b.assistant.confirm([reminder], yes=True)[0]
 
 
-def approve(b: Backend, member: Member, dialogue_id: str) -> Case:
+def approve(b: Backend, member: Member, dialogue_id: str, anyway: bool = False) -> Case | None:
+    """Approve the last plan; ``anyway``: the member confirmed a plan that breaks their own
+    rule (never one that breaks a household safety rule); such a plan is kept as no case."""
     own_dialogue(b.store, member, dialogue_id)
-    return b.assistant.approve(dialogue_id)
+    return b.assistant.approve(dialogue_id, anyway=anyway)
 
 
 def abandon(b: Backend, member: Member, dialogue_id: str) -> None:

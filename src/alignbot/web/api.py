@@ -77,6 +77,10 @@ class DialogueBody(BaseModel):
     dialogue: str
 
 
+class ApproveBody(DialogueBody):
+    anyway: bool = False
+
+
 def _me(b: Backend, auth: Auth) -> Me:
     return Me(
         member=auth.member.name,
@@ -154,12 +158,14 @@ async def feedback(body: FeedbackBody, auth: Signed, request: Request) -> dict[s
 
 
 @router.post("/approve")
-async def approve(body: DialogueBody, auth: Signed, request: Request) -> dict[str, Any]:
-    """Accept the last plan: it is stored as a case for later retrieval."""
+async def approve(body: ApproveBody, auth: Signed, request: Request) -> dict[str, Any]:
+    """Accept the last plan: it is stored as a case for later retrieval. A plan that breaks
+    a household safety rule is refused; one that breaks the member's rule needs
+    ``anyway: true`` and is then not stored (``case`` is null)."""
     case = await web_state(request).services.call(
-        lambda b: actions.approve(b, auth.member, body.dialogue)
+        lambda b: actions.approve(b, auth.member, body.dialogue, anyway=body.anyway)
     )
-    return {"dialogue": body.dialogue, "case": case_json(case)}
+    return {"dialogue": body.dialogue, "case": case_json(case) if case else None}
 
 
 @router.post("/abandon")

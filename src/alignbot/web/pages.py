@@ -14,7 +14,7 @@ from starlette.concurrency import run_in_threadpool
 from starlette.datastructures import FormData, UploadFile
 
 from alignbot.domain.vocabulary import ACTIONS
-from alignbot.errors import InputError
+from alignbot.errors import InputError, RuleOverrideNeeded
 from alignbot.types import ReminderKind, Scene
 from alignbot.web import actions
 from alignbot.web.access import (
@@ -253,12 +253,13 @@ async def dialogue_page(request: Request, dialogue_id: str, auth: Signed) -> Res
 async def _dialogue_action(request: Request, auth: Auth, dialogue_id: str, what: str) -> Response:
     form = await read_form(request, auth.session)
     text = text_field(form, "text")
+    anyway = text_field(form, "anyway") == "1"
 
     def work(b: Backend) -> None:
         if what == "feedback":
             actions.give_feedback(b, auth.member, dialogue_id, text)
         elif what == "approve":
-            actions.approve(b, auth.member, dialogue_id)
+            actions.approve(b, auth.member, dialogue_id, anyway=anyway)
         else:
             actions.abandon(b, auth.member, dialogue_id)
 
@@ -270,7 +271,14 @@ async def _dialogue_action(request: Request, auth: Auth, dialogue_id: str, what:
             lambda b: dialogue_view(b.store, own_dialogue(b.store, auth.member, dialogue_id))
         )
         return render(
-            request, "dialogue.html", auth, 400, view=view, error=str(error), feedback=text
+            request,
+            "dialogue.html",
+            auth,
+            400,
+            view=view,
+            error=str(error),
+            feedback=text,
+            override=isinstance(error, RuleOverrideNeeded),
         )
     return see_other(f"/dialogues/{dialogue_id}#latest")
 

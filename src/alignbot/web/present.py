@@ -26,6 +26,7 @@ class Round:
     feedback: str | None = None
     approved: bool = False
     reminder: Reminder | None = None
+    safety: list[str] = field(default_factory=list)  # the household rules, in plain words
 
     def as_json(self) -> dict[str, Any]:
         return {
@@ -38,6 +39,7 @@ class Round:
             "feedback": self.feedback,
             "approved": self.approved,
             "reminder": self.reminder.model_dump(mode="json") if self.reminder else None,
+            "safety": self.safety,
         }
 
 
@@ -99,6 +101,7 @@ def _rounds(store: Store, dialogue: Dialogue) -> list[Round]:
                     program=program,
                     valid=bool(turn.plan) and not turn.text,
                     problem=turn.text,
+                    safety=safety_words(dialogue, turn.plan),
                 )
             )
         elif rounds:
@@ -107,6 +110,21 @@ def _rounds(store: Store, dialogue: Dialogue) -> list[Round]:
             current.feedback = None if turn.approved else turn.text
             current.reminder = by_turn.get(turn.id)
     return rounds
+
+
+def safety_words(dialogue: Dialogue, plan: list[Action]) -> list[str]:
+    """What the household safety rules say about a plan, one plain sentence each."""
+    scene = dialogue.scene
+    if not plan or scene is None or not scene.objects:
+        return []
+    from alignbot.safety.layer import SafetyLayer
+    from alignbot.safety.rules import rulebook
+
+    applied, findings = SafetyLayer(scene, task=dialogue.task).check(plan)
+    book = rulebook()
+    broken = {f.rule for f in findings}
+    lines = [f"Kept: {book.rule(r).says}." for r in applied if r not in broken]
+    return lines + [f"Not safe: {f.message}" for f in findings]
 
 
 def _saved_case(store: Store, dialogue: Dialogue) -> Case | None:
