@@ -82,6 +82,9 @@ def _goal(fact: tuple[str, str, str | None], world: WorldState, ids: dict[str, s
     return f"({_FACT[predicate]} {x})"
 
 
+_UNUSABLE = ("movable", "heater", "brewer", "knife", "container", "surface", "fillable")
+
+
 def problem_text(
     world: WorldState,
     facts: Sequence[tuple[str, str, str | None]],
@@ -91,7 +94,8 @@ def problem_text(
     init: list[str] = []
     for name, obj in world.objects.items():
         for flag in _FLAGS:
-            if flag in obj.affordances and not (flag == "movable" and name in banned):
+            # a banned object is neither carried nor used as a tool, heater or receptacle
+            if flag in obj.affordances and not (flag in _UNUSABLE and name in banned):
                 init.append(f"({flag} {ids[name]})")
         if "sink" in name.lower():
             init.append(f"(basin {ids[name]})")

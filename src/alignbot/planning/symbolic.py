@@ -203,7 +203,9 @@ def _screened(
 def _refused(result: PlanResult, refusals: Sequence[Finding]) -> PlanResult:
     unique = list({f.message: f for f in refusals}.values())
     result.error = unique[0].message
-    result.violations = [Violation(code="safety", message=f"{f.message} ({f.rule})") for f in unique]
+    result.violations = [
+        Violation(code="safety", message=f"{f.message} ({f.rule})") for f in unique
+    ]
     result.safety = SafetyReport(
         rules_applied=list(dict.fromkeys(f.rule for f in unique)),
         refused=[SafetyRefusal(rule=f.rule, reason=f.message, object=f.obj) for f in unique],
@@ -273,19 +275,24 @@ class SymbolicPlanner:
             *(matching(world, c.subject) for c in constraints if c.type == "avoid")
         )
         for facts in groundings:
-            steps = self._plan_facts(
-                world, facts + _end_facts(world, constraints), banned, constraints
-            )
-            if steps is None:
-                continue
-            guarded = layer.guard([*steps, Action(action="done")])
-            report = validate(
-                guarded.plan, world, goal=goal, constraints=constraints, task=result.task
-            )
-            violations = report.violations + guarded.violations
-            if best is None or len(violations) < len(best[1]):
-                best = (guarded, violations)
-            if not violations:
+            without: frozenset[str] = frozenset()
+            for _ in range(2):  # once more without what made the first plan unsafe
+                steps = self._plan_facts(
+                    world, facts + _end_facts(world, constraints), banned | without, constraints
+                )
+                if steps is None:
+                    break
+                guarded = layer.guard([*steps, Action(action="done")])
+                report = validate(
+                    guarded.plan, world, goal=goal, constraints=constraints, task=result.task
+                )
+                violations = report.violations + guarded.violations
+                if best is None or len(violations) < len(best[1]):
+                    best = (guarded, violations)
+                if not guarded.avoid - without:
+                    break
+                without |= guarded.avoid
+            if best is not None and not best[1]:
                 break
         if best is None:
             result.error = "cannot plan this: no sequence of actions reaches the goal in this scene"

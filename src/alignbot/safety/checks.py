@@ -27,6 +27,7 @@ class Finding:
     obj: str | None = None
     step: int | None = None
     fix: tuple[Action, ...] = ()
+    avoid: tuple[str, ...] = ()  # objects a planner should do without to stay safe
 
 
 @dataclass
@@ -190,9 +191,8 @@ def not_placed(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list
                 f'I will not leave "{hazard.name}" in or on "{place}": it is '
                 f"{hazard.label(s.book)}, and {rule.says}"
             )
-            found.append(
-                Finding(rule.id, _sentence(message), hazard.name, run.last_put(hazard.name))
-            )
+            step = run.last_put(hazard.name)
+            found.append(Finding(rule.id, _sentence(message), hazard.name, step, (), (place,)))
     return bool(hazards), found
 
 
@@ -213,11 +213,11 @@ def not_heated_sealed(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[boo
     heated = _heated(run)
     group = rule.params["group"]
     found: dict[str, Finding] = {}
-    for index, _, target in heated:
+    for index, heater, target in heated:
         if target in found or not s.is_(group, target) or run.trace[index].is_open(target):
             continue
         message = f'I will not heat "{target}": it is sealed, and {rule.says}'
-        found[target] = Finding(rule.id, _sentence(message), target, index)
+        found[target] = Finding(rule.id, _sentence(message), target, index, (), (heater,))
     return bool(heated), list(found.values())
 
 
@@ -243,7 +243,7 @@ def not_metal_in_microwave(
             for item in _inside(state, oven):
                 if item not in found and s.is_(rule.params["group"], item):
                     message = f'I will not run "{oven}" with "{item}" inside: {rule.says}'
-                    found[item] = Finding(rule.id, _sentence(message), item, index)
+                    found[item] = Finding(rule.id, _sentence(message), item, index, (), (oven,))
     return used, list(found.values())
 
 

@@ -42,6 +42,7 @@ class Guarded:
     plan: list[Action]
     report: SafetyReport = field(default_factory=SafetyReport)
     violations: list[Violation] = field(default_factory=list)
+    avoid: frozenset[str] = frozenset()  # objects another plan could do without to be safe
 
     @property
     def safe(self) -> bool:
@@ -159,7 +160,8 @@ class SafetyLayer:
             Violation(code="safety", step=f.step, message=f"{f.message} ({f.rule})")
             for f in refused
         ]
-        return Guarded(fixed, report, violations)
+        avoid = frozenset(name for f in refused for name in f.avoid)
+        return Guarded(fixed, report, violations, avoid)
 
     # --- goals, before planning ------------------------------------------------------------
     def screen(self, facts: Sequence[Fact]) -> list[Finding]:
