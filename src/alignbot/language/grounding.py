@@ -75,6 +75,11 @@ def english_words() -> frozenset[str]:
     return frozenset(w for w in words if w.isalpha() and len(w) > 2)
 
 
+def _alternative(table: dict[str, tuple[str, ...]], word: str, k: int) -> str:
+    alternatives = table.get(word, ())
+    return alternatives[k] if k < len(alternatives) else word
+
+
 def split_determiner(phrase: str) -> tuple[str, str]:
     """ "a can of coke" -> ("a ", "can of coke")."""
     phrase = " ".join(phrase.lower().split())
@@ -99,6 +104,7 @@ class Grounder:
         self._encoder = encoder
         self._vocabulary = sorted(set().union(*(world.tokens_of(n) for n in world.objects)))
         self._labels: tuple[list[str], Any] | None = None
+        self._known = sorted(set(self._vocabulary) | set(synonyms()))
 
     def matches(self, core: str, movable: bool = False) -> list[str]:
         if not core.strip():
@@ -135,6 +141,8 @@ class Grounder:
         fixed = self._fix_typos(words)
         if fixed != words:
             options.append(("fuzzy", " ".join(fixed)))
+            for k in range(2):  # a corrected everyday word: "cuboard" -> cupboard -> cabinet
+                options.append(("fuzzy", " ".join(_alternative(table, w, k) for w in fixed)))
         return options
 
     def _fix_typos(self, words: list[str]) -> list[str]:
@@ -153,8 +161,9 @@ class Grounder:
             ):
                 fixed.append(word)
                 continue
+            # the scene's words and the everyday words ("cuboard" is a cupboard, not a board)
             best = process.extractOne(
-                singular(word), self._vocabulary, scorer=fuzz.ratio, score_cutoff=FUZZY_CUTOFF
+                singular(word), self._known, scorer=fuzz.ratio, score_cutoff=FUZZY_CUTOFF
             )
             fixed.append(best[0] if best else word)
         return fixed

@@ -51,6 +51,8 @@ _COLLOQUIAL_VERBS = _wordset(
     "bring fetch warm heat cook light power unlock"
 )
 _TRAILING_START = _FILLER | _PLACE_PREPS | {"so", "and", "from", "because", "as", "while"}
+_SOURCE_PREPS = {"from", "off", "with", "out"}
+_PEOPLE = {"me", "us", "you", "him", "her", "them"}
 _BINS = ("bin", "trash", "garbage", "rubbish", "waste")
 _FRY = re.compile(r"\b(?:fry|fried|saute|sautee|stir)\b")
 # what each shape is, said back to the member
@@ -194,18 +196,20 @@ class RequestReader:
 
     # -- slots -----------------------------------------------------------------------------
     def _slots(self, clause: str, intent: str) -> tuple[list[str], list[str]]:
-        """The words naming what is acted on, and (for put/give/throw) where it goes."""
+        """The words naming what is acted on, and (for put/give/throw) where it goes.
+
+        The object phrase ends at the first preposition after it ("the soup | in the
+        microwave", "the cola | from the fridge"); what follows is the place, or context.
+        """
         words = _words(clause)
-        if intent in ("put", "put_away", "give", "throw_away", "coffee", "cook"):
-            for i, word in enumerate(words):
-                if i > 0 and word in _PLACE_PREPS:
-                    rest = words[i + 1 :]
-                    if rest and rest[0] not in ("me", "us", "you", "him", "her"):
-                        return words[:i], rest
-                    return words[:i], []
-        for i, word in enumerate(words):  # "the snacks from the counter": the source is context
-            if i > 0 and word in ("from", "off", "with"):
+        takes_place = intent in ("put", "put_away", "give", "throw_away", "coffee", "cook")
+        for i, word in enumerate(words):
+            if i < 2 or word not in _PLACE_PREPS | _SOURCE_PREPS:
+                continue
+            rest = words[i + 1 :]
+            if not takes_place or word in _SOURCE_PREPS or not rest or rest[0] in _PEOPLE:
                 return words[:i], []
+            return words[:i], rest
         return words, []
 
     def _targets(self, words: list[str], intent: str) -> list[Grounding]:
@@ -231,6 +235,10 @@ class RequestReader:
         """What a phrase the grammar found names: its words from the start, up to a trailing
         "to chill" or "over here" at most (anything else left over means it is not that)."""
         words = _CONTAINER_OF.sub("", " ".join(_words(text))).split()
+        for i, word in enumerate(words):
+            rest = " ".join(words[i + 1 :])
+            if word in _PLACE_PREPS - {"to"} and rest and self.grounder.matches(rest):
+                return None  # "the toys into the toy box": a place, misread as part of a name
         start = 0
         while start < len(words) and words[start] in _DETERMINERS:
             start += 1
@@ -272,7 +280,8 @@ class RequestReader:
                     continue
                 phrase = " ".join(words[i:j])
                 grounding = self.grounder.ground(phrase, movable=movable, semantic=False)
-                if grounding.names and (best is None or j - i > best[1] - best[0]):
+                # longest span; among equals the last: a compound's head noun is its last word
+                if grounding.names and (best is None or j - i >= best[1] - best[0]):
                     best = (i, j, grounding)
         if best is None and skip_verb:  # "light on": no verb after all
             return self._span(words, movable, first=False, semantic=semantic)

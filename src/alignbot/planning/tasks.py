@@ -56,6 +56,9 @@ class TaskReading:
         return bool(self.goal.literals) and not self.problems
 
 
+_SERVING = ("dining table", "coffee table", "kitchen table", "table", "counter", "desk")
+
+
 def _items(phrase: str) -> list[str]:
     parts = re.split(r",\s*(?:and\s+)?|\s+and\s+|\s*&\s*", phrase)
     return [p.strip() for p in parts if p.strip()]
@@ -114,18 +117,14 @@ class _Reader:
     def add(self, predicate: str, target: ObjectQuery, place: ObjectQuery | None = None) -> None:
         self.literals.append(GoalLiteral(predicate=predicate, target=target, place=place))
 
+    def has_serving_place(self) -> bool:
+        return any(p in name.lower() for name in self.world.objects for p in _SERVING)
+
     def serve_place(self, phrase: str | None) -> ObjectQuery | None:
         if phrase:
             return self.place(phrase)
         names = sorted(self.world.objects)
-        for preferred in (
-            "dining table",
-            "coffee table",
-            "kitchen table",
-            "table",
-            "counter",
-            "desk",
-        ):
+        for preferred in _SERVING:
             for name in names:
                 if preferred in name.lower():
                     return ObjectQuery(text=name)
@@ -189,14 +188,18 @@ def _wanted_as_request(thing: str) -> str:
 
 
 def _give(r: _Reader, m: re.Match[str]) -> None:
-    where = r.serve_place(m.group("place"))
-    if where is None:
+    # with no table or counter in the room, it is handed over: held at the end
+    hand_over = not m.group("place") and not r.has_serving_place()
+    where = None if hand_over else r.serve_place(m.group("place"))
+    if where is None and not hand_over:
         return
     for query in r.objects(m.group("obj")):
-        if query.quantifier == "the" and not names_a_category(r.world, query.text):
+        if not (query.quantifier == "the" and not names_a_category(r.world, query.text)):
+            query = ObjectQuery(text=query.text, quantifier="any", movable=True)
+        if where is None:
+            r.add("held", query)
+        else:
             r.add("at", query, where)
-            continue
-        r.add("at", ObjectQuery(text=query.text, quantifier="any", movable=True), where)
 
 
 def _put(r: _Reader, m: re.Match[str]) -> None:
