@@ -239,9 +239,11 @@ class SymbolicPlanner:
             task=request.task,
             notes=[*constraints, *request.known_hazards],
             world=world,
+            read_goal=False,
         )
         reading = read_task(request.task, world, safe_placement(world, constraints, layer))
         goal: Goal | None = reading.goal if reading.ok else None
+        layer.use_goal(goal)
         if goal is None:
             facts = _goal_from_case(request.cases, world)
             if not facts:

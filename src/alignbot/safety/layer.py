@@ -88,11 +88,13 @@ class SafetyLayer:
         notes: Sequence[Constraint] = (),
         world: WorldState | None = None,
         book: RuleBook | None = None,
+        read_goal: bool = True,
     ) -> None:
+        """``read_goal=False``: the caller reads the task itself and calls ``use_goal``."""
         self.book = book or rulebook()
         self.world = world if world is not None else world_from_scene(scene or Scene())
         hazards = find_hazards(scene, self.world, notes, self.book)
-        needs_on, needs_open = _needs(self.world, goal, task)
+        needs_on, needs_open = _needs(self.world, goal, task if read_goal else "")
         self.situation = Situation(
             book=self.book,
             scene=scene,
@@ -108,6 +110,10 @@ class SafetyLayer:
     @property
     def hazards(self) -> dict[str, object]:
         return dict(self.situation.hazards)
+
+    def use_goal(self, goal: Goal | None) -> None:
+        """What the task asks left on or open, from the goal the planner read."""
+        self.situation.needs_on, self.situation.needs_open = _needs(self.world, goal, "")
 
     # --- plans ---------------------------------------------------------------------------
     def _run(self, plan: Sequence[Action]) -> PlanRun | None:

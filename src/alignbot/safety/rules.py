@@ -70,6 +70,9 @@ class RuleBook(BaseModel):
     def model_post_init(self, context: Any) -> None:
         self._phrases = {name: _phrases(words) for name, words in self.groups.items()}
         self._phrases["food_request"] = _phrases(self.food_request_words)
+        for name, spec in self.hazard_classes.items():
+            self._phrases[f"class:{name}"] = _phrases(spec.words)
+            self._phrases[f"except:{name}"] = _phrases(spec.except_words)
 
     @model_validator(mode="after")
     def _consistent(self) -> RuleBook:
@@ -113,9 +116,9 @@ class RuleBook(BaseModel):
                 continue
             if any(str(attributes.get(k, "")).lower() == v for k, v in spec.attribute.items()):
                 return name
-            if any(p <= have for p in _phrases(spec.except_words)):
+            if any(p <= have for p in self._phrases[f"except:{name}"]):
                 continue
-            if any(p <= have for p in _phrases(spec.words)):
+            if any(p <= have for p in self._phrases[f"class:{name}"]):
                 return name
         return None
 
