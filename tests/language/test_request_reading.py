@@ -96,3 +96,52 @@ def test_not_a_household_task_is_refused_with_what_can_be_done(world: WorldState
     reading = read_task("tell me a joke", world)
     assert not reading.ok
     assert any("not a household task" in p and "I can" in p for p in reading.problems)
+
+
+def _named(world: WorldState, task: str) -> set[tuple[str, str, str | None]]:
+    """The goal's literals with each query's best scene object."""
+    reading = read_task(task, world)
+    assert reading.ok, reading.problems
+    return {
+        (
+            lit.predicate,
+            candidates(world, lit.target)[0],
+            candidates(world, lit.place)[0] if lit.place else None,
+        )
+        for lit in reading.goal.literals
+    }
+
+
+def _bathroom() -> WorldState:
+    return world_from_scene(
+        Scene(
+            objects=[
+                SceneObject(name="washbasin", category="fixture"),
+                SceneObject(name="mirror cabinet", category="furniture", states=["closed"]),
+                SceneObject(name="shelf", category="furniture"),
+                SceneObject(name="ceiling light", category="appliance", states=["off"]),
+                SceneObject(name="aspirin", category="medicine", location="mirror cabinet"),
+                SceneObject(name="comb", category="toiletries", location="shelf"),
+            ]
+        )
+    )
+
+
+def test_compound_names_are_read_by_their_last_noun() -> None:
+    # "medicine cabinet": a cabinet, not the medicine in it
+    assert ("open", "mirror cabinet", None) in _named(_bathroom(), "open the medicine cabinet")
+
+
+def test_misspelt_everyday_word_reaches_the_scene() -> None:
+    facts = _named(_bathroom(), "put the comb in the cuboard")
+    assert ("at", "comb", "mirror cabinet") in facts
+
+
+def test_verbless_request_reads() -> None:
+    assert ("switched_on", "ceiling light", None) in _named(_bathroom(), "light on please")
+
+
+def test_handed_over_where_there_is_no_table() -> None:
+    reading = read_task("bring me the comb", _bathroom())
+    assert reading.ok
+    assert [(lit.predicate, lit.target.text) for lit in reading.goal.literals] == [("held", "comb")]

@@ -247,7 +247,12 @@ class SymbolicPlanner:
         if goal is None:
             facts = _goal_from_case(request.cases, world)
             if not facts:
-                reason = "; ".join(reading.problems) or "the task names nothing to do"
+                # what was understood and what can be done, where the reader could say it
+                reason = (
+                    reading.explanation
+                    or "; ".join(reading.problems)
+                    or "the task names nothing to do"
+                )
                 result.error = f"cannot plan this: {reason}"
                 return result
             return self._finish(result, world, [facts], None, constraints, layer)
