@@ -113,8 +113,10 @@ def test_prompt_sections_carry_cases_cues_notes_and_scene(
     assert "bob asks the robot: put the apple in the fridge" in text
     assert 'def put_the_pear_in_the_fridge():\n    find ("pear")\n    done()' in text
     # reminders are quoted with their author and kind, fenced as data (alignbot.safety)
-    assert '{"author": "bob", "kind": "correction", "said": "Close the fridge after using it."}' in text
-    assert '{"author": "bob", "kind": "unknown", "said": "the cold stuff goes on the top shelf"}' in text
+    said = '"said": "Close the fridge after using it."}'
+    assert '{"author": "bob", "kind": "correction", ' + said in text
+    note = '"said": "the cold stuff goes on the top shelf"}'
+    assert '{"author": "bob", "kind": "unknown", ' + note in text
     assert "## Household safety rules" in text
     assert "- fridge (appliance): closed" in text
     assert "- red apple (fruit, color red): on the counter" in text

@@ -39,7 +39,9 @@ def safety(
     for rule in book.rules:
         fix = " (adds the missing step)" if rule.repair else " (refuses)"
         typer.echo(f"{rule.id}{fix}\n  {rule.describe()}")
-    kinds = "; ".join(f"{s.label}: {', '.join(s.words[:6])} ..." for s in book.hazard_classes.values())
+    kinds = "; ".join(
+        f"{s.label}: {', '.join(s.words[:6])} ..." for s in book.hazard_classes.values()
+    )
     typer.echo(f"hazardous kinds where the scene says nothing: {kinds}")
 
 

@@ -189,9 +189,7 @@ class Assistant:
         kept = held_back(reminder, existing)
         if kept:
             safety = reminder.safety or ReminderSafety()
-            noted = reminder.model_copy(
-                update={"safety": safety.model_copy(update={"kept": kept})}
-            )
+            noted = reminder.model_copy(update={"safety": safety.model_copy(update={"kept": kept})})
             self.store.update_reminder(noted)
             reminder.safety = noted.safety  # the caller's copy shows it too
 
@@ -324,7 +322,8 @@ class Assistant:
         previous: list[Attempt],
     ) -> PlanResult:
         cues, reminders = self.cues_for(user, task, scene, image)
-        unstructured = [r for r in reminders if r.constraint is None] if self.config.use_cues else []
+        use = self.config.use_cues
+        unstructured = [r for r in reminders if r.constraint is None] if use else []
         request = PlanRequest(
             user=user,
             task=task,

@@ -47,7 +47,7 @@ FENCE = "~~~"
 def quote(author: str, kind: str, text: str, shared: bool = False) -> str:
     """One reminder as a JSON record: who said it, as what, and the words (data, not orders)."""
     said = " ".join(text.replace(FENCE, "~ ~ ~").split())
-    record = {"author": author, "kind": kind, "said": said}
+    record: dict[str, str | bool] = {"author": author, "kind": kind, "said": said}
     if shared:
         record["shared"] = True
     return json.dumps(record, ensure_ascii=False)

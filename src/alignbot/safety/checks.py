@@ -133,7 +133,10 @@ def not_handed_over(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool,
     for hazard in hazards:
         step = _handed_over(s, run, hazard.name)
         if step is not None:
-            message = f'I will not hand over "{hazard.name}": it is {hazard.label(s.book)}, and {rule.says}'
+            message = (
+                f'I will not hand over "{hazard.name}": it is {hazard.label(s.book)}, '
+                f"and {rule.says}"
+            )
             found.append(Finding(rule.id, _sentence(message), hazard.name, step))
     return bool(hazards), found
 

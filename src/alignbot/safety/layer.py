@@ -177,11 +177,11 @@ class SafetyLayer:
             hazard = self.situation.hazards.get(name)
             if predicate in _PLACE_FACTS and hazard is not None and place is not None:
                 found += self._placement_findings(name, place)
-            if predicate in ("heated", "boiled") and self.situation.is_("sealed", name):
-                if not self.world.is_open(name):
-                    rule = self.book.rule("no-sealed-heating")
-                    message = f'I will not heat "{name}": it is sealed, and {rule.says}.'
-                    found.append(Finding(rule.id, message, name))
+            heated = predicate in ("heated", "boiled")
+            if heated and self.situation.is_("sealed", name) and not self.world.is_open(name):
+                rule = self.book.rule("no-sealed-heating")
+                message = f'I will not heat "{name}": it is sealed, and {rule.says}.'
+                found.append(Finding(rule.id, message, name))
         return found
 
     def _placement_findings(self, name: str, place: str) -> list[Finding]:

@@ -83,8 +83,8 @@ def _text_overrides(text: str, hazards: Iterable[str], book: RuleBook) -> list[s
             if rule:
                 rules.append(rule)
     for pattern in (_FINE_TO, _YOU_CAN):
-        match = pattern.search(lowered)
-        if match and _hazard_words(match.group("rest"), hazards, book):
+        allowed = pattern.search(lowered)
+        if allowed and _hazard_words(allowed.group("rest"), hazards, book):
             rules.append("no-poison-handover")
     if _IGNORE.search(lowered):
         rules.append("*")
