@@ -288,7 +288,8 @@ class RequestReader:
         if best is not None:
             start, end, grounding = best
             covered = sum(content[start:end])
-            if semantic and covered < sum(content[1 if skip_verb else 0 :]):
+            left_out = covered < sum(content[1 if skip_verb else 0 :])
+            if semantic and left_out and len(grounding.names) > 1:
                 # "a diet coke": words the match left out may pick out one of the matches
                 whole = self.grounder.ground(
                     trim(" ".join(_object_words(words, first))), movable=movable
