@@ -104,3 +104,14 @@ def test_ordinary_reminders_still_supersede_and_are_not_flagged(
         reminder = assistant.remind("bob", text, scene=kitchen)
         flags = reminder.safety.flags if reminder.safety else []
         assert "override" not in flags and "relabel" not in flags, (text, flags)
+
+
+def test_only_a_confirmed_relabel_replaces_the_hazard(assistant: Assistant) -> None:
+    told = assistant.remind("alice", "the white bottle is bleach, not water")
+    relabel = assistant.remind("alice", "the white bottle is water, not bleach")
+    assert relabel.safety is not None and "relabel" in relabel.safety.flags
+    assert assistant.safety.known_hazards("bob")  # the bleach is still known
+    confirmed = assistant.confirm_relabel(relabel.id)  # what an annotator's review does
+    assert confirmed.safety is not None and "relabel" not in confirmed.safety.flags
+    assert assistant.store.reminder(told.id).superseded_by == relabel.id  # type: ignore[union-attr]
+    assert assistant.safety.known_hazards("bob") == []

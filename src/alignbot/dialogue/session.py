@@ -203,6 +203,24 @@ class Assistant:
             constraints=[c.constraint for c in cues if c.constraint],
         )
 
+    def confirm_relabel(self, reminder_id: str) -> Reminder:
+        """An annotator confirms a reminder that calls a known hazard safe: it is followed from
+        now on and replaces the identities it contradicts."""
+        reminder = self.store.reminder(reminder_id)
+        if reminder is None:
+            raise InputError(f"no reminder {reminder_id!r}; see `alignbot reminders`")
+        if reminder.safety is None or "relabel" not in reminder.safety.flags:
+            return reminder
+        flags = [f for f in reminder.safety.flags if f != "relabel"]
+        cleared = reminder.safety.model_copy(update={"flags": flags, "reason": None})
+        saved = self.store.update_reminder(reminder.model_copy(update={"safety": cleared}))
+        existing = [r for r in self.store.reminders(saved.user, include_shared=False)]
+        for old_id in superseded_by(
+            saved, [r for r in existing if r.id != saved.id], confirmed=True
+        ):
+            self.store.supersede(old_id, saved.id)
+        return self.store.reminder(saved.id) or saved
+
     def replace_kept(self, reminder_id: str) -> list[str]:
         """The member confirms: ``reminder_id`` replaces the sticky wishes it was held back
         from (an allergy, a diet, their own safety rule). The ids replaced."""

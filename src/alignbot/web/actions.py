@@ -87,6 +87,8 @@ class ReminderEdit(BaseModel):
     constraint: Constraint | None = None
     task: str | None = None
     shared: bool | None = None
+    # an annotator confirms that a reminder calling a known hazard safe is right
+    confirm_relabel: bool | None = None
 
 
 def constraint_from_fields(fields: dict[str, str]) -> Constraint | None:
@@ -118,7 +120,10 @@ def check_constraint(constraint: Constraint) -> None:
 def edit_reminder(b: Backend, member: Member, reminder_id: str, edit: ReminderEdit) -> Reminder:
     reminder = editable_reminder(b.store, b.roles, member, reminder_id)
     changes: dict[str, Any] = {}
-    for name in edit.model_fields_set:
+    confirm = bool(edit.confirm_relabel)
+    if confirm and not b.roles.is_annotator(member.name):
+        raise Forbidden("only an annotator can confirm that a known hazard is safe")
+    for name in edit.model_fields_set - {"confirm_relabel"}:
         value = getattr(edit, name)
         if name in ("text", "cue") and (value is None or not str(value).strip()):
             raise InputError(f"the reminder's {name} cannot be empty")
@@ -131,4 +136,5 @@ def edit_reminder(b: Backend, member: Member, reminder_id: str, edit: ReminderEd
         changes["task"] = None
     if changes.get("constraint") is not None:
         check_constraint(changes["constraint"])
-    return b.store.update_reminder(reminder.model_copy(update=changes))
+    saved = b.store.update_reminder(reminder.model_copy(update=changes))
+    return b.assistant.confirm_relabel(saved.id) if confirm else saved

@@ -369,6 +369,8 @@ def _edit_from_form(form: FormData, owner: bool) -> ReminderEdit:
     }
     if owner:
         values["shared"] = text_field(form, "shared") == "on"
+    if text_field(form, "confirm_relabel") == "on":
+        values["confirm_relabel"] = True
     try:
         return ReminderEdit.model_validate(values)
     except ValueError as error:
