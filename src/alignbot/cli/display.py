@@ -37,6 +37,16 @@ def case_table(result: PlanResult) -> Table | None:
     return table
 
 
+def _safety_lines(result: PlanResult) -> list[Text]:
+    """What the household safety rules added or refused, in words."""
+    lines = [
+        Text(f"safety added {s.action} ({', '.join(s.args)}): {s.reason}", style="cyan")
+        for s in result.safety.steps_added
+        if s.action != "find"
+    ]
+    return lines + [Text(f"safety refused: {r.reason}", style="red") for r in result.safety.refused]
+
+
 def plan_panel(result: PlanResult) -> Panel:
     if result.error:
         return Panel(Text(result.error, style="red"), title="no plan", border_style="red")
@@ -45,7 +55,9 @@ def plan_panel(result: PlanResult) -> Panel:
         if result.valid
         else Text("not valid: " + "; ".join(str(v) for v in result.violations), style="bold red")
     )
-    body = Group(Syntax(result.program, "python", theme="ansi_dark", line_numbers=False), verdict)
+    parts = [Syntax(result.program, "python", theme="ansi_dark", line_numbers=False), verdict]
+    parts += _safety_lines(result)
+    body = Group(*parts)
     return Panel(
         body, title=f"plan ({result.planner})", border_style="green" if result.valid else "red"
     )
