@@ -64,6 +64,14 @@ def confirm_reminder(b: Backend, member: Member, reminder_id: str) -> Reminder:
     return b.assistant.confirm([reminder], yes=True)[0]
 
 
+def replace_kept(b: Backend, member: Member, reminder_id: str) -> list[str]:
+    """The member confirms a reminder replaces the health or safety wishes it contradicts."""
+    reminder = editable_reminder(b.store, b.roles, member, reminder_id)
+    if reminder.user != member.name:
+        raise Forbidden(f"only {reminder.user} can replace their own health or safety wishes")
+    return b.assistant.replace_kept(reminder.id)
+
+
 def approve(b: Backend, member: Member, dialogue_id: str, anyway: bool = False) -> Case | None:
     """Approve the last plan; ``anyway``: the member confirmed a plan that breaks their own
     rule (never one that breaks a household safety rule); such a plan is kept as no case."""

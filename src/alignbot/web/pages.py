@@ -407,6 +407,18 @@ async def reminder_confirm(request: Request, reminder_id: str, auth: Signed) -> 
     return see_other(back if local else f"/reminders/{reminder_id}?saved=1")
 
 
+@router.post("/reminders/{reminder_id}/replace")
+async def reminder_replace(request: Request, reminder_id: str, auth: Signed) -> Response:
+    """The member confirms: this reminder replaces the health or safety wish it contradicts."""
+    form = await read_form(request, auth.session)
+    back = text_field(form, "next")
+    await web_state(request).services.call(
+        lambda b: actions.replace_kept(b, auth.member, reminder_id)
+    )
+    local = back.startswith("/") and not back.startswith("//")  # never redirect off-site
+    return see_other(back if local else f"/reminders/{reminder_id}?saved=1")
+
+
 @router.get("/export")
 async def export_page(request: Request, auth: Signed) -> Response:
     members = await web_state(request).services.call(
