@@ -436,9 +436,9 @@ def _grounded(world: WorldState, literals: list[GoalLiteral]) -> bool:
 def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> ClauseReading | None:
     """Grammar, then grammar with grounded words, then the trained reader; None when read."""
     mark, problems, last = len(reader.literals), len(reader.problems), reader.last_object
-    clause = language.fix_typos(trim(clause))
+    clause = trim(clause)
     grammar: tuple[list[GoalLiteral], list[str]] | None = None
-    if reader.clause(clause):
+    if reader.clause(clause) or reader.clause(clause := language.fix_typos(clause)):
         new = reader.literals[mark:]
         if (not new or _grounded(reader.world, new)) and len(reader.problems) == problems:
             return None  # read, and what it names is here ("pick up the toys" adds nothing)
