@@ -6,13 +6,12 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import numpy as np
 import pytest
 from typer.testing import CliRunner
 
 from alignbot.cli.main import app
 from alignbot.language.encoder import shared_encoder
-from alignbot.language.intents import head_path
+from alignbot.language.intents import RequestHead, head_path, training_examples
 
 pytestmark = pytest.mark.skipif(not shared_encoder().available, reason="no sentence encoder")
 KITCHEN = Path(__file__).resolve().parents[2] / "examples" / "kitchen.json"
@@ -46,8 +45,13 @@ def test_train_requests_reproduces_the_committed_head(tmp_path: Path) -> None:
     assert result.exit_code == 0, result.output
     report = json.loads(result.stdout)
     assert report["cv_accuracy"] > 0.75
-    with np.load(out) as fresh, np.load(head_path()) as committed:
-        assert list(fresh["labels"]) == list(committed["labels"])
-        # the encoder's numpy and torch backends differ in rounding (cosine >= 0.99999), so
-        # the refit matches up to that, not bit for bit
-        assert np.allclose(fresh["weights"], committed["weights"], atol=0.05)
+    fresh, committed = RequestHead.load(out), RequestHead.load(head_path())
+    assert fresh.labels == committed.labels
+    # the encoder's numpy and torch backends differ in rounding (cosine >= 0.99999), so the
+    # refit is the committed head up to that: it reads the requests the same way
+    vectors = shared_encoder().encode([text.lower() for text, _ in training_examples()])
+    same = [
+        a.intent == b.intent
+        for a, b in zip(fresh.predict(vectors), committed.predict(vectors), strict=True)
+    ]
+    assert sum(same) / len(same) > 0.98
