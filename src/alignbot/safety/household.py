@@ -11,10 +11,10 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from alignbot.domain.constraints import apply_identities
+from alignbot.domain.constraints import apply_identities, matching
 from alignbot.domain.matching import tokens
 from alignbot.domain.validator import validate
-from alignbot.domain.world import world_from_scene
+from alignbot.domain.world import WorldState, world_from_scene
 from alignbot.memory.codec import constraint_and_safety
 from alignbot.memory.store import Store
 from alignbot.safety.hazards import find_hazards
@@ -93,9 +93,22 @@ class HouseholdSafety:
         world = apply_identities(world_from_scene(scene), constraints)
         layer = SafetyLayer(scene, task=task, notes=notes, world=world)
         _, findings = layer.check(plan)
-        report = validate(plan, world, constraints=constraints, task=task)
+        binding = [c for c in constraints if binds(c, world)]
+        report = validate(plan, world, constraints=binding, task=task)
         member = [v for v in report.violations if v.code == "constraint"]
         return ApprovalCheck([f"{f.message} ({f.rule})" for f in findings], member)
+
+
+def binds(c: Constraint, world: WorldState) -> bool:
+    """Whether a member's rule asks anything of this scene: a preference is broken only when
+    something preferred was there to choose, a placement only when the place exists."""
+    if c.type == "prefer":
+        words = tokens(c.subject)
+        pool = c.obj or (words[-1] if words else c.subject)
+        return bool(matching(world, c.subject) & matching(world, pool))
+    if c.type == "place":
+        return bool(matching(world, c.obj) - matching(world, c.subject))
+    return True
 
 
 def followed(reminders: Sequence[Reminder]) -> list[Reminder]:
