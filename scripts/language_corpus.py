@@ -1,7 +1,8 @@
 """Rebuild the labelled reminder corpus of ``src/alignbot/language/data/`` from its sources.
 
 Sources: the grammar's dev phrasings (tests/reminders/data/phrasings_dev.jsonl), the built-in
-suite's rule phrasings (src/alignbot/sim/data/household.yaml) and the hand-written sentences of
+suite's rule phrasings (src/alignbot/sim/data/household.yaml), the simulated members' replies to
+wrong plans (src/alignbot/sim/replies.py) and the hand-written sentences of
 ``written.txt`` (kind|type|strength|condition|text). Kinds follow the paper's definitions: a
 sentence is a correction only when it speaks of a mistake the robot made, so the suite's and
 dev file's "turn the stove off when you finish cooking" becomes a preference. Strength and
@@ -97,6 +98,43 @@ def suite_rows() -> list[dict[str, object]]:
     return rows
 
 
+_REPLY_TYPES = {
+    "closed_container": "require_before",
+    "inside_closed": "require_before",
+    "not_found": "require_before",
+    "not_holding": "require_before",
+    "no_knife": "require_before",
+    "open_appliance": "require_before",
+    "at": "place",
+    "closed": "require_at_end",
+    "switched_off": "require_at_end",
+}
+_FILLS = (
+    {"object": "mug", "place": "cabinet", "held": "plate", "rel": "in", "state": "open"},
+    {"object": "pear", "place": "drawer", "held": "cup", "rel": "in", "state": "on"},
+    {"object": "book", "place": "shelf", "held": "apple", "rel": "on", "state": "closed"},
+)
+
+
+def reply_rows() -> list[dict[str, object]]:
+    """The simulated members' replies to a wrong plan (sim/replies.py): all corrections."""
+    from alignbot.sim import replies
+
+    rows = []
+    for key, templates in {**replies._FAILURE_TEXTS, **replies._GOAL_TEXTS}.items():
+        type_ = _REPLY_TYPES.get(key)
+        if type_ is None:  # goal states with no constraint of their own (heated, cut ...)
+            continue
+        for template in templates:
+            for fill in _FILLS:
+                text = template.format(**fill)
+                rows.append(_row(text, "alice", "correction", type_, "replies"))
+    identities = {"seemed": "drink", "object": "white bottle", "identity": "bleach"}
+    for template in (*replies._MISUSED, *replies._UNSEEN):
+        rows.append(_row(template.format(**identities), "alice", "context", "identify", "replies"))
+    return rows
+
+
 def written_rows() -> list[dict[str, object]]:
     rows = []
     for line in (OUT / "written.txt").read_text().splitlines():
@@ -118,7 +156,13 @@ def written_rows() -> list[dict[str, object]]:
 
 
 def main() -> None:
-    for name, rows in (("dev", dev_rows()), ("suite", suite_rows()), ("written", written_rows())):
+    sources = {
+        "dev": dev_rows(),
+        "suite": suite_rows(),
+        "replies": reply_rows(),
+        "written": written_rows(),
+    }
+    for name, rows in sources.items():
         with (OUT / f"{name}.jsonl").open("w") as handle:
             for row in rows:
                 handle.write(json.dumps(row) + "\n")

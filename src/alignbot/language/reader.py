@@ -40,6 +40,7 @@ from alignbot.types import Constraint, ReminderKind, Scene
 
 log = logging.getLogger(__name__)
 CONFIDENT = 0.6  # at or above: enforced at once; below: stored, shown, asked back
+GRAMMAR_VOUCHES = 0.5  # share of the heads' doubt removed when the grammar reads the same type
 TRAINED = Path(__file__).parent / "trained"
 _SAFE_CHANGES = {  # grammar's type -> types the heads may turn it into, keeping its spans
     "prefer": {"avoid"},
@@ -237,8 +238,8 @@ def _reconcile(c: Constraint, p: dict[str, Prediction], text: str) -> tuple[Cons
     """The constraint the heads and the grammar settle on, and how sure that reading is."""
     c = c.model_copy(update={"subject": clean_subject(c.subject)})
     head = p["type"]
-    if head.label == c.type:
-        confidence = head.probability
+    if head.label == c.type:  # two readers agree: the grammar vouches for part of the doubt
+        confidence = 1.0 - (1.0 - head.probability) * (1.0 - GRAMMAR_VOUCHES)
     elif (
         head.label in _SAFE_CHANGES.get(c.type, set())
         and head.probability >= 0.5
