@@ -208,6 +208,8 @@ def reminders(
         status = f"superseded by {r.superseded_by}" if r.superseded_by else "active"
         if not r.confirmed:
             status += ", unconfirmed (not enforced)"
+        if r.safety is not None and r.safety.flags:
+            status += f", safety: {'/'.join(r.safety.flags)}"
         table.add_row(
             r.id, r.kind.value, r.cue, r.constraint.describe() if r.constraint else "", status
         )
