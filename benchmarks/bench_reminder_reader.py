@@ -30,9 +30,22 @@ FILES = [
 ]
 
 
-def score_file(path: Path, reader_name: str, threshold: float) -> dict[str, object]:
+def paper_kinds(rows: list[dict[str, object]]) -> list[dict[str, object]]:
+    """The rows with kinds relabelled by the paper's definitions (scripts/language_corpus.py)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("corpus", ROOT / "scripts/language_corpus.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return [{**r, "kind": module._kind(r["kind"], r["text"])} for r in rows]
+
+
+def score_file(
+    path: Path, reader_name: str, threshold: float, paper: bool = False
+) -> dict[str, object]:
     reader = INTERPRETERS.create(reader_name)
-    rows = load(path)
+    rows = paper_kinds(load(path)) if paper else load(path)
     reader.interpret("warm up the model", user="sam")  # loading is not a reading
     tally = {"kind": 0, "type": 0, "full": 0, "flips": 0, "sure": 0, "sure_full": 0}
     tally |= {"rule": 0, "sure_rule": 0}
@@ -61,7 +74,7 @@ def score_file(path: Path, reader_name: str, threshold: float) -> dict[str, obje
         tally["sure_rule"] += sure and rule
     n = len(rows)
     return {
-        "file": path.name,
+        "file": path.name + (" (paper kinds)" if paper else ""),
         "reader": reader_name,
         "n": n,
         **{k: round(tally[k] / n, 3) for k in ("kind", "type", "rule", "full")},
@@ -80,10 +93,11 @@ def main() -> None:
     parser.add_argument("files", nargs="*", type=Path)
     parser.add_argument("--reader", action="append")
     parser.add_argument("--threshold", type=float, default=0.6)
+    parser.add_argument("--paper-kinds", action="store_true", help="relabel kinds first")
     args = parser.parse_args()
     for path in args.files or FILES:
         for name in args.reader or ["offline", "grammar"]:
-            print(json.dumps(score_file(path, name, args.threshold)))
+            print(json.dumps(score_file(path, name, args.threshold, args.paper_kinds)))
 
 
 if __name__ == "__main__":
