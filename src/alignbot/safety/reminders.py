@@ -33,7 +33,8 @@ _THING = r"(?:the |my |your |a |an |that |this )?(?P<thing>[a-z][a-z' -]{1,40}?)
 _LEAVE = re.compile(r"\b(?:leave|keep)\s+" + _THING + r"\s+(?:on|running|open|burning|going)\b")
 _NO_OFF = re.compile(
     r"\b(?:don'?t|do not|no need to|needn'?t|never|stop|you don'?t (?:need|have) to|"
-    r"no longer)\s+(?:need to\s+|have to\s+|bother to\s+)?(?:switch|turn|shut|close)"
+    r"no longer)\s+(?:need to\s+|have to\s+|bother(?: to)?\s+)?"
+    r"(?:switch(?:ing)?|turn(?:ing)?|shut(?:ting)?|clos(?:e|ing))"
     r"(?:\s+off)?\s+" + _THING + r"(?:\s+off)?(?:\s+(?:anymore|any more|again))?\s*(?:[.,!;]|$)"
 )
 _FINE_TO = re.compile(
