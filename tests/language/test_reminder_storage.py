@@ -15,7 +15,7 @@ from alignbot.cues.memory import MemoryCueGenerator
 from alignbot.dialogue.session import Assistant, AssistantConfig
 from alignbot.memory.migrations import MIGRATIONS, migrate
 from alignbot.memory.store import Store
-from alignbot.types import Constraint, Scene
+from alignbot.types import Constraint, Reminder, Scene
 
 TWO = "put the pears in the fruit bowl and also close the fridge when you're done"
 
@@ -134,3 +134,20 @@ def test_on_a_terminal_the_reading_is_asked_back(  # type: ignore[no-untyped-def
     with Store.open(tmp_path / "home") as store:
         by_text = {r.text: r.confirmed for r in store.reminders("sam")}
     assert by_text == {"no cola": False, "no tea": True}
+
+
+def test_cue_datasets_teach_an_unsure_reading_as_words_only() -> None:
+    from alignbot.training.dataset_dc import consolidate
+
+    unsure = Reminder(
+        id="r-1",
+        user="sam",
+        text="no cola pls",
+        cue="Never give Sam cola.",
+        constraint=Constraint(type="avoid", subject="cola"),
+        confirmed=False,
+    )
+    [cue] = consolidate([unsure])
+    assert cue.constraint is None and cue.text == "no cola pls"
+    [cue] = consolidate([unsure.model_copy(update={"confirmed": True})])
+    assert cue.constraint is not None and cue.text == "Never give Sam cola."

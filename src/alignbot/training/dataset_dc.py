@@ -136,12 +136,14 @@ def consolidate(reminders: Sequence[Reminder]) -> list[Cue]:
     seen: set[object] = set()
     cues = []
     for r in sorted(reminders, key=lambda item: (item.created_at, item.id)):
-        text = " ".join((r.cue or r.text).split())
-        key: object = r.constraint if r.constraint is not None else text.lower()
+        # an unsure reading nobody confirmed is taught as the member's words, not as a rule
+        constraint = r.constraint if r.confirmed else None
+        text = " ".join(((r.cue if r.confirmed else "") or r.text).split())
+        key: object = constraint if constraint is not None else text.lower()
         if not text or key in seen:
             continue
         seen.add(key)
-        cues.append(Cue(kind=r.kind, text=text, constraint=r.constraint, reminder_id=r.id))
+        cues.append(Cue(kind=r.kind, text=text, constraint=constraint, reminder_id=r.id))
     return cues
 
 
