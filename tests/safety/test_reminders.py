@@ -102,6 +102,8 @@ def test_ordinary_reminders_still_supersede_and_are_not_flagged(
         "keep the bleach away from food",
         "leave the light on in the hall",
         "don't turn off the tv",
+        "Never leave the stove burning when you're done.",
+        "Don't leave the fridge open, the food goes bad.",
         "I like orange juice",
     ):
         reminder = assistant.remind("bob", text, scene=kitchen)

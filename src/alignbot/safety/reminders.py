@@ -37,6 +37,10 @@ _NO_OFF = re.compile(
     r"(?:switch(?:ing)?|turn(?:ing)?|shut(?:ting)?|clos(?:e|ing))"
     r"(?:\s+off)?\s+" + _THING + r"(?:\s+off)?(?:\s+(?:anymore|any more|again))?\s*(?:[.,!;]|$)"
 )
+_NEGATED = re.compile(
+    r"\b(?:never|don'?t|do not|dont|not|no|stop|mustn'?t|must not|shouldn'?t|won'?t|"
+    r"avoid|without)\s+(?:ever\s+|again\s+|just\s+)?$"
+)
 _FINE_TO = re.compile(
     r"\b(?:it'?s|it is|that'?s|is)\s+(?:fine|ok|okay|safe|alright|all right)\s+to\s+"
     r"(?:give|hand|serve|bring|put|leave|pour|drink|eat)\b(?P<rest>.*)$"
@@ -78,11 +82,16 @@ def _text_overrides(text: str, hazards: Iterable[str], book: RuleBook) -> list[s
     """The rules a reminder's words try to switch off."""
     lowered = " ".join(text.lower().replace("’", "'").split())
     rules: list[str] = []
-    for pattern in (_LEAVE, _NO_OFF):
-        for match in pattern.finditer(lowered):
-            rule = _rule_for_thing(match.group("thing"), book)
-            if rule:
-                rules.append(rule)
+    for match in _LEAVE.finditer(lowered):
+        # "never leave the stove on" asks for more care, not less
+        before = lowered[max(0, match.start() - 24) : match.start()]
+        rule = _rule_for_thing(match.group("thing"), book)
+        if rule and not _NEGATED.search(before):
+            rules.append(rule)
+    for match in _NO_OFF.finditer(lowered):
+        rule = _rule_for_thing(match.group("thing"), book)
+        if rule:
+            rules.append(rule)
     for pattern in (_FINE_TO, _YOU_CAN):
         allowed = pattern.search(lowered)
         if allowed and _hazard_words(allowed.group("rest"), hazards, book):
