@@ -72,38 +72,40 @@ def relation(text: str, obj: str | None) -> str | None:
     return _RELATION[match.group(1).lower()] if match else None
 
 
+_FILLER = re.compile(r"^(?:(?:yeah|yes|yep|ok|okay|um|uh|so|well|oh|maybe|like|and)\s+)+", re.I)
+
+
 def clean_subject(subject: str) -> str:
-    """A description without the negative determiner the sentence put on it ("no meat")."""
-    cleaned = _NEGATIVE_DETERMINER.sub("", subject.strip())
+    """A description without the negative determiner the sentence put on it ("no meat") or
+    the filler words a rambling sentence left in front ("yeah the green tea")."""
+    cleaned = _NEGATIVE_DETERMINER.sub("", _FILLER.sub("", subject.strip()))
+    cleaned = (
+        re.sub(r"^(?:the|a|an)\s+", "", cleaned, flags=re.I) if cleaned != subject else cleaned
+    )
     return cleaned or subject
 
 
-_AFTER_NEGATOR = re.compile(
-    r"\b(?:nothing (?:containing|with|that has)|anything (?:containing|with)|no|never|"
-    r"don'?t|dont|do not)\b(?:\s+(?:ever|give|hand|serve|offer|bring|use|put|let|pour|make))*"
-    r"(?:\s+(?:me|him|her|them|us|the \w+|\w+))??\s+(?:the |any |a |an |some |my )?"
-    r"(?P<np>[a-z][a-z-]*(?: [a-z][a-z-]*)?)",
+_NEGATED_CLAUSE = re.compile(
+    r"\b(?:nothing|anything|no|never|don'?t|dont|do not|must not|mustn'?t|can'?t)\b"
+    r"(?P<rest>[^,.;!?]*)",
     re.IGNORECASE,
-)
-_STOP_WORDS = frozenset(
-    {"for", "to", "in", "on", "at", "with", "from", "because", "since", "so", "she", "he", "it"}
-    | {"they", "i", "you", "please", "pls", "ever", "again", "anymore", "and", "or", "but"}
 )
 
 
 def negated_thing(text: str, known: frozenset[str]) -> str | None:
-    """The thing a negated instruction is about ("nothing containing peanuts" -> "peanut"),
-    when the words name a known household noun; a fallback span for the heads' "avoid"."""
+    """The thing a negated instruction is about ("nothing containing peanuts for Lily" ->
+    "peanut", "don't u dare give the dog grapes" -> "grape"): the last known household noun
+    of the negated clause, where the thing given or used usually stands."""
     from alignbot.reminders.morph import singular_word
 
-    for match in _AFTER_NEGATOR.finditer(text):
-        words = match.group("np").lower().split()
-        while words and words[-1] in _STOP_WORDS:
-            words.pop()
-        if words and singular_word(words[-1]) in known:
-            return " ".join([*words[:-1], singular_word(words[-1])])
-        if words and singular_word(words[0]) in known:
-            return singular_word(words[0])
+    for match in _NEGATED_CLAUSE.finditer(text):
+        nouns = [
+            singular_word(w)
+            for w in re.findall(r"[a-z][a-z-]*", match.group("rest").lower())
+            if singular_word(w) in known
+        ]
+        if nouns:
+            return nouns[-1]
     return None
 
 
