@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from rich.console import Console, Group
+from rich.console import Console, ConsoleRenderable, Group
 from rich.panel import Panel
 from rich.syntax import Syntax
 from rich.table import Table
@@ -55,8 +55,11 @@ def plan_panel(result: PlanResult) -> Panel:
         if result.valid
         else Text("not valid: " + "; ".join(str(v) for v in result.violations), style="bold red")
     )
-    parts = [Syntax(result.program, "python", theme="ansi_dark", line_numbers=False), verdict]
-    parts += _safety_lines(result)
+    parts: list[ConsoleRenderable] = [
+        Syntax(result.program, "python", theme="ansi_dark", line_numbers=False),
+        verdict,
+        *_safety_lines(result),
+    ]
     body = Group(*parts)
     return Panel(
         body, title=f"plan ({result.planner})", border_style="green" if result.valid else "red"

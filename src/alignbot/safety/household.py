@@ -24,7 +24,7 @@ from alignbot.safety.rules import rulebook
 from alignbot.types import Action, Constraint, Reminder, Scene, Violation
 
 _IDENTIFY_ROWS = (
-    "SELECT user, constraint_json, superseded_by FROM reminders "
+    "SELECT user, constraint_json FROM reminders "
     "WHERE constraint_json LIKE '%\"identify\"%' AND superseded_by IS NULL AND user IN ("
     "SELECT name FROM members WHERE household = "
     "COALESCE((SELECT household FROM members WHERE name = ?), 'default'))"

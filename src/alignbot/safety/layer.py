@@ -11,7 +11,7 @@ that could only end unsafely (the bleach as "something to drink") before it plan
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
 from alignbot.domain.goals import Goal, candidates
@@ -225,10 +225,10 @@ class SafetyLayer:
         return min(options)[1] if options else None
 
 
-def _merge(fixes: object) -> list[Action]:
+def _merge(fixes: Iterable[tuple[Action, ...]]) -> list[Action]:
     """The fix steps in order, without repeating a step already there."""
     steps: list[Action] = []
-    for fix in fixes:  # type: ignore[attr-defined]
+    for fix in fixes:
         for step in fix:
             if step not in steps:
                 steps.append(step)
