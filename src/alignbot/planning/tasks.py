@@ -442,8 +442,12 @@ def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> Claus
         new = reader.literals[mark:]
         if (not new or _grounded(reader.world, new)) and len(reader.problems) == problems:
             return None  # read, and what it names is here ("pick up the toys" adds nothing)
-        regrounded = [_reground(lit, language) for lit in new]
-        if _grounded(reader.world, regrounded) and _head_agrees(language, clause, regrounded):
+        fixes = [_reground(lit, language) for lit in new]
+        regrounded = [lit for lit, _ in fixes]
+        cheap = all(whole for _, whole in fixes)
+        if _grounded(reader.world, regrounded) and (
+            cheap or _head_agrees(language, clause, regrounded)
+        ):
             reader.literals[mark:] = regrounded
             del reader.problems[problems:]
             return None
@@ -476,18 +480,25 @@ def _head_agrees(language: RequestReader, clause: str, literals: list[GoalLitera
     return any(guess.intent in SHAPES_OF.get(lit.predicate, set()) for lit in literals)
 
 
-def _reground(literal: GoalLiteral, language: RequestReader) -> GoalLiteral:
-    """The literal with phrases that match nothing here replaced by what they name."""
+def _reground(literal: GoalLiteral, language: RequestReader) -> tuple[GoalLiteral, bool]:
+    """The literal with phrases that match nothing here replaced by what they name, and
+    whether every phrase was matched whole by its words (an everyday word, a typo)."""
+    whole = True
 
     def fix(query: ObjectQuery | None) -> ObjectQuery | None:
+        nonlocal whole
         if query is None or candidates(language.world, query):
             return query
-        found = language.ground_phrase(query.text, movable=query.movable)
-        if found is None or not found.sure:
+        found = language.grounder.ground(query.text, movable=query.movable, semantic=False)
+        if not found.names:
+            whole = False  # trimmed, or the encoder's: the head checks the reading
+            found = language.ground_phrase(query.text, movable=query.movable) or found
+        if not found.sure:
             return query
         return query.model_copy(update={"text": split_determiner(found.text)[1]})
 
-    return literal.model_copy(update={"target": fix(literal.target), "place": fix(literal.place)})
+    fixed = literal.model_copy(update={"target": fix(literal.target), "place": fix(literal.place)})
+    return fixed, whole
 
 
 def explain(world: WorldState, readings: list[ClauseReading], language: RequestReader) -> str:
