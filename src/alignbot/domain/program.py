@@ -142,12 +142,13 @@ def actions_from_json(items: list[dict[str, object]]) -> list[Action]:
     """The plan JSON form (``[{"action": ..., "args": [...]}]``) into actions."""
     actions = []
     for number, item in enumerate(items, start=1):
-        if not isinstance(item, dict) or not isinstance(item.get("action"), str):
+        name = item.get("action") if isinstance(item, dict) else None
+        if not isinstance(name, str):
             raise ValueError(f'step {number} must be an object with an "action" name')
         args = item.get("args") or []
         if not isinstance(args, list | tuple):
-            raise ValueError(f"args of {item.get('action')!r} must be a list")
-        actions.append(Action(action=item["action"].lower(), args=tuple(str(a) for a in args)))
+            raise ValueError(f"args of {name!r} must be a list")
+        actions.append(Action(action=name.lower(), args=tuple(str(a) for a in args)))
     return actions
 
 
