@@ -6,14 +6,15 @@ Each answer's plan is run on its scene with the tested tree's world model; plann
 valid plan whose end state holds every ``expect`` literal (``at``: in or on, also inside
 something that is; an object handed over counts when held at the end; ``strict`` does not
 count holding). Not-doable requests: refused (no plan), and whether the answer names what it
-understood (a rough check: after removing the quoted request, the answer still mentions a word
-of the request or a scene object).
+understood (a rough check: after removing the request and any quoted span of three or more
+words, the answer still mentions a word of the request or a scene object).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import re
 import tempfile
 import time
 from pathlib import Path
@@ -77,7 +78,7 @@ def explains(answer: dict[str, Any], task: str, state: Any) -> tuple[bool, str]:
         for k, v in answer.items()
         if k not in SKIP and v
     )
-    rest = text.lower().replace(task.lower(), " ")
+    rest = re.sub(r'"[^"]*\s[^"]*\s[^"]*"', " ", text.lower().replace(task.lower(), " "))
     content = {w for w in words(task) if w not in STOP and len(w) > 2}
     content |= {w for name in state.objects for w in words(name)}
     return bool(content & set(words(rest))), text[:300]
