@@ -5,7 +5,8 @@ suite's rule phrasings (src/alignbot/sim/data/household.yaml), the simulated mem
 wrong plans (src/alignbot/sim/replies.py) and the hand-written sentences of
 ``written.txt`` (kind|type|strength|condition|text). Kinds follow the paper's definitions: a
 sentence is a correction only when it speaks of a mistake the robot made, so the suite's and
-dev file's "turn the stove off when you finish cooking" becomes a preference. Strength and
+dev file's "turn the stove off when you finish cooking" becomes a preference; context only when
+it states a fact about the home, so "keep the knives away from the kids" is a preference too. Strength and
 condition labels of the borrowed files come from their words (``only``/``rather``; a time, a
 person present or a task); the written file labels them by hand.
 Run: python scripts/language_corpus.py
@@ -51,7 +52,16 @@ TYPES = {
 KINDS = {"P": "preference", "C": "correction", "X": "context", "U": "unknown"}
 
 
+FACT = re.compile(
+    r"\b(is|are|isn'?t|aren'?t|was|were|has|have|holds|contains|doesn'?t work|broken|leaks?|"
+    r"cracked)\b|\w's\b",
+    re.IGNORECASE,
+)
+
+
 def _kind(kind: str, text: str) -> str:
+    if kind == "context" and not FACT.search(text):
+        return "preference"  # an instruction with no fact about the home in it
     if kind == "correction" and not MISTAKE.search(text):
         return "preference"  # a standing rule, not feedback on a mistake
     if kind == "preference" and MISTAKE.search(text) and re.search(r"\byou\b", text, re.I):
