@@ -15,6 +15,8 @@ from alignbot.web.config import WebConfig
 from .helpers import add_members, api_login
 
 schemathesis = pytest.importorskip("schemathesis")
+# schemathesis passes cookies per request, which starlette's test client calls deprecated
+pytestmark = pytest.mark.filterwarnings("ignore:Setting per-request cookies:DeprecationWarning")
 SKIP = {"/api/logout", "/api/login"}  # would end the session the other cases run in
 EXAMPLES_PER_OPERATION = 25
 
