@@ -7,12 +7,13 @@ approval. Rebuilding from the store means a reload or a later visit shows exactl
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 from alignbot.domain.program import format_program
 from alignbot.memory.store import Store
-from alignbot.types import Action, Case, Cue, Dialogue, Reminder, TurnRole
+from alignbot.types import Action, Case, Constraint, Cue, Dialogue, Reminder, TurnRole
 
 
 @dataclass
@@ -83,7 +84,10 @@ def case_json(case: Case) -> dict[str, Any]:
 
 
 def _rounds(store: Store, dialogue: Dialogue) -> list[Round]:
+    from alignbot.safety.household import HouseholdSafety
+
     turns = store.turns(dialogue.id)
+    known = HouseholdSafety(store).known_hazards(dialogue.user)
     by_turn = {
         r.turn_id: r
         for r in store.reminders(dialogue.user, include_shared=False, active_only=False)
@@ -101,7 +105,7 @@ def _rounds(store: Store, dialogue: Dialogue) -> list[Round]:
                     program=program,
                     valid=bool(turn.plan) and not turn.text,
                     problem=turn.text,
-                    safety=safety_words(dialogue, turn.plan),
+                    safety=safety_words(dialogue, turn.plan, known),
                 )
             )
         elif rounds:
@@ -112,15 +116,18 @@ def _rounds(store: Store, dialogue: Dialogue) -> list[Round]:
     return rounds
 
 
-def safety_words(dialogue: Dialogue, plan: list[Action]) -> list[str]:
-    """What the household safety rules say about a plan, one plain sentence each."""
+def safety_words(
+    dialogue: Dialogue, plan: list[Action], known: Sequence[Constraint] = ()
+) -> list[str]:
+    """What the household safety rules say about a plan, one plain sentence each (``known``:
+    what the household said is hazardous)."""
     scene = dialogue.scene
     if not plan or scene is None or not scene.objects:
         return []
     from alignbot.safety.layer import SafetyLayer
     from alignbot.safety.rules import rulebook
 
-    applied, findings = SafetyLayer(scene, task=dialogue.task).check(plan)
+    applied, findings = SafetyLayer(scene, task=dialogue.task, notes=known).check(plan)
     book = rulebook()
     broken = {f.rule for f in findings}
     lines = [f"Kept: {book.rule(r).says}." for r in applied if r not in broken]
