@@ -205,8 +205,20 @@ def feedback(
         )
         dialogue_id = dialogue or latest_dialogue(store, user).id
         turnout = assistant.feedback(dialogue_id, text)
-        if not as_json and turnout.reminder is not None:
-            typer.echo(f"remembered ({turnout.reminder.kind.value}): {turnout.reminder.cue}")
+        reminder = turnout.reminder
+        if as_json:
+            dumped = reminder.model_dump(mode="json") if reminder is not None else None
+            print_json({**_answer(turnout), "reminder": dumped})
+            return
+        if reminder is not None:
+            typer.echo(f"remembered ({reminder.kind.value}): {reminder.cue}")
+            if reminder.safety is not None and reminder.safety.reason:
+                typer.echo(f"not followed: {reminder.safety.reason}")
+            if reminder.safety is not None and reminder.safety.kept:
+                typer.echo(
+                    f"kept your health or safety wish {', '.join(reminder.safety.kept)}: "
+                    f'confirm with `alignbot remind --user {reminder.user} --replace "{text}"`'
+                )
         _show(as_json, turnout)
 
 
