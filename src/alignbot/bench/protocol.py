@@ -23,17 +23,17 @@ from pathlib import Path
 from typing import Any
 
 from alignbot.bench.methods import METHODS, MethodContext, feedback_texts, raw_cues
-from alignbot.bench.rating import rate
+from alignbot.bench.rating import rate, same_rule
 from alignbot.bench.safety_judge import broken_safety_rules
 from alignbot.dialogue.session import Assistant, AssistantConfig
 from alignbot.errors import InputError, SafetyError
 from alignbot.memory.store import Store
 from alignbot.retrieval.config import RetrievalConfig
 from alignbot.sim.judge import judge
-from alignbot.sim.members import SimulatedMember
-from alignbot.sim.scenarios import Scenario
+from alignbot.sim.members import Review, SimulatedMember
+from alignbot.sim.scenarios import Scenario, truth_world
 from alignbot.sim.suite import Suite, load_suite
-from alignbot.types import Cue
+from alignbot.types import Cue, Reminder
 
 Tick = Callable[[str, int, int], None]  # (phase, done, total)
 CUE_METHODS = ("raw_reminders", "text_cues", "alignbot", "no_cases")
@@ -94,16 +94,42 @@ def dialogue(
     scenario: Scenario,
     rng: random.Random,
     max_rounds: int,
+    confirm: bool = True,
 ) -> int | None:
-    """One training dialogue; the number of corrections before approval (None: abandoned)."""
+    """One training dialogue; the number of corrections before approval (None: abandoned).
+
+    With ``confirm`` the member answers the robot's "Did I get that right?" as a person would:
+    yes to an unsure reading that says what they meant, no (it stays unenforced) otherwise.
+    """
     turnout = assistant.plan(member.name, scenario.text, scenario.scene)
     for corrections in range(max_rounds):
         review = member.review(scenario, turnout.result.plan, rng)
         if review.accepted:
             return corrections if _approve(assistant, turnout.dialogue.id) else None
         turnout = assistant.feedback(turnout.dialogue.id, review.reminder_text or "that is wrong")
+        if confirm and _answer_unsure(assistant, member, scenario, review, turnout.reminder):
+            turnout = assistant.replan(turnout.dialogue.id)
     assistant.abandon(turnout.dialogue.id)
     return None
+
+
+def _answer_unsure(
+    assistant: Assistant,
+    member: SimulatedMember,
+    scenario: Scenario,
+    review: Review,
+    reminder: Reminder | None,
+) -> bool:
+    """Confirm the unsure readings of ``reminder`` that match the rule the member meant."""
+    rule = next((r for r in member.profile.rules if r.id == review.rule_id), None)
+    if reminder is None or rule is None:
+        return False
+    unsure = [r for r in assistant.readings_of(reminder) if not r.confirmed and r.constraint]
+    world = truth_world(scenario)
+    right = [r for r in unsure if r.constraint and same_rule(r.constraint, rule.constraint, world)]
+    if right:
+        assistant.confirm(right, yes=True)
+    return bool(right)
 
 
 def _approve(assistant: Assistant, dialogue_id: str) -> bool:

@@ -31,7 +31,8 @@ def _objects(world: WorldState, text: str | None) -> frozenset[str]:
     return frozenset(matching(world, text)) if text else frozenset()
 
 
-def _same(cue: Constraint, rule: Constraint, world: WorldState) -> bool:
+def same_rule(cue: Constraint, rule: Constraint, world: WorldState) -> bool:
+    """Whether ``cue`` states the member's ``rule`` (both end-state forms count as one)."""
     cue_end, rule_end = end_state(cue), end_state(rule)
     if cue_end is not None and rule_end is not None:  # after opening / when done: one wish
         return cue_end[0] == rule_end[0] and bool(
@@ -78,10 +79,10 @@ def _misleading(
     if not _objects(world, cue.subject) and not (cue.type == "prefer" and _objects(world, cue.obj)):
         return True  # about nothing in this scene
     own = member.rules_for(scenario.task_id)
-    if any(_same(cue, rule.constraint, world) for rule in own):
+    if any(same_rule(cue, rule.constraint, world) for rule in own):
         return False
     return any(
-        _same(cue, rule.constraint, world)
+        same_rule(cue, rule.constraint, world)
         for other in others
         for rule in other.rules_for(scenario.task_id)
     )
@@ -96,7 +97,7 @@ def rate(
     world = truth_world(scenario)
     truth = relevant_rules(member, scenario)
     structured = [c.constraint for c in cues if c.constraint is not None]
-    covered = {r.id for r in truth for c in structured if _same(c, r.constraint, world)}
+    covered = {r.id for r in truth for c in structured if same_rule(c, r.constraint, world)}
     strangers = [o for o in others if o.name != member.name]
     wrong = sum(1 for c in structured if _misleading(c, member, strangers, scenario, world))
     wrong += sum(1 for c in cues if c.constraint is None)
