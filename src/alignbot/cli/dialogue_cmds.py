@@ -197,13 +197,13 @@ def feedback(
     adapter: AdapterOpt = None,
 ) -> None:
     """Correct the last plan: the feedback is remembered and the task is planned again."""
-    from alignbot.dialogue.session import latest_dialogue
+    from alignbot.dialogue.session import members_dialogue
 
     with open_store(ctx.obj.home) as store:
         assistant = _assistant(
             store, cues, planner, base_url, model, adapter, None, "user", cues_base_url, cues_model
         )
-        dialogue_id = dialogue or latest_dialogue(store, user).id
+        dialogue_id = members_dialogue(store, user, dialogue).id
         turnout = assistant.feedback(dialogue_id, text)
         reminder = turnout.reminder
         if as_json:
@@ -237,11 +237,11 @@ def approve(
     A plan that breaks a household safety rule is never approved; one that breaks the
     member's own rule needs --anyway and is then not kept as a case.
     """
-    from alignbot.dialogue.session import latest_dialogue
+    from alignbot.dialogue.session import members_dialogue
 
     with open_store(ctx.obj.home) as store:
         assistant = make_assistant(store)
-        dialogue_id = dialogue or latest_dialogue(store, user).id
+        dialogue_id = members_dialogue(store, user, dialogue).id
         case = assistant.approve(dialogue_id, anyway=anyway)
         if case is None:
             if as_json:

@@ -423,6 +423,17 @@ def _required(value: str, name: str) -> str:
     return value.strip()
 
 
+def members_dialogue(store: Store, user: str, dialogue_id: str | None) -> Dialogue:
+    """``dialogue_id`` if it is ``user``'s own (else their latest open one): one member can
+    never write feedback or an approval into another member's memory."""
+    if dialogue_id is None:
+        return latest_dialogue(store, user)
+    dialogue = store.dialogue(dialogue_id)
+    if dialogue is None or dialogue.user != user:  # the same answer: ids are not disclosed
+        raise InputError(f"{user} has no dialogue {dialogue_id!r}; see `alignbot history`")
+    return dialogue
+
+
 def latest_dialogue(store: Store, user: str) -> Dialogue:
     dialogue = store.latest_open_dialogue(user)
     if dialogue is None:
@@ -432,4 +443,10 @@ def latest_dialogue(store: Store, user: str) -> Dialogue:
     return dialogue
 
 
-__all__: Sequence[str] = ("Assistant", "AssistantConfig", "Turnout", "latest_dialogue")
+__all__: Sequence[str] = (
+    "Assistant",
+    "AssistantConfig",
+    "Turnout",
+    "latest_dialogue",
+    "members_dialogue",
+)
