@@ -282,7 +282,12 @@ class Assistant:
 
         A plan that breaks a household safety rule is refused (``SafetyError``). One that
         breaks the member's own rule needs ``anyway`` and is then never kept as a case.
+        Everything approval writes is one transaction, and approving an approved dialogue
+        again answers with the case it made (the case id is derived from the dialogue's).
         """
+        done = self.store.dialogue(dialogue_id)
+        if done is not None and done.status == "approved":
+            return self.store.case(_case_id(done.id))
         dialogue = self._open_dialogue(dialogue_id)
         plan = self._last_plan(dialogue.id)
         if not plan:
@@ -296,20 +301,24 @@ class Assistant:
                 "--anyway to accept it (it will not be kept as a case)"
             )
         if broken.member:  # accepted against the member's own rule: nothing to learn from
-            self.store.add_turn(dialogue.id, TurnRole.USER, text="approved anyway", approved=True)
-            self.store.close_dialogue(dialogue.id, "approved", plan)
+            with self.store.transaction():
+                self.store.add_turn(
+                    dialogue.id, TurnRole.USER, text="approved anyway", approved=True
+                )
+                self.store.close_dialogue(dialogue.id, "approved", plan)
             return None
-        self.store.add_turn(dialogue.id, TurnRole.USER, text="approved", approved=True)
-        self._update_cases(dialogue, success=True)
         case = self.retriever.new_case(
-            new_id("c"),
+            _case_id(dialogue.id),
             dialogue.user,
             dialogue.task,
             plan,
             scene=dialogue.scene.scene if dialogue.scene else None,
         )
-        self.store.add_case(case)
-        self.store.close_dialogue(dialogue.id, "approved", plan)
+        with self.store.transaction():  # a kill midway leaves all of it or none of it
+            self.store.add_turn(dialogue.id, TurnRole.USER, text="approved", approved=True)
+            self._update_cases(dialogue, success=True)
+            self.store.add_case(case)
+            self.store.close_dialogue(dialogue.id, "approved", plan)
         if self._index is not None:  # keep the live index in step instead of rebuilding it
             self._index.add(case)
             self._index_revision = self.store.case_revision()
@@ -415,6 +424,11 @@ class Assistant:
         if dialogue.status != "open":
             raise InputError(f"dialogue {dialogue_id} is already {dialogue.status}")
         return dialogue
+
+
+def _case_id(dialogue_id: str) -> str:
+    """The case an approved dialogue makes: one per dialogue, so approval is idempotent."""
+    return "c-" + dialogue_id.split("-", 1)[-1]
 
 
 def _required(value: str, name: str) -> str:
