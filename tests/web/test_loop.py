@@ -54,7 +54,7 @@ def test_plan_feedback_approve_then_the_case_is_retrieved(client: TestClient) ->
     assert case["id"] in [c["id"] for c in again.json()["cases"]]
     assert drinks(again.json()) == ["sugar-free cola"]
     twice = client.post("/api/approve", headers=headers, json={"dialogue": plan["dialogue"]})
-    assert twice.status_code == 400 and "already approved" in twice.json()["detail"]
+    assert twice.status_code == 200 and twice.json()["case"]["id"] == case["id"]  # idempotent
 
 
 def test_one_members_feedback_does_not_shape_anothers_plan(client_for) -> None:  # type: ignore[no-untyped-def]
