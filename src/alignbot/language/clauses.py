@@ -29,7 +29,8 @@ _TIME = (
     r"(?:it'?s|it is) (?:late|after \d{1,2} ?(?:am|pm)?|past \d{1,2})"
 )
 _PRESENCE = (
-    r"(?:when|if|while|whenever) (?:we have |there are |there is )?(?:guests|visitors|company|"
+    r"(?:when|if|while|whenever) (?:we have |we'?ve got |we'?ve |we have got |there are |there'?s |"
+    r"there is )?(?:guests|visitors|company|"
     r"friends|the (?:kids|children|grandkids|baby)|my \w+|grandma|grandpa|\w+'s kids)"
     r"(?: (?:are|is|come|comes|visit|visits|stay|stays|over|here|around|home|in|staying|visiting)"
     r"| (?:are|is) (?:over|here|around|home|visiting|staying))*"

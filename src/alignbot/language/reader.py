@@ -28,10 +28,12 @@ from alignbot.language.clauses import (
     relation,
     without_condition,
 )
+from alignbot.language.contrast import contrasted, harm_rule
 from alignbot.language.corpus import DO_TYPES, DONT_TYPES
 from alignbot.language.encoder import shared_encoder
 from alignbot.language.features import featurize
 from alignbot.language.heads import NONE, Heads, Prediction
+from alignbot.language.polarity import stated_polarity
 from alignbot.reminders.base import Interpretation
 from alignbot.reminders.lexicon import KNOWN_NOUNS
 from alignbot.reminders.offline import OfflineInterpreter, clean_text
@@ -40,6 +42,9 @@ from alignbot.types import Constraint, ReminderKind, Scene
 
 log = logging.getLogger(__name__)
 CONFIDENT = 0.6  # at or above: enforced at once; below: stored, shown, asked back
+UNSURE = 0.45  # the most an asked-back reading may have: below CONFIDENT and any scorer's 0.5
+HEAD_HEARS_DONT = 0.6  # polarity head's p(dont) that makes a wish unspoken in words a don't
+CONTRAST_TRUST = 0.9  # a contrast's rule is read from the wish's words: a little less sure
 GRAMMAR_VOUCHES = 0.5  # share of the heads' doubt removed when the grammar reads the same type
 TRAINED = Path(__file__).parent / "trained"
 _SAFE_CHANGES = {  # grammar's type -> types the heads may turn it into, keeping its spans
@@ -54,6 +59,7 @@ _NEGATOR = (
     r"\b(?:never|don'?t|dont|do not|no|nothing|not|without|must not|shouldn'?t|hands off|"
     r"keep off|stay away from)\b"
 )
+_NEGATOR_RE = re.compile(_NEGATOR, re.IGNORECASE)
 _NOT_NEGATING = re.compile(r"\b(?:don'?t|do not|never) (?:forget|leave\b.*\bout)", re.IGNORECASE)
 _PRONOUNS = frozenset({"it", "them", "that", "this", "there", "one", "those", "these"})
 _REPORT = re.compile(r"^(?:you|u) (?:\w+ )?(?:tried|put|gave|brought|left|forgot|used|handed)\b")
@@ -102,10 +108,36 @@ class LanguageInterpreter:
             ]
             several = _several(parts, spans)
             if len(several) >= 2:
-                first = several[0]
-                confidence = min(r.confidence for r in several)
-                return first.model_copy(update={"readings": several, "confidence": confidence})
-        return whole
+                return self._together(several, text, user, scene)
+        return self._together([whole], text, user, scene)
+
+    def _together(
+        self, readings: list[Interpretation], text: str, user: str, scene: Scene | None
+    ) -> Interpretation:
+        """The readings of one sentence, with the rule each contrast adds ("..., not the X")."""
+        found = [c for r in readings if (c := r.constraint) is not None]
+        extra = []
+        for reading in readings:
+            c = reading.constraint
+            added = contrasted(text, c) if c is not None else None
+            if added is None or any(_same_rule(added, f) for f in found):
+                continue
+            added = added.model_copy(update={"condition": c.condition if c else None})
+            found.append(added)
+            made = realize(added, user, reading.kind, scene)
+            extra.append(
+                Interpretation(
+                    kind=reading.kind,
+                    cue=made or clean_text(text),
+                    constraint=added,
+                    confidence=round(reading.confidence * CONTRAST_TRUST, 4),
+                )
+            )
+        every = [*readings, *extra]
+        if len(every) == 1:
+            return every[0]
+        confidence = min(r.confidence for r in every)
+        return every[0].model_copy(update={"readings": every, "confidence": confidence})
 
     def explain(self, text: str, *, user: str, task: str | None = None) -> dict[str, Any]:
         """The readings, and per span what the heads and the grammar said (for debugging)."""
@@ -191,6 +223,10 @@ class LanguageInterpreter:
         return cue
 
 
+def _same_rule(a: Constraint, b: Constraint) -> bool:
+    return (a.type, a.subject, a.obj) == (b.type, b.subject, b.obj)
+
+
 def _fallback(guess: Interpretation, p: dict[str, Prediction], text: str) -> Interpretation:
     """When the grammar finds no rule but the heads are sure of a "don't", the negated known
     noun is its subject; the reading is marked down so that it is asked back."""
@@ -237,13 +273,18 @@ def _negated(subject: str, text: str) -> bool:
 def _reconcile(c: Constraint, p: dict[str, Prediction], text: str) -> tuple[Constraint, float]:
     """The constraint the heads and the grammar settle on, and how sure that reading is."""
     c = c.model_copy(update={"subject": clean_subject(c.subject)})
+    harm = harm_rule(text)
+    if harm is not None and c.type in _TO_DONT:  # "X cracks if it goes on Y" is no wish for X
+        c = harm
+    stated: str | None = stated_polarity(text, c.subject, c.obj)
+    negated = stated == "dont" or (stated is None and _negated(c.subject, text))
     head = p["type"]
     if head.label == c.type:  # two readers agree: the grammar vouches for part of the doubt
         confidence = 1.0 - (1.0 - head.probability) * (1.0 - GRAMMAR_VOUCHES)
     elif (
         head.label in _SAFE_CHANGES.get(c.type, set())
         and head.probability >= 0.5
-        and (head.label not in DONT_TYPES or _negated(c.subject, text))
+        and (head.label not in DONT_TYPES or negated)
     ):
         c = _retype(c, head.label)
         confidence = 0.85 * head.probability
@@ -251,14 +292,32 @@ def _reconcile(c: Constraint, p: dict[str, Prediction], text: str) -> tuple[Cons
         confidence = head.p(c.type)
     if {c.subject, c.obj} & _PRONOUNS:  # the grammar could not tell what "it" is
         confidence *= 0.4
-    dont = p["polarity"].p("dont")
-    negated = _negated(c.subject, text)
-    # turn a "do" into a "don't" only where a negator governs the subject in the words
-    if c.type in _TO_DONT and negated and dont >= 0.5:
-        c = _retype(c, _TO_DONT[c.type])  # the safe direction: read a "don't" as a don't
-        confidence = 0.85 * dont
-    elif c.type in DO_TYPES and (dont > 0.5 or negated):
+    if not negated and stated is None and _NEGATOR_RE.search(text):
+        stated = "unsaid"  # a negator in the sentence, about no word of the reading
+    return _polarity(c, confidence, p["polarity"].p("dont"), stated, negated)
+
+
+def _polarity(
+    c: Constraint, confidence: float, dont: float, stated: str | None, negated: bool
+) -> tuple[Constraint, float]:
+    """Settle the direction of a prefer/place or avoid/keep_apart reading from the words and
+    the polarity head together. The words decide when they say it; when the two disagree, or
+    the words are silent and the head hears a "don't", the reading is the safe one (a don't)
+    and is asked back, never enforced as a wish."""
+    if c.type in _TO_DONT:
+        if negated:
+            agreed = dont >= 0.5
+            c = _retype(c, _TO_DONT[c.type])
+            return c, 0.85 * dont if agreed else min(confidence, UNSURE)
+        if dont >= HEAD_HEARS_DONT and stated == "unsaid":
+            return _retype(c, _TO_DONT[c.type]), min(0.85 * dont, UNSURE)
+        if dont >= 0.5:  # the words wish for it, the head hears a don't: ask
+            return c, min(confidence * (1.0 - dont), UNSURE)
+        return c, confidence
+    if c.type in DO_TYPES and (dont > 0.5 or negated):
         confidence *= min(1.0 - dont, 0.5) if negated else 1.0 - dont
+    elif c.type in DONT_TYPES and stated == "do" and dont < 0.5:
+        confidence = min(confidence, UNSURE)  # the words and the head both read a wish
     elif c.type in DONT_TYPES and dont < 0.5:
         confidence *= max(dont, 0.3)
     return c, confidence
