@@ -61,6 +61,7 @@ _CONTAINERS = {
     "organizer",
     "holder",
     "tray",
+    "hamper",
 }
 _SURFACES = {
     "table",
@@ -90,6 +91,7 @@ _SURFACES = {
     "floor",
     "bed",
     "cabinet",
+    "rail",
 }
 _OPENABLE = {
     "fridge",
@@ -174,6 +176,7 @@ _FIXED = {
     "hob",
     "stool",
     "rack",
+    "rail",
 }
 _FILLABLE = {"pot", "pan", "saucepan", "kettle", "cup", "mug", "glass", "bottle", "jar", "bucket"}
 _CUTTABLE_CATEGORIES = {"fruit", "fruits", "vegetable", "vegetables", "food", "bread", "produce"}
@@ -208,8 +211,23 @@ _CUTTABLE_NOUNS = {
 }
 
 
+# categories of things that stay put and hold others: a name the lists lack is looked up
+_FIXTURE_CATEGORIES = {"furniture", "appliance", "appliances", "fixture", "fixtures"}
+_CONTAINER_CATEGORIES = {"container", "containers", "storage"}
+_PORTABLE = {"kettle"}  # an appliance that is carried (to the tap, to fill it)
+# "the cupboard under the sink": the head noun comes before the words that say where it is
+_LOCATING = {"under", "by", "near", "beside", "behind", "next", "above", "below", "at", "in", "on"}
+
+
 def words_of(text: str) -> list[str]:
     return re.findall(r"[a-z]+", text.lower())
+
+
+def known_nouns() -> frozenset[str]:
+    """Every head noun the lists give affordances to (the table of ``known_nouns``)."""
+    return frozenset().union(
+        _CONTAINERS, _SURFACES, _OPENABLE, _SWITCHABLE, _HEATERS, _FAUCETS, _FIXED, _FILLABLE
+    )
 
 
 @dataclass(frozen=True)
@@ -222,7 +240,22 @@ class Affordances:
 
 def _head_nouns(name: str) -> list[str]:
     """The name's words, last first: in "coffee machine" the head is "machine"."""
-    return list(reversed(words_of(name)))
+    words = words_of(name)
+    for i, word in enumerate(words):
+        if i and word in _LOCATING:
+            words = words[:i]
+            break
+    return list(reversed(words))
+
+
+def _head(obj: SceneObject, words: list[str], category: str) -> str:
+    """The head noun, or for a fixture named outside the lists the known noun it means."""
+    head = words[0] if words else ""
+    if head in known_nouns() or category not in _FIXTURE_CATEGORIES | _CONTAINER_CATEGORIES:
+        return head
+    from alignbot.domain.known_nouns import nearest_known_noun
+
+    return nearest_known_noun(obj.name) or head
 
 
 def infer_affordances(obj: SceneObject, implicit_place: bool = False) -> Affordances:
@@ -233,10 +266,10 @@ def infer_affordances(obj: SceneObject, implicit_place: bool = False) -> Afforda
     if implicit_place:
         return Affordances(frozenset({"surface"}))
     words = _head_nouns(obj.name)
-    head = words[0] if words else ""
     category = (obj.category or "").lower()
+    head = _head(obj, words, category)
     flags: set[str] = set()
-    if head in _CONTAINERS:
+    if head in _CONTAINERS or category in _CONTAINER_CATEGORIES:
         flags.add("container")
     if head in _SURFACES or (head in _CONTAINERS and head in {"tray", "board"}):
         flags.add("surface")
@@ -257,6 +290,7 @@ def infer_affordances(obj: SceneObject, implicit_place: bool = False) -> Afforda
         flags.add("fillable")
     if head in _CUTTABLE_NOUNS or category in _CUTTABLE_CATEGORIES:
         flags.add("cuttable")
-    if head not in _FIXED and category not in {"appliance", "furniture"}:
+    fixed = head in _FIXED or category in _FIXTURE_CATEGORIES
+    if not fixed or head in _PORTABLE:
         flags.add("movable")
     return Affordances(frozenset(flags))

@@ -129,6 +129,11 @@ def _relation(obj: SceneObject) -> tuple[str, str] | None:
     return (str(relation) if relation in ("in", "on") else ""), where
 
 
+def _identity_of(obj: SceneObject) -> list[str]:
+    identity = (obj.model_extra or {}).get("identity")
+    return [identity] if isinstance(identity, str) else []
+
+
 def world_from_scene(scene: Scene) -> WorldState:
     """Build the initial state; locations that are not scene objects become implicit places."""
     objects: dict[str, WorldObject] = {}
@@ -138,7 +143,10 @@ def world_from_scene(scene: Scene) -> WorldState:
             category=(obj.category or "").lower(),
             affordances=infer_affordances(obj),
             attributes=dict(obj.attributes),
-            tokens=frozenset(object_tokens(obj.name, obj.category, obj.attributes)),
+            # what the scene says a thing really is names it too ("the drain unblocker")
+            tokens=frozenset(
+                object_tokens(obj.name, obj.category, obj.attributes, _identity_of(obj))
+            ),
         )
     state = WorldState(objects=objects)
     lower_names = {name.lower(): name for name in objects}

@@ -34,7 +34,7 @@ CLEAR_MARGIN = 0.04  # over the best other object (unless they share a category)
 FUZZY_CUTOFF = 70.0  # rapidfuzz ratio for a misspelt word (real English words are never fixed)
 _DETERMINER = re.compile(
     r"^(?:(?:a|an|the|some|any|my|our|your|this|that|these|those|all(?: of)? the|all|every|each|"
-    r"both|another|one|a few|a couple of)\s+)+"
+    r"both|another|one|a few|a couple of|something|anything)\s+)+"
     r"(?:(?:slice|piece|cup|glass|bottle|can|mug|bit|bowl|plate|packet|pack|box|bag) of\s+)?"
 )
 

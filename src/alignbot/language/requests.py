@@ -40,6 +40,8 @@ _GENERIC_WANTS = _wordset(
     "a an some something drink drinks beverage snack snacks bite to eat food sip refreshment "
     "nibble treat coffee cup of me do make have could i with get toast water boiling hot nice"
 )
+# how a drink or snack is wanted, naming none: "a cold one", "something fizzy"
+_QUALITIES = _wordset("cold cool chilled fizzy one ones little wet refreshing")
 # "a glass of wine": the wine is asked for, not the glass
 _CONTAINER_OF = re.compile(
     r"\b(?:glass|cup|mug|can|bottle|tin|carton|slice|piece|bowl|plate) of\b ?"
@@ -218,12 +220,13 @@ class RequestReader:
         # shapes whose words need not name a thing here ("do me a coffee", "I'm parched")
         optional = intent in _NO_OBJECT_NEEDED
         for item in items:
-            if (item and item[-1] in PRONOUNS) or (len(item) == 1 and item[0] in PRONOUNS):
+            rest = _content_words(item, first=item is items[0])
+            if optional and set(rest) <= _GENERIC_WANTS | _QUALITIES:
+                continue  # "a bite to eat", "a cold one": the shape says what is wanted
+            if item[-1] in PRONOUNS and set(rest) <= PRONOUNS:
                 found.append(Grounding(phrase="it", text="it", how="pronoun", sure=True))
                 continue
             movable = intent in ("give", "put", "put_away", "throw_away")
-            if optional and set(item) <= _GENERIC_WANTS:
-                continue  # "a bite to eat", "something to drink": the shape says it
             # "I'm starving": without a determiner no phrase names a thing to look for
             semantic = not optional or bool(set(item) & _DETERMINERS)
             grounding = self._span(item, movable=movable, first=not found, semantic=semantic)
@@ -365,6 +368,12 @@ def _with_determiner(words: list[str], start: int, grounding: Grounding) -> Grou
             grounding.text = f"{det} {grounding.text}"
             grounding.phrase = f"{det} {grounding.phrase}"
     return grounding
+
+
+def _content_words(item: list[str], first: bool) -> list[str]:
+    """The words of an item past its verb, people, determiners and filler."""
+    skip = 1 if first and len(item) > 1 and _is_verb(item[0]) else 0
+    return [w for w in item[skip:] if w not in _LEADING | _DETERMINERS | _FILLER | _PEOPLE]
 
 
 def _object_words(words: list[str], first: bool) -> list[str]:

@@ -90,6 +90,7 @@ VERBS = {
     "pick",
     "throw",
     "childproof",
+    "pour",
 }
 GENERIC = {"thing", "item", "stuff", "everything", "object", "belonging", "tool", "all"}
 PARTICLES = ("away", "back", "up", "together", "out", "down", "over", "there", "too", "again")

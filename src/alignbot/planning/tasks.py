@@ -165,6 +165,14 @@ def default_home(world: WorldState, name: str) -> str | None:
             best = (company, place)
     if best is not None:
         return best[1]
+    # a thing already shut away in a container is put away: it stays
+    where = world.location.get(name)
+    if (
+        where is not None
+        and where[0] == "in"
+        and "heater" not in world.objects[where[1]].affordances
+    ):
+        return where[1]
     # else a plain receptacle (bowl, basket, box), not a pot or a cup
     receptacles = sorted(
         p
@@ -188,18 +196,32 @@ def _wanted_as_request(thing: str) -> str:
 
 
 def _give(r: _Reader, m: re.Match[str]) -> None:
+    _serve(r, m.group("obj"), m.group("place"))
+
+
+def _serve(r: _Reader, obj: str, place: str | None) -> None:
     # with no table or counter in the room, it is handed over: held at the end
-    hand_over = not m.group("place") and not r.has_serving_place()
-    where = None if hand_over else r.serve_place(m.group("place"))
+    hand_over = not place and not r.has_serving_place()
+    where = None if hand_over else r.serve_place(place)
     if where is None and not hand_over:
         return
-    for query in r.objects(m.group("obj")):
+    for query in r.objects(obj):
         if not (query.quantifier == "the" and not names_a_category(r.world, query.text)):
             query = ObjectQuery(text=query.text, quantifier="any", movable=True)
         if where is None:
             r.add("held", query)
         else:
             r.add("at", query, where)
+
+
+def _take_out(r: _Reader, m: re.Match[str]) -> None:
+    """ "take the milk out (of the fridge)": fetched, as with "get me the milk"."""
+    _serve(r, m.group("obj"), None)
+
+
+def _pour(r: _Reader, m: re.Match[str]) -> None:
+    """ "pour me a glass (of it)": the drink named, else the thing just named, is served."""
+    _serve(r, m.group("obj") or ("it" if r.last_object else "a drink"), None)
 
 
 def _put(r: _Reader, m: re.Match[str]) -> None:
@@ -213,7 +235,8 @@ def _put(r: _Reader, m: re.Match[str]) -> None:
 def _put_away(r: _Reader, m: re.Match[str]) -> None:
     phrase = (m.group("obj") or "").strip() or "things"
     surface = resolve_place(r.world, phrase)
-    if surface is not None:
+    things = candidates(r.world, ObjectQuery(text=read_phrase(phrase, r.world).text, movable=True))
+    if surface is not None and not things:  # "the toys" are toys, not the toy box
         phrase = f"things on {surface}"  # "tidy up the table": what is on it
     names: list[str] = []
     for query in r.objects(phrase, collective=True):
@@ -324,7 +347,18 @@ _CLAUSES: list[tuple[re.Pattern[str], Callable[[_Reader, re.Match[str]], None]]]
         ),
         _put,
     ),
-    (re.compile(r"^(?:pick up|grab|take|lift)\s+" + _OBJ + r"$"), _mention),
+    (
+        re.compile(r"^(?:take|get|fetch|grab)\s+" + _OBJ + r"\s+out(?:\s+of\s+.+)?$"),
+        _take_out,
+    ),
+    (
+        re.compile(
+            r"^pour(?: me| us)?(?: a| another| some)?(?: glass| cup| mug| drink| one)?"
+            r"(?: of (?P<obj>.+))?$"
+        ),
+        _pour,
+    ),
+    (re.compile(r"^(?:pick up|grab|take|lift)\s+(?!(?:me|us)\b)" + _OBJ + r"$"), _mention),
     (
         re.compile(r"^(?:secure|childproof|make)\b.*\b(?:safe|secure|childproof)\b.*$|^secure$"),
         _secure,
