@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import re
 
+from alignbot.reminders.lexicon import KNOWN_NOUNS
+from alignbot.reminders.morph import singular_word
 from alignbot.types import Constraint
 
 _NP = r"(?P<np>[a-z][\w'-]*(?:\s+[a-z][\w'-]*){0,4}?)"
@@ -67,6 +69,8 @@ def _complete(np: str, wished: str) -> str:
     np = np.strip().lower()
     if _ONES.search(np):
         np = _ONES.sub(_head(wished), np).strip()
+    elif len(np.split()) == 1 and singular_word(np) not in KNOWN_NOUNS:
+        np = f"{np} {_head(wished)}"  # "rather than the regular" (lemonade)
     return np
 
 

@@ -28,12 +28,14 @@ from alignbot.language.clauses import (
     relation,
     without_condition,
 )
+from alignbot.language.confidence import trust
 from alignbot.language.contrast import contrasted, harm_rule
 from alignbot.language.corpus import DO_TYPES, DONT_TYPES
 from alignbot.language.encoder import shared_encoder
 from alignbot.language.features import featurize
 from alignbot.language.heads import NONE, Heads, Prediction
 from alignbot.language.polarity import stated_polarity
+from alignbot.language.slots import described_first, recipient, trim
 from alignbot.reminders.base import Interpretation
 from alignbot.reminders.lexicon import KNOWN_NOUNS
 from alignbot.reminders.offline import OfflineInterpreter, clean_text
@@ -194,7 +196,8 @@ class LanguageInterpreter:
         constraint, confidence = _reconcile(guess.constraint, p, span.text)
         if fallback:  # a span the grammar did not vouch for: ask before enforcing
             confidence *= 0.6
-        constraint = _details(constraint, p, span.text)
+        constraint = _details(constraint, p, span.text, user)
+        confidence *= trust(constraint, p, span.text)
         if p["condition"].p("yes") > 0.5 and not (constraint.condition or constraint.scope):
             confidence *= max(0.5, 1.0 - p["condition"].p("yes"))  # a limit we did not find
         cue = self._cue(constraint, guess, user, kind, scene, span.text)
@@ -272,7 +275,7 @@ def _negated(subject: str, text: str) -> bool:
 
 def _reconcile(c: Constraint, p: dict[str, Prediction], text: str) -> tuple[Constraint, float]:
     """The constraint the heads and the grammar settle on, and how sure that reading is."""
-    c = c.model_copy(update={"subject": clean_subject(c.subject)})
+    c = c.model_copy(update={"subject": trim(clean_subject(c.subject))})
     harm = harm_rule(text)
     if harm is not None and c.type in _TO_DONT:  # "X cracks if it goes on Y" is no wish for X
         c = harm
@@ -334,9 +337,10 @@ def _retype(c: Constraint, new_type: str) -> Constraint:
     return c.model_copy(update=update)
 
 
-def _details(c: Constraint, p: dict[str, Prediction], text: str) -> Constraint:
+def _details(c: Constraint, p: dict[str, Prediction], text: str, user: str) -> Constraint:
     strength = p["strength"]
     update: dict[str, object] = {
+        "obj": c.obj or (recipient(text, user) if c.type == "avoid" else None),
         "condition": condition(text),
         "strength": strength.label
         if strength.label != NONE and strength.probability > 0.5
@@ -344,6 +348,8 @@ def _details(c: Constraint, p: dict[str, Prediction], text: str) -> Constraint:
     }
     if c.type in {"place", "keep_apart"}:
         update["relation"] = relation(text, c.obj)
+    if c.type == "identify":
+        update["subject"], update["obj"] = described_first(c.subject, c.obj)
     return c.model_copy(update=update)
 
 
