@@ -214,7 +214,8 @@ _CUTTABLE_NOUNS = {
 # categories of things that stay put and hold others: a name the lists lack is looked up
 _FIXTURE_CATEGORIES = {"furniture", "appliance", "appliances", "fixture", "fixtures"}
 _CONTAINER_CATEGORIES = {"container", "containers", "storage"}
-_PORTABLE = {"kettle"}  # an appliance that is carried (to the tap, to fill it)
+# appliances that are carried: a kettle to the tap, a lamp to another table
+_PORTABLE = {"kettle", "lamp"}
 # "the cupboard under the sink": the head noun comes before the words that say where it is
 _LOCATING = {"under", "by", "near", "beside", "behind", "next", "above", "below", "at", "in", "on"}
 

@@ -105,6 +105,7 @@ class Grounder:
         self._vocabulary = sorted(set().union(*(world.tokens_of(n) for n in world.objects)))
         self._labels: tuple[list[str], Any] | None = None
         self._known = sorted(set(self._vocabulary) | set(synonyms()))
+        self._joined = {re.sub(r"[\s-]+", "", n.lower()): n for n in world.objects}
 
     def matches(self, core: str, movable: bool = False) -> list[str]:
         if not core.strip():
@@ -138,6 +139,9 @@ class Grounder:
         swapped = [table.get(w, table.get(singular(w), (w,)))[0] for w in words]
         if len(words) > 1 and swapped != words:  # "diet coke" -> "sugar-free cola"
             options.append(("synonym", " ".join(swapped)))
+        joined = self._joined.get(re.sub(r"[\s-]+", "", core))
+        if joined is not None:  # "nightlight" is the night light, "book shelf" the bookshelf
+            options.append(("fuzzy", joined))
         fixed = self._fix_typos(words)
         if fixed != words:
             options.append(("fuzzy", " ".join(fixed)))
@@ -152,21 +156,28 @@ class Grounder:
         english = english_words()
         fixed = []
         for word in words:
-            if (
-                len(word) < 4
-                or singular(word) in known
-                or not tokens(word)
-                or word in english
-                or word in synonyms()
-            ):
+            if len(word) < 4 or singular(word) in known or not tokens(word) or word in synonyms():
                 fixed.append(word)
                 continue
-            # the scene's words and the everyday words ("cuboard" is a cupboard, not a board)
-            best = process.extractOne(
-                singular(word), self._known, scorer=fuzz.ratio, score_cutoff=FUZZY_CUTOFF
-            )
-            fixed.append(best[0] if best else word)
+            best = None
+            if word not in english:
+                # the scene's words and the everyday words ("cuboard" is a cupboard, not a board)
+                best = process.extractOne(
+                    singular(word), self._known, scorer=fuzz.ratio, score_cutoff=FUZZY_CUTOFF
+                )
+            fixed.append(best[0] if best else self._expand(word))
         return fixed
+
+    def _expand(self, word: str) -> str:
+        """A clipped word ("dino", "choc") that starts exactly one of the scene's words; not
+        the first half of a compound ("book" is no bookshelf)."""
+        english = english_words()
+        longer = [
+            w
+            for w in self._vocabulary
+            if w.startswith(word) and len(w) > len(word) + 1 and w[len(word) :] not in english
+        ]
+        return longer[0] if len(longer) == 1 else word
 
     def _semantic(self, phrase: str, det: str, core: str, movable: bool) -> Grounding:
         encoder = self._encoder_or_none()

@@ -24,8 +24,9 @@ _POLITE = re.compile(
 )
 # wanting something is asking for it: "I'd like a coffee" = "make/bring me a coffee"
 _WANT = re.compile(
-    r"^(?:i(?:'d| would) (?:like|love)|i want|i need|i could use|i'll have|"
-    r"can i (?:have|get)|may i have|get me)\s+(?P<thing>.+)$"
+    r"^(?:i(?:'d| would) (?:like|love|kill for|murder)|i want|i need|i could use|i'll have|"
+    r"(?:i )?(?:could|would) do with|(?:i )?fancy|i'm after|i'm craving|i'm dying for|"
+    r"(?:can|could) i (?:have|get|grab)|may i have|get me)\s+(?P<thing>.+)$"
 )
 VERBS = {
     "put",
@@ -91,12 +92,13 @@ VERBS = {
     "throw",
     "childproof",
     "pour",
+    "lay",
 }
 GENERIC = {"thing", "item", "stuff", "everything", "object", "belonging", "tool", "all"}
 PARTICLES = ("away", "back", "up", "together", "out", "down", "over", "there", "too", "again")
 _ANY = ("a ", "an ", "some ", "something ", "any ", "one ", "another ")
 _ALL = ("all the ", "all of the ", "all ", "every ", "each ", "both ")
-_DETERMINERS = re.compile(r"^(?:the|my|our|your|this|that|these|those)\s+")
+_DETERMINERS = re.compile(r"^(?:the|my|our|your|his|her|their|this|that|these|those)\s+")
 _WHERE = re.compile(
     r"^(?P<what>.+?)\s+(?:from|on|off|in|inside|at|near|by)\s+(?:the\s+)?"
     r"(?P<where>.+)$"
@@ -111,6 +113,7 @@ _TEXT_SPEAK = {
     "plz": "please",
     "teh": "the",
     "gimme": "give me",
+    "n": "and",  # "the cheese n bread"
     "lemme": "let me",
     "wanna": "want to",
     "gonna": "going to",
@@ -145,8 +148,26 @@ def clauses(text: str) -> list[str]:
         for piece in pieces:
             piece = _POLITE.sub("", piece.strip()).strip(" ,")
             if piece:
-                found.append(piece)
+                found += _ungapped(piece)
     return found
+
+
+# "put the mug on the table and a teaspoon in it": the second placement shares the verb
+_GAPPED = re.compile(
+    r"^(?P<verb>\w+) (?P<first>.+? (?:in|into|on|onto|inside) .+?) and "
+    r"(?P<second>(?:a|an|the|some|my|his|her|your) .+? (?:in|into|on|onto|inside) .+)$"
+)
+
+
+def _ungapped(clause: str) -> list[str]:
+    match = _GAPPED.match(clause)
+    if match is None or match.group("verb") not in _PLACING:
+        return [clause]
+    verb = match.group("verb")
+    return [f"{verb} {match.group('first')}", f"{verb} {match.group('second')}"]
+
+
+_PLACING = {"put", "place", "set", "move", "pop", "stick", "leave", "lay", "drop", "store"}
 
 
 _NOT_A_NOUN_PHRASE = {
@@ -222,6 +243,18 @@ def is_context(clause: str) -> bool:
     return first not in VERBS and not _WANT.match(clause)
 
 
+# someone else wanting something is asking for it to be handed over: "sam wants his teddy"
+_OTHER_WANTS = re.compile(
+    r"^(?!(?:i|we|you|it|that|this|there|what|who)\b)(?P<who>[a-z]+) (?:wants|needs|would like|"
+    r"is asking for|asked for) (?P<thing>(?!to\b).+)$"
+)
+
+
+def wanted_by_other(clause: str) -> str | None:
+    match = _OTHER_WANTS.match(clause)
+    return match.group("thing") if match else None
+
+
 def wanted_thing(clause: str) -> str | None:
     match = _WANT.match(clause)
     return match.group("thing") if match else None
@@ -293,7 +326,8 @@ def generic_items(phrase: Phrase, world: WorldState, exclude: str | None) -> lis
     qualities = set(tokens(" ".join(words[:-1])))
     found = []
     for name, obj in world.objects.items():
-        if "movable" not in obj.affordances or name == exclude:
+        # a lamp can be carried, but tidying does not put appliances away
+        if "movable" not in obj.affordances or "switchable" in obj.affordances or name == exclude:
             continue
         if phrase.source is not None and world.place_of(name) != phrase.source:
             continue

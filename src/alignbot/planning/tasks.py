@@ -27,6 +27,7 @@ from alignbot.language.requests import (
     offers,
     trim,
 )
+from alignbot.planning.mentions import PRONOUNS, Mentions
 from alignbot.planning.phrases import (
     clauses,
     generic_items,
@@ -37,6 +38,7 @@ from alignbot.planning.phrases import (
     resolve_place,
     strip_particles,
     to_query,
+    wanted_by_other,
     wanted_thing,
 )
 
@@ -70,17 +72,29 @@ class _Reader:
         self.placement = placement
         self.literals: list[GoalLiteral] = []
         self.problems: list[str] = []
-        self.last_object: str | None = None
+        self.mentions = Mentions(world)
+        self.picked: ObjectQuery | None = None  # "pick up X", held if nothing else is asked
+        self.tentative: list[GoalLiteral] = []  # "take the milk out": a goal unless placed later
         self.securing = False  # "make it safe", "lock away": stored things are shut in
 
     # -- object phrases --------------------------------------------------------------------
+    @property
+    def last_object(self) -> str | None:
+        return self.mentions.last
+
     def objects(
-        self, text: str, exclude: str | None = None, collective: bool = False, movable: bool = True
+        self,
+        text: str,
+        exclude: str | None = None,
+        collective: bool = False,
+        movable: bool = True,
+        needs: frozenset[str] = frozenset(),
     ) -> list[ObjectQuery]:
-        """Queries for an object phrase; ``collective``: a category word means all of them."""
+        """Queries for an object phrase; ``collective``: a category word means all of them;
+        ``needs``: what the verb asks of a thing "it" may stand for (shut it: openable)."""
         text = strip_particles(text.strip())
-        if text in ("it", "them", "that", "this", "those", "these") and self.last_object:
-            return [ObjectQuery(text=self.last_object)]
+        if text in PRONOUNS and self.mentions.last:
+            return [ObjectQuery(text=t) for t in self.mentions.referent(text, needs)]
         queries: list[ObjectQuery] = []
         for item in _items(text):
             phrase = read_phrase(item, self.world)
@@ -105,12 +119,16 @@ class _Reader:
                 ]
             else:
                 queries.append(query)
-        if queries:
-            self.last_object = queries[-1].text
+        self.mentions.objects([q.text for q in queries])
         return queries
 
     def place(self, text: str) -> ObjectQuery:
+        text = strip_particles(text.strip())
+        if text in PRONOUNS and self.mentions.last:  # "and a teaspoon in it"
+            holds = frozenset({"container", "surface"})
+            return ObjectQuery(text=self.mentions.referent(text, holds)[0])
         phrase = read_phrase(text, self.world)
+        self.mentions.place(phrase.text)
         quantifier = "any" if phrase.quantifier == "all" else phrase.quantifier
         return ObjectQuery(text=phrase.text, quantifier=quantifier)
 
@@ -141,6 +159,8 @@ class _Reader:
         thing = wanted_thing(text)
         if thing is not None:
             text = _wanted_as_request(thing)
+        elif (thing := wanted_by_other(text)) is not None:
+            text = f"give him {thing}"  # "sam wants his teddy": handed to sam
         for pattern, handler in _CLAUSES:
             match = pattern.match(text)
             if match:
@@ -196,12 +216,18 @@ def _wanted_as_request(thing: str) -> str:
 
 
 def _give(r: _Reader, m: re.Match[str]) -> None:
-    _serve(r, m.group("obj"), m.group("place"))
+    place = m.group("place")
+    # given to someone else ("give him his teddy", "take it to sam"): handed over, held
+    other = m.group("who") in _OTHERS or (place or "").strip() in _OTHERS
+    _serve(r, m.group("obj"), None if other else place, hand_over=other)
 
 
-def _serve(r: _Reader, obj: str, place: str | None) -> None:
+_OTHERS = ("him", "her", "them")
+
+
+def _serve(r: _Reader, obj: str, place: str | None, hand_over: bool = False) -> None:
     # with no table or counter in the room, it is handed over: held at the end
-    hand_over = not place and not r.has_serving_place()
+    hand_over = hand_over or (not place and not r.has_serving_place())
     where = None if hand_over else r.serve_place(place)
     if where is None and not hand_over:
         return
@@ -215,8 +241,11 @@ def _serve(r: _Reader, obj: str, place: str | None) -> None:
 
 
 def _take_out(r: _Reader, m: re.Match[str]) -> None:
-    """ "take the milk out (of the fridge)": fetched, as with "get me the milk"."""
+    """ "take the milk out (of the fridge)": fetched, as with "get me the milk", unless a later
+    clause says where it goes ("... and put it on the bed")."""
+    mark = len(r.literals)
     _serve(r, m.group("obj"), None)
+    r.tentative += r.literals[mark:]
 
 
 def _pour(r: _Reader, m: re.Match[str]) -> None:
@@ -226,10 +255,21 @@ def _pour(r: _Reader, m: re.Match[str]) -> None:
 
 def _put(r: _Reader, m: re.Match[str]) -> None:
     where = r.place(m.group("place"))
+    if m.group("rel") in _BESIDE:  # "by the hob": where the hob stands
+        where = _beside(r.world, where)
     for query in r.objects(m.group("obj"), exclude=where.text, collective=True):
         r.add("at", query, where)
     if (r.securing or m.group("verb") in ("lock", "secure")) and candidates(r.world, where):
         r.add("closed", where)
+
+
+_BESIDE = ("next to", "by", "beside", "near")
+
+
+def _beside(world: WorldState, place: ObjectQuery) -> ObjectQuery:
+    found = candidates(world, place)
+    holder = world.place_of(found[0]) if found else None
+    return ObjectQuery(text=holder) if holder else place
 
 
 def _put_away(r: _Reader, m: re.Match[str]) -> None:
@@ -255,13 +295,27 @@ def _put_away(r: _Reader, m: re.Match[str]) -> None:
 
 
 def _mention(r: _Reader, m: re.Match[str]) -> None:
-    """ "pick up the toys (and put them ...)": a means, not a goal; it names what "them" is."""
-    r.objects(m.group("obj"), collective=True)
+    """ "pick up the toys (and put them ...)": a means, not a goal; it names what "them" is.
+    Said alone of one thing ("pick up the toy car off the floor"), the robot ends holding it."""
+    queries = r.objects(m.group("obj"), collective=True)
+    r.picked = queries[0] if len(queries) == 1 and queries[0].quantifier != "all" else None
+
+
+# what a state change asks of the thing ("shut it": the box, not the teddy in it)
+_NEEDS = {
+    "open": frozenset({"openable"}),
+    "closed": frozenset({"openable"}),
+    "switched_on": frozenset({"switchable"}),
+    "switched_off": frozenset({"switchable"}),
+    "cut": frozenset({"cuttable"}),
+    "filled": frozenset({"fillable"}),
+}
 
 
 def _state(predicate: str) -> Callable[[_Reader, re.Match[str]], None]:
     def handler(r: _Reader, m: re.Match[str]) -> None:
-        for query in r.objects(m.group("obj"), movable=False):
+        needs = _NEEDS.get(predicate, frozenset())
+        for query in r.objects(m.group("obj"), movable=False, needs=needs):
             r.add(predicate, query)
 
     return handler
@@ -336,7 +390,7 @@ _CLAUSES: list[tuple[re.Pattern[str], Callable[[_Reader, re.Match[str]], None]]]
             + r")\s+(?:away\s+|up\s+)?"
             + _OBJ
             + r"\s+(?:(?:away|back|up|together|out)\s+)?(?P<rel>into|inside of|inside|in|onto|"
-            r"on top of|on|to)\s+(?P<place>.+)$"
+            r"on top of|on|to|next to|by|beside|near)\s+(?P<place>.+)$"
         ),
         _put,
     ),
@@ -358,6 +412,13 @@ _CLAUSES: list[tuple[re.Pattern[str], Callable[[_Reader, re.Match[str]], None]]]
         ),
         _pour,
     ),
+    (
+        re.compile(
+            r"^(?P<verb>lay|set)\s+(?P<place>(?:the\s+)?[a-z ]*?table)(?P<rel>)"
+            r"(?:\s*:\s*|\s+with\s+)(?P<obj>.+)$"
+        ),
+        _put,
+    ),
     (re.compile(r"^(?:pick up|grab|take|lift)\s+(?!(?:me|us)\b)" + _OBJ + r"$"), _mention),
     (
         re.compile(r"^(?:secure|childproof|make)\b.*\b(?:safe|secure|childproof)\b.*$|^secure$"),
@@ -374,7 +435,7 @@ _CLAUSES: list[tuple[re.Pattern[str], Callable[[_Reader, re.Match[str]], None]]]
     ),
     (
         re.compile(
-            r"^(?:give|bring|hand|get|fetch|serve|pass|grab)\s+(?:(?:me|us|him|her|them)\s+)?"
+            r"^(?:give|bring|hand|get|fetch|serve|pass|grab)\s+(?:(?P<who>me|us|him|her|them)\s+)?"
             + _OBJ
             + r"(?:\s+(?:to|on|onto)\s+(?P<place>.+))?$"
         ),
@@ -436,6 +497,9 @@ def read_task(
             if reading.problems or not reader.literals:
                 reader.literals.clear()
                 failed.append(reading)
+    reader.literals = _settled(reader)
+    if not reader.literals and not reader.problems and reader.picked is not None:
+        reader.add("held", reader.picked)
     understood: list[ClauseReading] = []
     for reading in failed:
         # context around a request ("the kids are coming") is fine; an unread request is not
@@ -456,6 +520,20 @@ def read_task(
     )
 
 
+def _settled(reader: _Reader) -> list[GoalLiteral]:
+    """Without the fetches a later clause made a means ("take it out ... put it on the bed")."""
+    placed = {
+        lit.target.text
+        for lit in reader.literals
+        if lit.predicate in ("at", "in", "on", "held") and lit not in reader.tentative
+    }
+    return [
+        lit
+        for lit in reader.literals
+        if not (lit in reader.tentative and lit.target.text in placed)
+    ]
+
+
 def _missing(world: WorldState, literals: list[GoalLiteral]) -> list[str]:
     queries = [q for lit in literals for q in (lit.target, lit.place) if q is not None]
     return [f"there is no {q.text} here" for q in queries if not candidates(world, q)]
@@ -469,7 +547,7 @@ def _grounded(world: WorldState, literals: list[GoalLiteral]) -> bool:
 
 def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> ClauseReading | None:
     """Grammar, then grammar with grounded words, then the trained reader; None when read."""
-    mark, problems, last = len(reader.literals), len(reader.problems), reader.last_object
+    mark, problems, last = len(reader.literals), len(reader.problems), reader.mentions.snapshot()
     clause = trim(clause)
     grammar: tuple[list[GoalLiteral], list[str]] | None = None
     if reader.clause(clause) or reader.clause(clause := language.fix_typos(clause)):
@@ -482,12 +560,14 @@ def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> Claus
         if _grounded(reader.world, regrounded) and (
             cheap or _head_agrees(language, clause, regrounded)
         ):
+            for before, after in zip(new, regrounded, strict=True):
+                _rename(reader, before, after)
             reader.literals[mark:] = regrounded
             del reader.problems[problems:]
             return None
         grammar = (reader.literals[mark:], reader.problems[problems:])
     del reader.literals[mark:], reader.problems[problems:]
-    reader.last_object = last
+    reader.mentions.restore(last)
     reading = language.read(clause)
     if reading.indirect and not reading.problems:
         return reading  # "I'm parched": used only if no other clause asks for something
@@ -501,8 +581,16 @@ def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> Claus
         reader.literals += grammar[0]
         reader.problems += grammar[1]
         return None
-    reader.last_object = last
+    reader.mentions.restore(last)
     return reading
+
+
+def _rename(reader: _Reader, old: GoalLiteral, new: GoalLiteral) -> None:
+    """Later pronouns and tentative fetches follow what a phrase was grounded as."""
+    for before, after in ((old.target, new.target), (old.place, new.place)):
+        if before is not None and after is not None and before.text != after.text:
+            reader.mentions.rename(before.text, after.text)
+    reader.tentative = [new if lit == old else lit for lit in reader.tentative]
 
 
 def _head_agrees(language: RequestReader, clause: str, literals: list[GoalLiteral]) -> bool:
