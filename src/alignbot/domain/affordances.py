@@ -62,6 +62,8 @@ _CONTAINERS = {
     "holder",
     "tray",
     "hamper",
+    "dish",
+    "tub",
 }
 _SURFACES = {
     "table",
@@ -92,6 +94,8 @@ _SURFACES = {
     "bed",
     "cabinet",
     "rail",
+    "hook",
+    "radiator",
 }
 _OPENABLE = {
     "fridge",
@@ -177,6 +181,8 @@ _FIXED = {
     "stool",
     "rack",
     "rail",
+    "hook",
+    "radiator",
 }
 _FILLABLE = {"pot", "pan", "saucepan", "kettle", "cup", "mug", "glass", "bottle", "jar", "bucket"}
 _CUTTABLE_CATEGORIES = {"fruit", "fruits", "vegetable", "vegetables", "food", "bread", "produce"}
@@ -214,6 +220,7 @@ _CUTTABLE_NOUNS = {
 # categories of things that stay put and hold others: a name the lists lack is looked up
 _FIXTURE_CATEGORIES = {"furniture", "appliance", "appliances", "fixture", "fixtures"}
 _CONTAINER_CATEGORIES = {"container", "containers", "storage"}
+_HOLDER_CATEGORIES = {"tableware", "kitchenware", "cookware", "kitchen utensils"}
 # appliances that are carried: a kettle to the tap, a lamp to another table
 _PORTABLE = {"kettle", "lamp"}
 # "the cupboard under the sink": the head noun comes before the words that say where it is
@@ -252,8 +259,13 @@ def _head_nouns(name: str) -> list[str]:
 def _head(obj: SceneObject, words: list[str], category: str) -> str:
     """The head noun, or for a fixture named outside the lists the known noun it means."""
     head = words[0] if words else ""
-    if head in known_nouns() or category not in _FIXTURE_CATEGORIES | _CONTAINER_CATEGORIES:
+    looked_up = _FIXTURE_CATEGORIES | _CONTAINER_CATEGORIES | _HOLDER_CATEGORIES
+    if head in known_nouns() or category not in looked_up:
         return head
+    # a compound word ends with its head noun: "doormat" is a mat, "nightstand" a stand
+    ends = [n for n in known_nouns() if head.endswith(n) and len(head) - len(n) >= 3]
+    if ends:
+        return max(ends, key=len)
     from alignbot.domain.known_nouns import nearest_known_noun
 
     return nearest_known_noun(obj.name) or head

@@ -109,10 +109,12 @@ class ClauseReading:
     def intent(self) -> str | None:
         return self.guess.intent if self.guess else None
 
+    aside: bool = False  # "the towel's soaking": said about things, a request only if alone
+
     @property
     def indirect(self) -> bool:
-        """ "I'm parched": a want said without naming anything."""
-        return self.intent in ("give_drink", "give_snack") and not self.targets
+        """ "I'm parched": a want said without naming anything; or a statement about things."""
+        return self.aside or (self.intent in ("give_drink", "give_snack") and not self.targets)
 
     def said(self) -> str:
         """ "bring you a beer": what the reader understood, in the member's words."""
@@ -205,8 +207,11 @@ class RequestReader:
         """
         words = _words(clause)
         takes_place = intent in ("put", "put_away", "give", "throw_away", "coffee", "cook")
+        # past the verb and one word at least; "wellies on the rack" has no verb
+        verb = bool(words) and _is_verb(words[0]) and not self.grounder.matches(words[0])
+        first = 2 if verb else 1
         for i, word in enumerate(words):
-            if i < 2 or word not in _PLACE_PREPS | _SOURCE_PREPS:
+            if i < first or word not in _PLACE_PREPS | _SOURCE_PREPS:
                 continue
             rest = words[i + 1 :]
             if not takes_place or word in _SOURCE_PREPS or not rest or rest[0] in _PEOPLE:
@@ -352,10 +357,16 @@ class RequestReader:
         return f"{verbs.get(intent, intent)} {objs}"
 
     def _throw(self, r: ClauseReading, objs: str) -> str | None:
+        if objs and r.place is not None:  # "bung the bottle in the recycling crate"
+            return f"put {objs} in {r.place.text}"
         for word in _BINS:
-            bin_ = self.grounder.ground(word, semantic=False)
-            if bin_.names:
-                return f"put {objs} in the {bin_.names[0]}" if objs else None
+            bins = [
+                n
+                for n in self.grounder.ground(word, semantic=False).names
+                if "container" in self.world.objects[n].affordances
+            ]  # a bin holds things: "waste" also names the banana peel
+            if bins:
+                return f"put {objs} in the {bins[0]}" if objs else None
         r.problems.append("there is no bin here to throw things away in")
         return None
 

@@ -95,7 +95,19 @@ VERBS = {
     "lay",
 }
 GENERIC = {"thing", "item", "stuff", "everything", "object", "belonging", "tool", "all"}
-PARTICLES = ("away", "back", "up", "together", "out", "down", "over", "there", "too", "again")
+PARTICLES = (
+    "away",
+    "back",
+    "up",
+    "together",
+    "out",
+    "down",
+    "over",
+    "there",
+    "here",
+    "too",
+    "again",
+)
 _ANY = ("a ", "an ", "some ", "something ", "any ", "one ", "another ")
 _ALL = ("all the ", "all of the ", "all ", "every ", "each ", "both ")
 _DETERMINERS = re.compile(r"^(?:the|my|our|your|his|her|their|this|that|these|those)\s+")
@@ -138,7 +150,7 @@ def normalise(task: str) -> str:
 def clauses(text: str) -> list[str]:
     """Split into clauses that each start with a verb; context statements are kept apart."""
     parts = re.split(
-        r"\s*;\s*|\s*,\s*(?:and\s+)?(?:then\s+)?|\s+(?:and then|then|after that|"
+        r"\s*;\s*|\s*[?!.]\s+|\s*,\s*(?:and\s+)?(?:then\s+)?|\s+(?:and then|then|after that|"
         r"afterwards)\s+",
         text,
     )
@@ -237,6 +249,18 @@ def _rejoin_lists(parts: list[str]) -> list[str]:
     return joined
 
 
+_STATEMENT = re.compile(
+    r"^(?:where(?:'s| is| are)\b|"
+    r"(?:[a-z-]+ ){0,3}?[a-z-]+(?:'s|'re| is| are| was| were| looks| seems)\b)"
+)
+
+
+def is_statement(clause: str) -> bool:
+    """ "the towel's soaking", "where's the torch": said about things, not a command."""
+    words = clause.split()
+    return bool(words) and words[0] not in VERBS and bool(_STATEMENT.match(clause))
+
+
 def is_context(clause: str) -> bool:
     """ "I'm thirsty", "the kids are coming": said around a request, not a request."""
     first = clause.split()[0] if clause.split() else ""
@@ -245,7 +269,8 @@ def is_context(clause: str) -> bool:
 
 # someone else wanting something is asking for it to be handed over: "sam wants his teddy"
 _OTHER_WANTS = re.compile(
-    r"^(?!(?:i|we|you|it|that|this|there|what|who)\b)(?P<who>[a-z]+) (?:wants|needs|would like|"
+    r"^(?:the |my |our |your )?(?!(?:i|we|you|it|that|this|there|what|who)\b)(?P<who>[a-z]+) "
+    r"(?:wants|needs|would like|"
     r"is asking for|asked for) (?P<thing>(?!to\b).+)$"
 )
 

@@ -32,6 +32,7 @@ from alignbot.planning.phrases import (
     clauses,
     generic_items,
     is_context,
+    is_statement,
     names_a_category,
     normalise,
     read_phrase,
@@ -569,6 +570,10 @@ def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> Claus
     del reader.literals[mark:], reader.problems[problems:]
     reader.mentions.restore(last)
     reading = language.read(clause)
+    if is_statement(clause) and reading.targets and not reading.problems:
+        # "the towel's soaking, hang it up": it names what "it" is, and asks only if alone
+        reader.mentions.objects([split_determiner(g.text)[1] for g in reading.targets if g.sure])
+        reading.aside = True
     if reading.indirect and not reading.problems:
         return reading  # "I'm parched": used only if no other clause asks for something
     if reading.phrasing and not reading.problems and reader.clause(reading.phrasing):
