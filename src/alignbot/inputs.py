@@ -28,7 +28,7 @@ class Limits:
     max_json_bytes: int = 1 * MIB  # one scene file, one requests line
     max_depth: int = 32  # nesting of arrays and objects
     max_number_chars: int = 40  # digits of one JSON number
-    max_objects: int = 2_000  # objects in one scene
+    max_objects: int = 500  # objects in one scene (a household room has dozens)
     max_image_bytes: int = 20 * MIB
     max_image_pixels: int = 40_000_000  # refuse decompression bombs before decoding
     max_name_chars: int = 200  # member names, object names

@@ -7,8 +7,10 @@ words, category, attributes, or an identity given by a reminder ("the white bott
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Iterable, Mapping
+from collections.abc import Set as AbstractSet
 
 _STOP = {
     "the",
@@ -78,6 +80,7 @@ _IRREGULAR = {
 }
 
 
+@functools.lru_cache(maxsize=65536)
 def singular(word: str) -> str:
     word = word.lower()
     if word in _IRREGULAR:
@@ -89,12 +92,22 @@ def singular(word: str) -> str:
     return word
 
 
+@functools.lru_cache(maxsize=65536)  # the same names are matched against many descriptions
+def _tokens(text: str) -> tuple[str, ...]:
+    return tuple(singular(w) for w in re.findall(r"[a-z0-9]+", text.lower()) if w not in _STOP)
+
+
 def tokens(text: str) -> list[str]:
-    return [singular(w) for w in re.findall(r"[a-z0-9]+", text.lower()) if w not in _STOP]
+    return list(_tokens(text))
+
+
+@functools.lru_cache(maxsize=65536)
+def _content_tokens(text: str) -> frozenset[str]:
+    return frozenset(_tokens(text))
 
 
 def content_tokens(text: str) -> set[str]:
-    return set(tokens(text))
+    return set(_content_tokens(text))
 
 
 def object_tokens(
@@ -117,16 +130,13 @@ def object_tokens(
     return found
 
 
-def match_score(description: str, name: str, obj_tokens: set[str]) -> float:
+def match_score(description: str, name: str, obj_tokens: AbstractSet[str]) -> float:
     """1.0 for the exact name, else the share of the description's words the object has."""
     if description.strip().lower() == name.lower():
         return 1.0
-    wanted = content_tokens(description)
-    if not wanted:
-        return 0.0
-    hits = len(wanted & obj_tokens)
-    if hits < len(wanted):
+    wanted = _content_tokens(description)
+    if not wanted or not wanted <= obj_tokens:
         return 0.0
     # all words present; tighter names (fewer extra words) rank higher
-    extra = len(set(tokens(name)) - wanted)
+    extra = len(_content_tokens(name) - wanted)
     return 0.9 - min(extra, 8) * 0.05

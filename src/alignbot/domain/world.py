@@ -76,10 +76,12 @@ class WorldState:
                 return known
         return None
 
-    def tokens_of(self, name: str) -> set[str]:
-        obj = self.objects[name]
-        found = set(obj.tokens) | self.added_tokens.get(name, frozenset())
-        return found - self.removed_tokens.get(name, frozenset())
+    def tokens_of(self, name: str) -> frozenset[str]:
+        tokens = self.objects[name].tokens
+        added, removed = self.added_tokens.get(name), self.removed_tokens.get(name)
+        if added is None and removed is None:  # the common case: no copy (big scenes)
+            return tokens
+        return (tokens | (added or frozenset())) - (removed or frozenset())
 
     def has(self, flag: str, name: str) -> bool:
         return flag in self.objects[name].affordances

@@ -29,10 +29,19 @@ _LOCK = threading.Lock()
 WAIT_MINUTES = "5"
 
 
+def _quiet(*_: object, **__: object) -> None:
+    """GTPyhop's print: we always plan at verbose 0 and want nothing on the terminal."""
+
+
 def _gtpyhop() -> Any:
-    # GTPyhop prints a banner on import; keep library output off the user's terminal
+    # GTPyhop prints a banner on import and "Verbose level set to ..." on every search.
+    # Swapping sys.stdout around each search (redirect_stdout) is process-wide and races
+    # between the web app's worker threads, so its module's own print is silenced instead.
     with contextlib.redirect_stdout(io.StringIO()):
         import gtpyhop
+        import gtpyhop.main
+
+    gtpyhop.main.print = _quiet
     return gtpyhop
 
 
@@ -309,7 +318,7 @@ _GOAL_METHODS: dict[str, Sequence[Callable[..., Any]]] = {
 def household_domain() -> Any:
     """The GTPyhop domain, built once per process (it is immutable after this)."""
     gtpyhop = _gtpyhop()
-    with _LOCK, contextlib.redirect_stdout(io.StringIO()):
+    with _LOCK:
         domain = gtpyhop.Domain("alignbot_household")
         gtpyhop.declare_actions(*(_make_action(verb) for verb in ACTIONS if verb != "done"))
         for task, methods in _GOAL_METHODS.items():
@@ -338,9 +347,8 @@ def find_plan(
     )
     todo = [goal_task(fact) for fact in facts]
     try:
-        with contextlib.redirect_stdout(io.StringIO()):
-            session = gtpyhop.PlannerSession(domain=domain, verbose=0, structured_logging=False)
-            result = session.find_plan(state, todo)
+        session = gtpyhop.PlannerSession(domain=domain, verbose=0, structured_logging=False)
+        result = session.find_plan(state, todo)
     except SearchTimeout:
         log.warning("the task search ran past %d ms and was stopped", timeout_ms)
         return None

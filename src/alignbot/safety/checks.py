@@ -44,8 +44,8 @@ class Situation:
     food_request: bool = False
     child_reach: set[str] = field(default_factory=set)  # places the scene marks as reachable
 
-    def words(self, name: str) -> set[str]:
-        return self.world.tokens_of(name) if name in self.world.objects else set()
+    def words(self, name: str) -> frozenset[str]:
+        return self.world.tokens_of(name) if name in self.world.objects else frozenset()
 
     def is_(self, group: str, name: str) -> bool:
         return self.book.in_group(group, self.words(name))

@@ -98,7 +98,7 @@ def create_app(home: str | Path | None = None, config: WebConfig | None = None) 
     config = config or WebConfig()
     home_path = resolve_home(home)
     codec = SessionCodec(load_or_create_secret(home_path), config.session_max_age_s)
-    services = Services(home_path, config.assistant)
+    services = Services(home_path, config.assistant, config.workers)
 
     @asynccontextmanager
     async def lifespan(_: FastAPI) -> AsyncIterator[None]:

@@ -19,6 +19,7 @@ class WebConfig:
     image_formats: tuple[str, ...] = ("PNG", "JPEG", "WEBP", "GIF")
     max_image_pixels: int = 40_000_000  # refuse decompression bombs before decoding
     max_scene_bytes: int = 1 * MIB
+    workers: int = 3  # threads doing store and planning work, each with its own connection
     session_max_age_s: int = 14 * 24 * 3600
     # None: Secure exactly when the request came over https (behind a proxy: X-Forwarded-Proto)
     secure_cookies: bool | None = None

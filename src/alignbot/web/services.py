@@ -1,14 +1,16 @@
-"""The store and the assistant, owned by one worker thread.
+"""The store and the assistant, one of each per worker thread.
 
-A SQLite connection belongs to the thread that opened it, and the assistant keeps a case index
-between calls; so the app runs every piece of store and assistant work on one dedicated thread
-and awaits it. SQLite serialises writers anyway, and a household is a handful of people.
+A SQLite connection belongs to the thread that opened it, and an assistant keeps a case index
+between calls; so each of a few worker threads owns its own store connection and assistant
+(SQLite's WAL lets them read at once and serialises their writes), and the app awaits the work.
+Several workers mean one member's large request does not hold the others up.
 """
 
 from __future__ import annotations
 
 import asyncio
 import logging
+import threading
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -28,7 +30,8 @@ class Backend:
     """What a unit of work sees, on the worker thread: the store, the assistant, the roles."""
 
     def __init__(self, home: Path, assistant_config: AssistantConfig | None) -> None:
-        self.store = Store.open(home)
+        # closed from the thread that shuts the app down, after its own worker has stopped
+        self.store = Store.open(home, check_same_thread=False)
         self.roles = Roles(self.store.home)
         self._assistant_config = assistant_config
         self._assistant: Assistant | None = None
@@ -48,23 +51,34 @@ class Backend:
 
 
 class Services:
-    def __init__(self, home: Path, assistant_config: AssistantConfig | None = None) -> None:
+    def __init__(
+        self, home: Path, assistant_config: AssistantConfig | None = None, workers: int = 3
+    ) -> None:
         self.home = Path(home)
-        self._executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix="alignbot-store")
-        self._backend: Backend | None = None
         self._config = assistant_config
+        self._local = threading.local()
+        self._backends: list[Backend] = []
+        self._lock = threading.Lock()
+        self._executor = ThreadPoolExecutor(
+            max_workers=max(1, workers), thread_name_prefix="alignbot-store"
+        )
         # open (and migrate) the store now, so a bad data home fails at start, not mid-request
-        self._executor.submit(self._open).result()
+        self._executor.submit(self._backend).result()
 
-    def _open(self) -> None:
-        self._backend = Backend(self.home, self._config)
+    def _backend(self) -> Backend:
+        backend: Backend | None = getattr(self._local, "backend", None)
+        if backend is None:
+            backend = Backend(self.home, self._config)
+            self._local.backend = backend
+            with self._lock:
+                self._backends.append(backend)
+        return backend
 
     def _run(self, work: Callable[[Backend], T]) -> T:
-        assert self._backend is not None, "services are closed"
-        return work(self._backend)
+        return work(self._backend())
 
     async def call(self, work: Callable[[Backend], T]) -> T:
-        """Run ``work(backend)`` on the worker thread and wait for its result."""
+        """Run ``work(backend)`` on a worker thread and wait for its result."""
         loop = asyncio.get_running_loop()
         return await loop.run_in_executor(self._executor, self._run, work)
 
@@ -72,10 +86,8 @@ class Services:
         return self._executor.submit(self._run, work).result()
 
     def close(self) -> None:
-        def shut() -> None:
-            if self._backend is not None:
-                self._backend.close()
-                self._backend = None
-
-        self._executor.submit(shut).result()
         self._executor.shutdown(wait=True)
+        with self._lock:
+            for backend in self._backends:
+                backend.close()
+            self._backends.clear()
