@@ -50,7 +50,7 @@ _COLLOQUIAL_VERBS = _wordset(
     "pop stick chuck bin nuke zap shove toss gimme do kill fire whip fix sort get let run "
     "start "
     "stop pour microwave dump ditch discard hang lay slide sit transfer deliver give pass grab "
-    "bring fetch warm heat cook light power unlock"
+    "bring fetch warm heat cook light power unlock fancy"
 )
 _TRAILING_START = _FILLER | _PLACE_PREPS | {"so", "and", "from", "because", "as", "while"}
 _SOURCE_PREPS = {"from", "off", "with", "out"}
@@ -188,6 +188,11 @@ class RequestReader:
             )
             return reading
         target_words, place_words = self._slots(clause, guess.intent)
+        rest = _content_words(target_words, first=True)
+        if guess.intent == "give" and rest and set(rest) <= _QUALITIES:
+            # "bring me a cold one": only a drink is wanted that way
+            guess = IntentGuess("give_drink", guess.probability, guess.runner_up)
+            reading.guess = guess
         reading.targets = self._targets(target_words, guess.intent)
         if place_words:
             reading.place = self._span(place_words, movable=False)
