@@ -23,6 +23,7 @@ from alignbot.types import Constraint
         ("don't hand Rosa the stapler", "rosa"),
         ("no honey in my porridge", "porridge"),
         ("never use the red cloth", None),
+        ("no walnuts 4 kim ever", "kim"),
     ],
 )
 def test_recipient(text: str, want: str | None) -> None:

@@ -44,7 +44,9 @@ _ONLY = re.compile(
     r"\b(?:nothing|none|anything|no \w+) (?:but|except|other than|apart from)\b", re.I
 )
 _REPORT = re.compile(
-    r"^\W*(?:you|u)\s+(?:\w+\s+)?(?:put|gave|brought|left|used|handed|tried|got)\b", re.I
+    r"^\W*(?:(?:why )?(?:did )?(?:you|u)\s+(?:\w+\s+)?(?:put|gave|brought|left|used|handed|"
+    r"tried|got|bring|give|use|put|hand|served|poured)\b)",
+    re.I,
 )
 _POSITIVE = re.compile(
     r"\b(?:always|only|just|like|love|want|prefer|rather|please|give|bring|hand|serve|put|keep|"
@@ -115,8 +117,10 @@ def stated_polarity(text: str, subject: str, obj: str | None = None) -> Polarity
     home = _home_clause(parts, stems)
     if home is not None and _REPORT.search(parts[home]):  # the mistake, not the wish
         later = _home_clause(parts[home + 1 :], stems)
-        if later is not None and _negated_in(parts[home + 1 + later], stems):
-            return "dont"
+        if later is not None:
+            home = home + 1 + later  # the wish said after the report decides
+        elif _reports_all(parts[home], obj):
+            return "dont"  # "you put X on Y" alone: the reading is the mistake itself
     if home is None:
         return None
     clause = parts[home]
@@ -127,6 +131,14 @@ def stated_polarity(text: str, subject: str, obj: str | None = None) -> Polarity
     if _WISH_ANYWAY.search(clause) or _POSITIVE.search(clause):
         return "do"
     return None
+
+
+def _reports_all(clause: str, obj: str | None) -> bool:
+    """Whether the report of a mistake names the reading's obj too (or it has none)."""
+    if not obj:
+        return True
+    lowered = clause.lower()
+    return all(re.search(r"\b" + re.escape(s), lowered) for s in _stems(obj))
 
 
 def _points_back(parts: list[str], home: int, obj: str | None) -> bool:

@@ -35,7 +35,8 @@ from alignbot.language.encoder import shared_encoder
 from alignbot.language.features import featurize
 from alignbot.language.heads import NONE, Heads, Prediction
 from alignbot.language.polarity import stated_polarity
-from alignbot.language.slots import described_first, recipient, trim
+from alignbot.language.slot_heads import load_slot_heads
+from alignbot.language.slots import described_first, recipient, subject_doubt, trim
 from alignbot.reminders.base import Interpretation
 from alignbot.reminders.lexicon import KNOWN_NOUNS
 from alignbot.reminders.offline import OfflineInterpreter, clean_text
@@ -47,7 +48,15 @@ CONFIDENT = 0.6  # at or above: enforced at once; below: stored, shown, asked ba
 UNSURE = 0.45  # the most an asked-back reading may have: below CONFIDENT and any scorer's 0.5
 HEAD_HEARS_DONT = 0.6  # polarity head's p(dont) that makes a wish unspoken in words a don't
 CONTRAST_TRUST = 0.9  # a contrast's rule is read from the wish's words: a little less sure
-GRAMMAR_VOUCHES = 0.5  # share of the heads' doubt removed when the grammar reads the same type
+GRAMMAR_VOUCHES = 0.5
+HEADS_ALONE = 0.6  # a reading no grammar pattern vouches for keeps this share of the heads'
+SLOT_TYPE_SURE = 0.5  # type-head probability for a reading the grammar did not find
+SLOT_SURE = 0.5  # slot-head probability for a candidate to fill a slot
+SLOT_REPLACES = 0.6  # ... and to replace a doubtful subject of the grammar
+_SLOTTED = frozenset({"prefer", "avoid", "place", "keep_apart", "identify"})
+_NEEDS_OBJ = frozenset(
+    {"place", "keep_apart"}
+)  # share of the heads' doubt removed when the grammar reads the same type
 TRAINED = Path(__file__).parent / "trained"
 _SAFE_CHANGES = {  # grammar's type -> types the heads may turn it into, keeping its spans
     "prefer": {"avoid"},
@@ -183,10 +192,16 @@ class LanguageInterpreter:
                 retry = self.grammar.interpret(rest, user=user, task=task, scene=scene)
                 guess = retry.model_copy(update={"cue": guess.cue}) if retry.constraint else guess
         fallback = guess.constraint is None
+        slotted = _slotted(span.text, p, self.heads_dir) if fallback else None
         if fallback:
             guess = _fallback(guess, p, span.text)
         elif p["type"].label == NONE and p["type"].probability >= 0.7:
             guess = guess.model_copy(update={"constraint": None})  # chatter the grammar misread
+        if slotted is not None:
+            guess = guess.model_copy(update={"constraint": slotted[0]})
+        elif guess.constraint is not None and not fallback:
+            better = _better_subject(guess.constraint, span.text, self.heads_dir)
+            guess = guess.model_copy(update={"constraint": better})
         kind = _kind(p["kind"], guess.constraint is not None)
         if guess.constraint is None:
             # nothing to enforce; the confidence says how sure the heads are there is nothing
@@ -194,8 +209,10 @@ class LanguageInterpreter:
                 kind=kind, cue=guess.cue, constraint=None, confidence=p["type"].p(NONE)
             )
         constraint, confidence = _reconcile(guess.constraint, p, span.text)
-        if fallback:  # a span the grammar did not vouch for: ask before enforcing
-            confidence *= 0.6
+        if slotted is not None:  # the heads alone: their type, the slot heads' spans
+            confidence = min(confidence, p["type"].probability) * slotted[1] * HEADS_ALONE
+        elif fallback:  # a span the grammar did not vouch for: ask before enforcing
+            confidence *= HEADS_ALONE
         constraint = _details(constraint, p, span.text, user)
         confidence *= trust(constraint, p, span.text)
         if p["condition"].p("yes") > 0.5 and not (constraint.condition or constraint.scope):
@@ -224,6 +241,38 @@ class LanguageInterpreter:
         if c.condition and c.condition.lower() not in cue.lower():
             cue = f"{cue.rstrip('.!')} {c.condition[:1].lower()}{c.condition[1:]}."
         return cue
+
+
+def _slotted(text: str, p: dict[str, Prediction], folder: Path) -> tuple[Constraint, float] | None:
+    """A reading from the heads alone, where the grammar found no rule: the type head's type
+    (when sure enough), its subject and obj the candidates the slot heads score best."""
+    slots = load_slot_heads(folder)
+    kind, sure = p["type"].label, p["type"].probability
+    chatter = p["kind"].label == ReminderKind.UNKNOWN.value
+    if slots is None or kind not in _SLOTTED or sure < SLOT_TYPE_SURE or chatter:
+        return None
+    subject = slots.best(text, kind, "subject")
+    if subject is None or subject[1] < SLOT_SURE:
+        return None
+    score, obj = subject[1], None
+    if kind in _NEEDS_OBJ or kind == "identify":
+        found = slots.best(text, kind, "obj", avoid=subject[0])
+        if found is None or found[1] < SLOT_SURE:
+            return None
+        obj, score = found[0], score * found[1]
+    return Constraint(type=kind, subject=subject[0], obj=obj), score
+
+
+def _better_subject(c: Constraint, text: str, folder: Path) -> Constraint:
+    """The grammar's subject, unless it is a pronoun, a clause or filler and the slot head
+    names a candidate it is sure of."""
+    slots = load_slot_heads(folder)
+    if slots is None or subject_doubt(c.subject) < 0.6:
+        return c
+    best = slots.best(text, c.type, "subject", avoid=c.obj or "")
+    if best is None or best[1] < SLOT_REPLACES:
+        return c
+    return c.model_copy(update={"subject": best[0]})
 
 
 def _same_rule(a: Constraint, b: Constraint) -> bool:

@@ -30,9 +30,10 @@ _PEOPLE = (
     r"(?:kids|children|child|baby|toddler|twins|dog|cat|puppy|kitten|guests|visitors|grandkids|"
     r"boys|girls|son|daughter|grandma|grandpa|nan|granny)"
 )
-_ME = re.compile(r"\b(?:" + _GIVE + r"|for|to)\s+(?:me|us)\b", re.I)
+_ME = re.compile(r"\b(?:" + _GIVE + r"|for|to|4|2)\s+(?:me|us)\b", re.I)
 _GROUP = re.compile(
-    r"\b(?:" + _GIVE + r"|for|to)\s+(?:the\s+|my\s+|our\s+)?(?P<who>" + _PEOPLE + r")\b", re.I
+    r"\b(?:" + _GIVE + r"|for|to|4|2)\s+(?:the\s+|my\s+|our\s+)?(?P<who>" + _PEOPLE + r")\b",
+    re.I,
 )
 _NAME = re.compile(r"\b(?:" + _GIVE + r"|for|to)\s+(?P<who>[A-Z][a-z]{2,})\b")
 _DISH = re.compile(
@@ -75,7 +76,10 @@ def recipient(text: str, user: str) -> str | None:
     named = [m.group("who") for m in _NAME.finditer(text) if m.group("who") not in _NOT_NAMES]
     if named:
         return named[0].lower()
-    return user.lower() if _ME.search(text) and user else None
+    said_user = user and re.search(
+        r"\b(?:" + _GIVE + r"|for|to|4|2)\s+" + re.escape(user) + r"\b", text, re.I
+    )
+    return user.lower() if user and (_ME.search(text) or said_user) else None
 
 
 def looks_described(np: str | None) -> bool:

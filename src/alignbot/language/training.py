@@ -90,6 +90,12 @@ def train_heads(
 
 
 def train(out: Path, seed: int = SEED) -> Heads:
+    from alignbot.language.slot_heads import train_slot_heads
+
     heads = train_heads(seed=seed)
+    slots, report = train_slot_heads(seed=seed)
+    meta = {**heads.meta, "slots": report}
+    heads = Heads(heads=heads.heads, meta=meta)
     heads.save(out)
+    slots.save(out)
     return heads

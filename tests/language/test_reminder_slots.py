@@ -1,0 +1,64 @@
+"""Candidate noun phrases and the trained slot heads that choose among them.
+
+Sentences written for these tests (not from any scored set or the slot training file).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from alignbot.language.chunks import FEATURES, candidates
+from alignbot.language.reader import LanguageInterpreter
+from alignbot.language.slot_heads import carries, describe, load_slot_heads
+
+
+def test_candidates_are_the_noun_phrases() -> None:
+    found = [c.text for c in candidates("never hand the twins the hot glue gun")]
+    assert found == ["twins", "hot glue gun"]
+    joined = [c.text for c in candidates("the tin with the blue lid is coffee")]
+    assert "tin with blue lid" in joined and "coffee" in joined
+    assert all(len(c.features) == FEATURES for c in candidates("no salt in my soup"))
+
+
+def test_carries_is_plural_and_hyphen_blind() -> None:
+    assert carries("green apples", ["apple", "green"])
+    assert carries("fridge freezer", ["fridge-freezer"])
+    assert not carries("green apples", ["pear"])
+    assert not carries("anything", [])
+
+
+@pytest.mark.parametrize(
+    ("text", "kind", "slot", "want"),
+    [
+        ("never hand the twins the hot glue gun", "avoid", "subject", "glue"),
+        ("nothing with sesame for Ravi", "avoid", "subject", "sesame"),
+        ("I'd love the herbal tea in the evenings", "prefer", "subject", "tea"),
+        ("the spare keys live in the hall drawer", "place", "obj", "drawer"),
+        ("the spare keys live in the hall drawer", "place", "subject", "keys"),
+    ],
+)
+def test_slot_heads_choose_the_slot(text: str, kind: str, slot: str, want: str) -> None:
+    heads = load_slot_heads()
+    assert heads is not None, "slots.npz is committed beside heads.npz"
+    best = heads.best(text, kind, slot)
+    assert best is not None and want in best[0], (text, best)
+
+
+def test_committed_slot_heads_fit_the_features() -> None:
+    heads = load_slot_heads()
+    assert heads is not None
+    width = describe("avoid", candidates("no salt in my soup")).shape[1]
+    assert {h.coef.shape[1] for h in heads.heads.values()} == {width}
+
+
+def test_a_rule_the_grammar_misses_is_read_and_asked_back() -> None:
+    """No grammar pattern reads this text speak; the heads and the slot heads do, at a
+    confidence lowered for the missing grammar."""
+    reader = LanguageInterpreter()
+    text = "nothing with walnuts 4 the twins plz"
+    assert reader.grammar.interpret(text, user="ravi").constraint is None
+    reading = reader.interpret(text, user="ravi")
+    assert reading.constraint is not None
+    c = reading.constraint
+    assert (c.type, c.subject, c.obj) == ("avoid", "walnuts", "twins")
+    assert reading.confidence < 0.9  # the grammar did not vouch for it
