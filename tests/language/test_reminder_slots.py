@@ -8,8 +8,10 @@ from __future__ import annotations
 import pytest
 
 from alignbot.language.chunks import FEATURES, candidates
+from alignbot.language.links import repeated, resolved
 from alignbot.language.reader import LanguageInterpreter
 from alignbot.language.slot_heads import carries, describe, load_slot_heads
+from alignbot.types import Constraint
 
 
 def test_candidates_are_the_noun_phrases() -> None:
@@ -62,3 +64,19 @@ def test_a_rule_the_grammar_misses_is_read_and_asked_back() -> None:
     c = reading.constraint
     assert (c.type, c.subject, c.obj) == ("avoid", "walnuts", "twins")
     assert reading.confidence < 0.9  # the grammar did not vouch for it
+
+
+def test_a_pronoun_takes_what_the_reading_before_is_about() -> None:
+    previous = Constraint(type="identify", subject="red tin", obj="dog biscuits")
+    later = Constraint(type="keep_apart", subject="them", obj="cereal")
+    text = "the dog biscuits are the red tin, don't put them by the cereal"
+    assert resolved(later, previous, text).subject == "dog biscuits"
+    plain = Constraint(type="keep_apart", subject="red tin", obj="cereal")
+    assert resolved(plain, previous, text) == plain
+
+
+def test_an_ellipsis_repeats_the_rule_for_another_thing() -> None:
+    rule = Constraint(type="require_at_end", subject="iron", action="switchoff")
+    again = repeated("switch the iron off when you finish, and the fan too", rule)
+    assert again is not None and again.subject == "fan" and again.action == "switchoff"
+    assert repeated("switch the iron off when you finish", rule) is None

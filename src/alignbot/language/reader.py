@@ -34,6 +34,7 @@ from alignbot.language.corpus import DO_TYPES, DONT_TYPES
 from alignbot.language.encoder import shared_encoder
 from alignbot.language.features import featurize
 from alignbot.language.heads import NONE, Heads, Prediction
+from alignbot.language.links import repeated, resolved
 from alignbot.language.polarity import stated_polarity
 from alignbot.language.slot_heads import load_slot_heads
 from alignbot.language.slots import described_first, recipient, subject_doubt, trim
@@ -48,15 +49,14 @@ CONFIDENT = 0.6  # at or above: enforced at once; below: stored, shown, asked ba
 UNSURE = 0.45  # the most an asked-back reading may have: below CONFIDENT and any scorer's 0.5
 HEAD_HEARS_DONT = 0.6  # polarity head's p(dont) that makes a wish unspoken in words a don't
 CONTRAST_TRUST = 0.9  # a contrast's rule is read from the wish's words: a little less sure
-GRAMMAR_VOUCHES = 0.5
+GRAMMAR_VOUCHES = 0.5  # share of the heads' doubt removed when the grammar reads the same type
 HEADS_ALONE = 0.6  # a reading no grammar pattern vouches for keeps this share of the heads'
 SLOT_TYPE_SURE = 0.5  # type-head probability for a reading the grammar did not find
-SLOT_SURE = 0.5  # slot-head probability for a candidate to fill a slot
+SLOT_SURE = 0.5  # slot-head share for a candidate to fill a slot
 SLOT_REPLACES = 0.6  # ... and to replace a doubtful subject of the grammar
+PRONOUN_LEFT = 0.9  # subject doubt of a pronoun: left to links.resolved
 _SLOTTED = frozenset({"prefer", "avoid", "place", "keep_apart", "identify"})
-_NEEDS_OBJ = frozenset(
-    {"place", "keep_apart"}
-)  # share of the heads' doubt removed when the grammar reads the same type
+_NEEDS_OBJ = frozenset({"place", "keep_apart"})
 TRAINED = Path(__file__).parent / "trained"
 _SAFE_CHANGES = {  # grammar's type -> types the heads may turn it into, keeping its spans
     "prefer": {"avoid"},
@@ -126,11 +126,12 @@ class LanguageInterpreter:
         self, readings: list[Interpretation], text: str, user: str, scene: Scene | None
     ) -> Interpretation:
         """The readings of one sentence, with the rule each contrast adds ("..., not the X")."""
+        readings = _resolve_pronouns(readings, text)
         found = [c for r in readings if (c := r.constraint) is not None]
         extra = []
         for reading in readings:
             c = reading.constraint
-            added = contrasted(text, c) if c is not None else None
+            added = (contrasted(text, c) or repeated(text, c)) if c is not None else None
             if added is None or any(_same_rule(added, f) for f in found):
                 continue
             added = added.model_copy(update={"condition": c.condition if c else None})
@@ -267,12 +268,25 @@ def _better_subject(c: Constraint, text: str, folder: Path) -> Constraint:
     """The grammar's subject, unless it is a pronoun, a clause or filler and the slot head
     names a candidate it is sure of."""
     slots = load_slot_heads(folder)
-    if slots is None or subject_doubt(c.subject) < 0.6:
-        return c
+    doubt = subject_doubt(c.subject)
+    if slots is None or doubt < 0.6 or doubt >= PRONOUN_LEFT:
+        return c  # pronouns are resolved across the sentence's readings (links.py)
     best = slots.best(text, c.type, "subject", avoid=c.obj or "")
     if best is None or best[1] < SLOT_REPLACES:
         return c
     return c.model_copy(update={"subject": best[0]})
+
+
+def _resolve_pronouns(readings: list[Interpretation], text: str) -> list[Interpretation]:
+    """Later readings whose subject is a pronoun take the thing the one before is about."""
+    out: list[Interpretation] = []
+    for reading in readings:
+        previous = next((r.constraint for r in reversed(out) if r.constraint), None)
+        c = reading.constraint
+        if c is not None:
+            reading = reading.model_copy(update={"constraint": resolved(c, previous, text)})
+        out.append(reading)
+    return out
 
 
 def _same_rule(a: Constraint, b: Constraint) -> bool:
