@@ -45,3 +45,29 @@ def test_a_failure_inside_approval_leaves_the_dialogue_open_and_no_case(
         assert reopened is not None and reopened.status == "open"
         case = assistant.approve(dialogue.id)  # the member can simply approve again
         assert case is not None and store.counts()["cases"] == 1
+
+
+def test_a_failed_plan_leaves_no_half_started_dialogue(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    with Store.open(tmp_path / "home") as store:
+        assistant = Assistant(store)
+
+        def crash(*_: object, **__: object) -> None:
+            raise RuntimeError("killed while recording the first plan")
+
+        monkeypatch.setattr(assistant, "_record_plan", crash)
+        with pytest.raises(RuntimeError):
+            assistant.plan("alice", TASK, SCENE)
+        assert store.counts()["dialogues"] == 0 and store.latest_open_dialogue("alice") is None
+
+
+def test_overlong_or_escaped_text_is_cleaned_or_refused(tmp_path: Path) -> None:
+    from alignbot.errors import InputError
+
+    with Store.open(tmp_path / "home") as store:
+        assistant = Assistant(store)
+        stored = assistant.remind("bob\x1b[31m", "no cola \x1b[0mfor me")
+        assert stored.user == "bob" and "\x1b" not in stored.text
+        with pytest.raises(InputError, match="limit is 2000"):
+            assistant.remind("bob", "x" * 5000)

@@ -14,6 +14,7 @@ from pathlib import Path
 
 from alignbot.cues.base import CUE_GENERATORS, CueGenerator, CueRequest
 from alignbot.errors import InputError, RuleOverrideNeeded, SafetyError
+from alignbot.inputs import LIMITS, clean_text
 from alignbot.memory.store import Store, new_id
 from alignbot.planning.base import PLANNERS, Attempt, NoteSource, Planner, PlanRequest
 from alignbot.reminders.base import INTERPRETERS, ReminderInterpreter
@@ -111,36 +112,42 @@ class Assistant:
         A reading the interpreter is unsure of is stored unconfirmed (not enforced) until
         ``confirm``; a confirmed one supersedes the earlier reminders it contradicts.
         """
-        user, text = _required(user, "user"), _required(text, "reminder text")
+        user = _required(user, "user", LIMITS.max_name_chars)
+        text = _required(text, "reminder text", LIMITS.max_reminder_chars)
         interpretation = self.interpreter.interpret(text, user=user, task=task, scene=scene)
         threshold = float(getattr(self.interpreter, "threshold", 0.0))
-        stored: list[Reminder] = []
-        for reading in interpretation.every():
-            sure = reading.constraint is None or reading.confidence >= threshold
-            reminder = Reminder(
-                id=new_id("r"),
-                user=user,
-                text=text,
-                kind=kind or reading.kind,
-                cue=reading.cue or text,
-                constraint=reading.constraint,
-                task=task,
-                turn_id=turn_id,
-                shared=shared,
-                confidence=round(reading.confidence, 4),
-                confirmed=sure,
-                part_of=stored[0].id if stored else None,
-            )
-            siblings = {r.id for r in stored}  # readings of one sentence never replace each other
-            existing = [
-                r for r in self.store.reminders(user, include_shared=False) if r.id not in siblings
-            ]
-            reminder = self.safety.review(reminder, scene)  # alignbot.safety: flags overrides
-            self.store.add_reminder(reminder)
-            if sure:
-                self._supersede(reminder, existing)
-            stored.append(reminder)
-        return stored
+        with self.store.transaction():  # every reading of the sentence, or none of them
+            stored: list[Reminder] = []
+            for reading in interpretation.every():
+                sure = reading.constraint is None or reading.confidence >= threshold
+                reminder = Reminder(
+                    id=new_id("r"),
+                    user=user,
+                    text=text,
+                    kind=kind or reading.kind,
+                    cue=reading.cue or text,
+                    constraint=reading.constraint,
+                    task=task,
+                    turn_id=turn_id,
+                    shared=shared,
+                    confidence=round(reading.confidence, 4),
+                    confirmed=sure,
+                    part_of=stored[0].id if stored else None,
+                )
+                siblings = {
+                    r.id for r in stored
+                }  # readings of one sentence never replace each other
+                existing = [
+                    r
+                    for r in self.store.reminders(user, include_shared=False)
+                    if r.id not in siblings
+                ]
+                reminder = self.safety.review(reminder, scene)  # alignbot.safety: flags overrides
+                self.store.add_reminder(reminder)
+                if sure:
+                    self._supersede(reminder, existing)
+                stored.append(reminder)
+            return stored
 
     def readings_of(self, reminder: Reminder) -> list[Reminder]:
         """Every reading stored from the sentence ``reminder`` was read from, first first."""
@@ -239,12 +246,14 @@ class Assistant:
 
     # --- planning --------------------------------------------------------------------------
     def plan(self, user: str, task: str, scene: Scene | None, image: Path | None = None) -> Turnout:
-        user, task = _required(user, "user"), _required(task, "task")
-        dialogue = self.store.start_dialogue(user, task, scene, image)
+        user = _required(user, "user", LIMITS.max_name_chars)
+        task = _required(task, "task", LIMITS.max_task_chars)
         cases = self.retrieve(user, task)
-        self.store.set_dialogue_cases(dialogue.id, [c.case.id for c in cases])
         result = self._plan(user, task, scene, image, cases, previous=[])
-        self._record_plan(dialogue.id, result)
+        with self.store.transaction():  # a dialogue never exists without its first plan
+            dialogue = self.store.start_dialogue(user, task, scene, image)
+            self.store.set_dialogue_cases(dialogue.id, [c.case.id for c in cases])
+            self._record_plan(dialogue.id, result)
         return Turnout(dialogue=self.store.dialogue(dialogue.id) or dialogue, result=result)
 
     def propose(
@@ -256,11 +265,13 @@ class Assistant:
     def feedback(self, dialogue_id: str, text: str) -> Turnout:
         """The member corrects the last plan: store the reminder, lower the cases, re-plan."""
         dialogue = self._open_dialogue(dialogue_id)
-        turn = self.store.add_turn(dialogue.id, TurnRole.USER, text=text, approved=False)
-        reminder = self.remind(
-            dialogue.user, text, task=dialogue.task, scene=dialogue.scene, turn_id=turn.id
-        )
-        self._update_cases(dialogue, success=False)
+        text = _required(text, "feedback", LIMITS.max_reminder_chars)
+        with self.store.transaction():  # the turn, its reminder and the case statistics
+            turn = self.store.add_turn(dialogue.id, TurnRole.USER, text=text, approved=False)
+            reminder = self.remind(
+                dialogue.user, text, task=dialogue.task, scene=dialogue.scene, turn_id=turn.id
+            )
+            self._update_cases(dialogue, success=False)
         image = self.store.image_path(dialogue.image_hash) if dialogue.image_hash else None
         cases = self.retrieve(dialogue.user, dialogue.task)
         result = self._plan(
@@ -431,10 +442,9 @@ def _case_id(dialogue_id: str) -> str:
     return "c-" + dialogue_id.split("-", 1)[-1]
 
 
-def _required(value: str, name: str) -> str:
-    if not value or not value.strip():
-        raise InputError(f"{name} is empty")
-    return value.strip()
+def _required(value: str, name: str, max_chars: int) -> str:
+    """The text cleaned of terminal escapes, non-empty and within its limit (alignbot.inputs)."""
+    return clean_text(value, name, max_chars)
 
 
 def members_dialogue(store: Store, user: str, dialogue_id: str | None) -> Dialogue:
