@@ -382,7 +382,12 @@ class Assistant:
         """The retrieved cases for this member and task (the retriever applies the scope)."""
         if not self.config.use_cases:
             return []
-        return self.retriever.retrieve(task, user, self.case_index())
+        members = None
+        if self.retriever.config.scope == "household":  # shared cases of this household only
+            member = self.store.member(user)
+            household = member.household if member else "default"
+            members = {m.name for m in self.store.members(household)}
+        return self.retriever.retrieve(task, user, self.case_index(), members=members)
 
     def case_index(self) -> CaseIndex:
         """One index over every member's cases, rebuilt only when another process wrote."""

@@ -14,7 +14,7 @@ for the k cases returned.
 from __future__ import annotations
 
 import bisect
-from collections.abc import Iterable, Iterator
+from collections.abc import Collection, Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -143,10 +143,19 @@ class CaseIndex:
             self._priority[position] = priority
             self.revision += 1
 
-    def candidates(self, task: str, user: str, household: bool, tau: float) -> Candidates:
+    def candidates(
+        self,
+        task: str,
+        user: str,
+        household: bool,
+        tau: float,
+        members: Collection[str] | None = None,
+    ) -> Candidates:
         """Cases visible to ``user`` whose task text has cosine similarity > tau to ``task``.
 
-        Visible: the user's own cases; with ``household`` also the cases others marked shared.
+        Visible: the user's own cases; with ``household`` also the cases that the other
+        ``members`` of the user's household marked shared (never another household's; the
+        Assistant always names them; ``None``: every shared case of this index).
         """
         sims = self.texts.similarities(task)
         above = sims > tau
@@ -154,7 +163,11 @@ class CaseIndex:
         code = self._user_codes.get(user, -1)
         visible = self._user.values == code
         if household:
-            visible |= self._shared.values
+            shared = self._shared.values
+            if members is not None:
+                codes = [self._user_codes[m] for m in members if m in self._user_codes]
+                shared = shared & np.isin(self._user.values, codes)
+            visible |= shared
         positions = np.flatnonzero(above[text] & visible & self._alive.values)
         return Candidates(
             positions=positions,

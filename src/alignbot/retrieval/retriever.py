@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import logging
 import random
-from collections.abc import Iterable, Sequence
+from collections.abc import Collection, Iterable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -60,6 +60,7 @@ class CaseRetriever:
         cases: Sequence[Case] | CaseIndex,
         k: int | None = None,
         revision: object = None,
+        members: Collection[str] | None = None,
     ) -> list[RetrievedCase]:
         """Up to k cases for ``task`` in pick order; ``weight``: softmax over all candidates.
 
@@ -73,7 +74,7 @@ class CaseRetriever:
             raise InputError(f"k {count} must be >= 0")
         index = cases if isinstance(cases, CaseIndex) else self._index_for(cases, revision)
         household = self.config.scope == "household"
-        found = index.candidates(task, user, household, self.config.tau)
+        found = index.candidates(task, user, household, self.config.tau, members)
         log.debug("%d candidate cases for %r (user %s)", len(found), task, user)
         if len(found) == 0 or count == 0:
             return []
