@@ -149,3 +149,12 @@ def test_batch_answers_every_line_and_fails_when_one_did(tmp_path: Path) -> None
         app, ["--home", str(tmp_path / "home"), "reminders", "--user", "bob", "--json"]
     )
     assert json.loads(listed.output) == []  # nothing half-stored from the refused lines
+
+
+def test_unknown_affordance_names_are_refused() -> None:
+    with pytest.raises(InputError, match='unknown affordance "contianer"'):
+        scene_from_data({"objects": [{"name": "bin", "affordances": ["contianer"]}]}, "s")
+    with pytest.raises(InputError, match="must be a list of names"):
+        scene_from_data({"objects": [{"name": "bin", "affordances": "container"}]}, "s")
+    scene = scene_from_data({"objects": [{"name": "bin", "affordances": ["container"]}]}, "s")
+    assert scene.objects[0].name == "bin"

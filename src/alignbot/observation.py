@@ -23,6 +23,21 @@ def _first_error(error: ValidationError) -> str:
     return f"{where}: {message}" if where else message
 
 
+def _check_affordances(value: Any, where: str) -> None:
+    """An ``affordances`` override must use the names the world model knows."""
+    if value is None:
+        return
+    from alignbot.domain.affordances import AFFORDANCES
+
+    if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+        raise InputError(f'{where}: "affordances" must be a list of names')
+    unknown = [v for v in value if v not in AFFORDANCES]
+    if unknown:
+        raise InputError(
+            f'{where}: unknown affordance "{unknown[0]}"; choose from: {", ".join(AFFORDANCES)}'
+        )
+
+
 def scene_from_data(data: Any, source: str = "scene") -> Scene:
     if not isinstance(data, dict):
         raise InputError(f'{source}: a scene must be a JSON object with an "objects" list')
@@ -39,6 +54,7 @@ def scene_from_data(data: Any, source: str = "scene") -> Scene:
         name = obj.get("name")
         if not isinstance(name, str) or not name.strip():
             raise InputError(f'{source}: object {index + 1} has no "name"')
+        _check_affordances(obj.get("affordances"), f"{source}: object {index + 1}")
         if len(name) > LIMITS.max_name_chars:
             raise InputError(
                 f"{source}: object {index + 1}'s name is over {LIMITS.max_name_chars} characters"
