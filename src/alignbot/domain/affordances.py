@@ -67,6 +67,10 @@ _CONTAINERS = {
 }
 _SURFACES = {
     "table",
+    "hob",  # pans stand on it
+    "cooktop",
+    "burner",
+    "cooker",
     "counter",
     "countertop",
     "shelf",
@@ -133,8 +137,9 @@ _SWITCHABLE = {
     "cooktop",
     "hob",
     "radio",
+    "cooker",
 }
-_HEATERS = {"stove", "microwave", "oven", "kettle", "toaster", "burner", "cooktop", "hob"}
+_HEATERS = {"stove", "microwave", "oven", "kettle", "toaster", "burner", "cooktop", "hob", "cooker"}
 _BREWERS = {"machine", "maker"}  # only with "coffee" in the name
 _FAUCETS = {"faucet", "tap"}
 _FIXED = {
@@ -178,14 +183,40 @@ _FIXED = {
     "burner",
     "cooktop",
     "hob",
+    "cooker",
     "stool",
     "rack",
     "rail",
     "hook",
     "radiator",
 }
-_FILLABLE = {"pot", "pan", "saucepan", "kettle", "cup", "mug", "glass", "bottle", "jar", "bucket"}
-_CUTTABLE_CATEGORIES = {"fruit", "fruits", "vegetable", "vegetables", "food", "bread", "produce"}
+_FILLABLE = {
+    "pot",
+    "pan",
+    "saucepan",
+    "kettle",
+    "cup",
+    "mug",
+    "glass",
+    "bottle",
+    "jar",
+    "bucket",
+    "jug",
+    "pitcher",
+    "vase",
+    "teapot",
+    "flask",
+}
+_CUTTABLE_CATEGORIES = {
+    "fruit",
+    "fruits",
+    "vegetable",
+    "vegetables",
+    "food",
+    "bread",
+    "produce",
+    "bakery",
+}
 _CUTTABLE_NOUNS = {
     "carrot",
     "potato",
@@ -214,13 +245,16 @@ _CUTTABLE_NOUNS = {
     "garlic",
     "celery",
     "broccoli",
+    "loaf",
+    "courgette",
+    "leek",
+    "baguette",
 }
 
 
 # categories of things that stay put and hold others: a name the lists lack is looked up
 _FIXTURE_CATEGORIES = {"furniture", "appliance", "appliances", "fixture", "fixtures"}
 _CONTAINER_CATEGORIES = {"container", "containers", "storage"}
-_HOLDER_CATEGORIES = {"tableware", "kitchenware", "cookware", "kitchen utensils"}
 # appliances that are carried: a kettle to the tap, a lamp to another table
 _PORTABLE = {"kettle", "lamp"}
 # "the cupboard under the sink": the head noun comes before the words that say where it is
@@ -259,8 +293,7 @@ def _head_nouns(name: str) -> list[str]:
 def _head(obj: SceneObject, words: list[str], category: str) -> str:
     """The head noun, or for a fixture named outside the lists the known noun it means."""
     head = words[0] if words else ""
-    looked_up = _FIXTURE_CATEGORIES | _CONTAINER_CATEGORIES | _HOLDER_CATEGORIES
-    if head in known_nouns() or category not in looked_up:
+    if head in known_nouns() or category not in _FIXTURE_CATEGORIES | _CONTAINER_CATEGORIES:
         return head
     # a compound word ends with its head noun: "doormat" is a mat, "nightstand" a stand
     ends = [n for n in known_nouns() if head.endswith(n) and len(head) - len(n) >= 3]
@@ -303,6 +336,8 @@ def infer_affordances(obj: SceneObject, implicit_place: bool = False) -> Afforda
         flags.add("fillable")
     if head in _CUTTABLE_NOUNS or category in _CUTTABLE_CATEGORIES:
         flags.add("cuttable")
+    if category == "furniture" and not {"container", "surface"} & flags:
+        flags.add("surface")  # furniture by any other name is something to put things on
     fixed = head in _FIXED or category in _FIXTURE_CATEGORIES
     if not fixed or head in _PORTABLE:
         flags.add("movable")

@@ -23,8 +23,9 @@ import numpy as np
 log = logging.getLogger(__name__)
 TABLE_FILE = "known_nouns.npz"
 # cosine of all-MiniLM-L6-v2 (name, known noun): worktop/countertop 0.64, freezer/fridge 0.66,
-# bunk bed/bed 0.72; unrelated pairs (banana/machine 0.45, towel/jar 0.43) stay below it
-NEAR_ENOUGH = 0.52
+# bunk bed/bed 0.72; wrong pairs stay below it (kitchen island/cooktop 0.53, banana/machine
+# 0.45, towel/jar 0.43)
+NEAR_ENOUGH = 0.58
 
 
 def table_path() -> Path:

@@ -130,6 +130,31 @@ def object_tokens(
     return found
 
 
+# "the cupboard under the sink", "a loaf of bread": the head noun comes before these
+_LOCATING = {"under", "by", "near", "beside", "behind", "next", "above", "below", "at", "in", "on"}
+_LOCATING |= {"of", "with", "for"}
+
+
+def head_token(name: str) -> str:
+    """The head noun of a name: "bread knife" -> knife, "cupboard under the sink" -> cupboard."""
+    words = re.findall(r"[a-z0-9]+", name.lower())
+    for i, word in enumerate(words):
+        if i and word in _LOCATING:
+            words = words[:i]
+            break
+    return singular(words[-1]) if words else ""
+
+
+def modifier_only(description: str, name: str, obj_tokens: AbstractSet[str]) -> bool:
+    """ "the bread" for the bread knife, "the oven" for the oven gloves: the description's
+    words are only modifiers of the name, not its head noun, category or attributes."""
+    wanted = _content_tokens(description)
+    if not wanted or description.strip().lower() == name.lower():
+        return False
+    others = obj_tokens - _content_tokens(name)  # category, attributes, identity
+    return head_token(name) not in wanted and not wanted & others
+
+
 def match_score(description: str, name: str, obj_tokens: AbstractSet[str]) -> float:
     """1.0 for the exact name, else the share of the description's words the object has."""
     if description.strip().lower() == name.lower():

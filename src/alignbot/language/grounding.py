@@ -23,11 +23,13 @@ from typing import Any
 import yaml
 
 from alignbot.domain.goals import ObjectQuery, candidates
-from alignbot.domain.matching import singular, tokens
+from alignbot.domain.matching import modifier_only, singular, tokens
 from alignbot.domain.world import WorldState
 
 log = logging.getLogger(__name__)
 
+# how a thing is wanted, not what it is: dropped when the phrase as said names nothing
+_QUALITIES = frozenset({"cold", "chilled", "cool", "hot", "warm", "fresh", "nice", "little"})
 SURE_SIMILARITY = 0.55  # cosine of all-MiniLM-L6-v2 phrase and object label
 UNSURE_SIMILARITY = 0.40  # below this the phrase names nothing here
 CLEAR_MARGIN = 0.04  # over the best other object (unless they share a category)
@@ -46,7 +48,7 @@ class Grounding:
     phrase: str
     text: str  # the phrase in the scene's words, determiner kept
     names: list[str] = field(default_factory=list)
-    how: str = "none"  # exact | synonym | fuzzy | semantic | none
+    how: str = "none"  # exact | synonym | fuzzy | semantic | weak | none
     score: float = 0.0
     sure: bool = False
 
@@ -117,18 +119,31 @@ class Grounder:
         found = Grounding(phrase=phrase, text=phrase)
         if not core:
             return found
+        weak: Grounding | None = None
         for how, rewritten in self._rewrites(core):
             names = self.matches(rewritten, movable)
-            if names:
+            if names and not self.weak(rewritten, names):
                 return Grounding(phrase, det + rewritten, names, how, 1.0, True)
+            if names and weak is None:  # "the bread": only the bread knife, by a modifier
+                weak = Grounding(phrase, det + rewritten, names, "weak", 1.0, True)
+        if semantic and weak is not None:  # unless the encoder is sure it is something else
+            meant = self._semantic(phrase, det, core, movable)
+            return meant if meant.sure and not set(meant.names) & set(weak.names) else weak
         if semantic:
             return self._semantic(phrase, det, core, movable)
-        return found
+        return weak or found
+
+    def weak(self, text: str, names: list[str]) -> bool:
+        """Whether ``text`` names each of ``names`` only by a modifier of its name."""
+        return all(modifier_only(text, n, self.world.tokens_of(n)) for n in names)
 
     def _rewrites(self, core: str) -> list[tuple[str, str]]:
         """The phrase as it is, with everyday words swapped, with typos corrected."""
         options = [("exact", core)]
         words = core.split()
+        plain = [w for w in words if w not in _QUALITIES]
+        if plain and plain != words:  # "a cold beer" is a beer
+            options.append(("exact", " ".join(plain)))
         table = synonyms()
         for i, word in enumerate(words):
             for key in (word, singular(word)):

@@ -17,7 +17,13 @@ from typing import Any
 
 from alignbot.domain.matching import tokens
 from alignbot.domain.world import WorldState
-from alignbot.language.grounding import Grounder, Grounding, english_words, split_determiner
+from alignbot.language.grounding import (
+    Grounder,
+    Grounding,
+    english_words,
+    object_label,
+    split_determiner,
+)
 from alignbot.language.intents import IntentGuess, RequestHead, default_head
 from alignbot.planning.phrases import VERBS
 
@@ -361,19 +367,34 @@ class RequestReader:
             return None
         return f"{verbs.get(intent, intent)} {objs}"
 
+    def _bins(self) -> list[str]:
+        found: list[str] = []
+        for word in _BINS:  # a bin holds things: "waste" also names the banana peel
+            found += [
+                n
+                for n in self.grounder.ground(word, semantic=False).names
+                if "container" in self.world.objects[n].affordances and n not in found
+            ]
+        return _rubbish_first(self.grounder, found)
+
     def _throw(self, r: ClauseReading, objs: str) -> str | None:
         if objs and r.place is not None:  # "bung the bottle in the recycling crate"
             return f"put {objs} in {r.place.text}"
-        for word in _BINS:
-            bins = [
-                n
-                for n in self.grounder.ground(word, semantic=False).names
-                if "container" in self.world.objects[n].affordances
-            ]  # a bin holds things: "waste" also names the banana peel
-            if bins:
-                return f"put {objs} in the {bins[0]}" if objs else None
+        bins = self._bins()
+        if bins:
+            return f"put {objs} in the {bins[0]}" if objs else None
         r.problems.append("there is no bin here to throw things away in")
         return None
+
+
+def _rubbish_first(grounder: Grounder, names: list[str]) -> list[str]:
+    """The bin for rubbish before a bread bin: by the encoder, when there is a choice."""
+    encoder = grounder._encoder_or_none()
+    if len(names) < 2 or encoder is None:
+        return names
+    labels = encoder.encode([object_label(grounder.world, n) for n in names])
+    scores = labels @ encoder.encode(["garbage waste rubbish trash"])[0]
+    return [n for _, n in sorted(zip(-scores, names, strict=True))]
 
 
 def _with_determiner(words: list[str], start: int, grounding: Grounding) -> Grounding:

@@ -16,7 +16,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from alignbot.domain.goals import Goal, GoalLiteral, ObjectQuery, candidates
-from alignbot.domain.matching import tokens
+from alignbot.domain.matching import modifier_only, tokens
 from alignbot.domain.world import WorldState
 from alignbot.language.grounding import split_determiner
 from alignbot.language.requests import (
@@ -522,12 +522,9 @@ def read_task(
 
 
 def _settled(reader: _Reader) -> list[GoalLiteral]:
-    """Without the fetches a later clause made a means ("take it out ... put it on the bed")."""
-    placed = {
-        lit.target.text
-        for lit in reader.literals
-        if lit.predicate in ("at", "in", "on", "held") and lit not in reader.tentative
-    }
+    """Without the fetches a later clause made a means ("take it out ... put it on the bed",
+    "... and heat it")."""
+    placed = {lit.target.text for lit in reader.literals if lit not in reader.tentative}
     return [
         lit
         for lit in reader.literals
@@ -546,6 +543,25 @@ def _grounded(world: WorldState, literals: list[GoalLiteral]) -> bool:
     )
 
 
+def _meant(literal: GoalLiteral, language: RequestReader) -> GoalLiteral:
+    """A phrase that matches only by a modifier ("the bread": the bread knife, the bread bin)
+    is taken as the thing the encoder is sure it means, when that is another (the loaf)."""
+
+    def fix(query: ObjectQuery | None) -> ObjectQuery | None:
+        world = language.world
+        found = candidates(world, query) if query is not None else []
+        if query is None or not found:
+            return query
+        if not all(modifier_only(query.text, n, world.tokens_of(n)) for n in found):
+            return query
+        meant = language.grounder.ground(query.text, movable=query.movable)
+        if meant.how in ("weak", "none") or not meant.sure or set(meant.names) & set(found):
+            return query
+        return query.model_copy(update={"text": split_determiner(meant.text)[1]})
+
+    return literal.model_copy(update={"target": fix(literal.target), "place": fix(literal.place)})
+
+
 def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> ClauseReading | None:
     """Grammar, then grammar with grounded words, then the trained reader; None when read."""
     mark, problems, last = len(reader.literals), len(reader.problems), reader.mentions.snapshot()
@@ -554,6 +570,7 @@ def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> Claus
     if reader.clause(clause) or reader.clause(clause := language.fix_typos(clause)):
         new = reader.literals[mark:]
         if (not new or _grounded(reader.world, new)) and len(reader.problems) == problems:
+            reader.literals[mark:] = [_meant(lit, language) for lit in new]
             return None  # read, and what it names is here ("pick up the toys" adds nothing)
         fixes = [_reground(lit, language) for lit in new]
         regrounded = [lit for lit, _ in fixes]
