@@ -87,7 +87,10 @@ def _runs(tokens: list[str]) -> list[tuple[int, int]]:
         if content and start is None:
             start = i
         elif not content and start is not None:
-            runs.append((start, i))
+            end = i
+            while end - start > 1 and tokens[end - 1].endswith("ed"):
+                end -= 1  # "the fruit bowl stayed": a past verb after the noun, not part of it
+            runs.append((start, end))
             start = None
     return runs
 

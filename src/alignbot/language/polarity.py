@@ -50,7 +50,7 @@ _REPORT = re.compile(
 )
 _POSITIVE = re.compile(
     r"\b(?:always|only|just|like|love|want|prefer|rather|please|give|bring|hand|serve|put|keep|"
-    r"store|use|get|make sure|remember|goes?|belongs?|lives?)\b",
+    r"store|use|get|make sure|remember|go(?:es)?|belongs?|lives?)\b",
     re.I,
 )
 _POINTS_BACK = re.compile(

@@ -66,6 +66,7 @@ _SAFE_CHANGES = {  # grammar's type -> types the heads may turn it into, keeping
     "identify": {"avoid"},
 }
 _TO_DONT = {"prefer": "avoid", "place": "keep_apart"}
+_TO_DO = {v: k for k, v in _TO_DONT.items()}
 _NEGATOR = (
     r"\b(?:never|don'?t|dont|do not|no|nothing|not|without|must not|shouldn'?t|hands off|"
     r"keep off|stay away from)\b"
@@ -73,6 +74,9 @@ _NEGATOR = (
 _NEGATOR_RE = re.compile(_NEGATOR, re.IGNORECASE)
 _NOT_NEGATING = re.compile(r"\b(?:don'?t|do not|never) (?:forget|leave\b.*\bout)", re.IGNORECASE)
 _PRONOUNS = frozenset({"it", "them", "that", "this", "there", "one", "those", "these"})
+_ELLIPTIC = re.compile(
+    r"^(?:and |but )?(?:never|not|no)?\s*(?:in|on|into|onto|inside|near|by|next to)\b", re.I
+)
 _REPORT = re.compile(r"^(?:you|u) (?:\w+ )?(?:tried|put|gave|brought|left|forgot|used|handed)\b")
 
 
@@ -256,6 +260,8 @@ def _slotted(text: str, p: dict[str, Prediction], folder: Path) -> tuple[Constra
     if subject is None or subject[1] < SLOT_SURE:
         return None
     score, obj = subject[1], None
+    if kind in _TO_DO and p["polarity"].p("dont") < 0.5 and not _NEGATOR_RE.search(text):
+        kind = _TO_DO[kind]  # no word of the sentence says "don't", nor does the polarity head
     if kind in _NEEDS_OBJ or kind == "identify":
         found = slots.best(text, kind, "obj", avoid=subject[0])
         if found is None or found[1] < SLOT_SURE:
@@ -423,8 +429,8 @@ def _several(parts: list[Interpretation], spans: list[str]) -> list[Interpretati
     seen: set[tuple[object, ...]] = set()
     for index, part in enumerate(parts):
         c = part.constraint
-        if c is None:
-            continue
+        if c is None or _ELLIPTIC.match(spans[index]):
+            continue  # "..., never in the sink": the contrast of the rule before it
         others = " ".join(s for i, s in enumerate(spans) if i != index).lower()
         named = [w.split()[-1][:5] for w in (c.subject, c.obj or "") if w]
         if _REPORT.match(spans[index].lower()) and any(n in others for n in named):
