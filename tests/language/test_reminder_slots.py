@@ -8,7 +8,7 @@ from __future__ import annotations
 import pytest
 
 from alignbot.language.chunks import FEATURES, candidates
-from alignbot.language.links import repeated, resolved
+from alignbot.language.links import coordinated, repeated, resolved
 from alignbot.language.reader import LanguageInterpreter
 from alignbot.language.slot_heads import carries, describe, load_slot_heads
 from alignbot.types import Constraint
@@ -80,3 +80,27 @@ def test_an_ellipsis_repeats_the_rule_for_another_thing() -> None:
     again = repeated("switch the iron off when you finish, and the fan too", rule)
     assert again is not None and again.subject == "fan" and again.action == "switchoff"
     assert repeated("switch the iron off when you finish", rule) is None
+
+
+def test_the_green_one_takes_the_noun_of_the_reading_before() -> None:
+    previous = Constraint(type="identify", subject="tall flask", obj="tom's")
+    later = Constraint(type="identify", subject="short one", obj="ana's")
+    assert resolved(later, previous, "").subject == "short flask"
+
+
+def test_a_coordinated_thing_gets_the_same_dont() -> None:
+    rule = Constraint(type="avoid", subject="garlic")
+    both = coordinated("no onions or garlic in my food", rule)
+    assert both is not None and both.subject == "onions"
+    assert coordinated("no garlic in my food", rule) is None
+    assert (
+        coordinated("I love it and garlic too", Constraint(type="prefer", subject="garlic")) is None
+    )
+
+
+def test_two_facts_in_one_sentence_are_two_readings() -> None:
+    reader = LanguageInterpreter()
+    text = "the tall flask is Tom's, the short one is Ana's"
+    readings = [r.constraint for r in reader.interpret(text, user="ana").every() if r.constraint]
+    assert [c.type for c in readings] == ["identify", "identify"]
+    assert readings[1].subject.endswith("flask")

@@ -18,7 +18,8 @@ _IMPERATIVE = (
 _CUTS = re.compile(
     r"\s*(?:;|,?\s+and also\b|,\s*also\b|,?\s+plus\b|\.\s+also\b|"
     r"(?<=[.!?])\s+(?=" + _IMPERATIVE + r")|"
-    r",?\s+and\s+(?=" + _IMPERATIVE + r")|,\s+(?=(?:never|don'?t|always|and never)\b))",
+    r",?\s+and\s+(?=" + _IMPERATIVE + r")|,\s+(?=(?:never|don'?t|always|and never)\b)|"
+    r"(?:,|\s+and)\s+(?=(?:the|my|his|her|our)\s+(?:[\w'-]+\s+){0,3}?(?:is|are)\s+))",
     re.IGNORECASE,
 )
 _TIME = (

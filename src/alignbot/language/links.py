@@ -16,6 +16,42 @@ _ELLIPSIS = re.compile(
     r"\s+(?:too|as well|also)\b",
     re.I,
 )
+_ONES = re.compile(r"\bones?$")
+_CONJUNCT = re.compile(r"\b(?P<first>[a-z][\w'-]+)\s*,?\s+(?:and|or|&)\s+(?:the\s+|any\s+)?")
+_NOT_THINGS = frozenset(
+    [
+        "to",
+        "for",
+        "of",
+        "in",
+        "on",
+        "with",
+        "the",
+        "a",
+        "an",
+        "any",
+        "some",
+        "no",
+        "me",
+        "him",
+        "her",
+        "them",
+        "us",
+        "it",
+        "and",
+        "or",
+        "but",
+        "is",
+        "are",
+        "was",
+        "allergic",
+        "like",
+        "love",
+        "hate",
+        "want",
+        "need",
+    ]
+)
 _PRONOUN_DOUBT = 0.9  # subject_doubt of a pronoun subject ("it", "them", "that")
 
 
@@ -34,8 +70,15 @@ def antecedent(previous: Constraint, text: str) -> str:
 
 
 def resolved(c: Constraint, previous: Constraint | None, text: str) -> Constraint:
-    """``c`` with a pronoun subject replaced by what the earlier reading is about."""
-    if previous is None or subject_doubt(c.subject) < _PRONOUN_DOUBT:
+    """``c`` with a pronoun subject replaced by what the earlier reading is about, and "the
+    green one" completed with the earlier reading's noun ("the green bottle")."""
+    if previous is None:
+        return c
+    ones = _ONES.search(c.subject)
+    if ones and len(c.subject.split()) > 1:
+        noun = previous.subject.split()[-1]
+        return c.model_copy(update={"subject": c.subject[: ones.start()] + noun})
+    if subject_doubt(c.subject) < _PRONOUN_DOUBT:
         return c
     thing = antecedent(previous, text)
     if not thing or thing == c.obj:
@@ -52,3 +95,19 @@ def repeated(text: str, c: Constraint) -> Constraint | None:
     if thing in {c.subject.lower(), (c.obj or "").lower()}:
         return None
     return c.model_copy(update={"subject": thing})
+
+
+def coordinated(text: str, c: Constraint) -> Constraint | None:
+    """The same don't for the thing coordinated before the subject ("peanuts and tree nuts",
+    "no onions or garlic")."""
+    if c.type != "avoid":
+        return None
+    head = re.escape(c.subject.split()[0]) if c.subject.split() else ""
+    if not head:
+        return None
+    for found in _CONJUNCT.finditer(text.lower()):
+        after = text.lower()[found.end() :]
+        first = found.group("first")
+        if re.match(head + r"\b", after) and first not in _NOT_THINGS:
+            return c.model_copy(update={"subject": first})
+    return None
