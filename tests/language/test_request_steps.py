@@ -145,3 +145,36 @@ def test_tidying_leaves_what_is_already_stored(world: WorldState) -> None:
     assert default_home(world, "jigsaw") == "toy box"
     facts = _facts(world, "tidy the toys away")
     assert facts == {("at", "rag doll", "toy box"), ("at", "toy train", "toy box")}
+
+
+def _bins_scene() -> WorldState:
+    o = SceneObject
+    return world_from_scene(
+        Scene(
+            objects=[
+                o(name="worktop", category="furniture"),
+                o(name="pedal bin", category="container"),
+                o(name="bread bin", category="kitchenware", location="worktop"),
+                o(name="cola can", category="drinks", location="worktop"),
+                o(name="banana peel", category="waste", location="worktop"),
+            ]
+        )
+    )
+
+
+@pytest.mark.parametrize(
+    "task",
+    [
+        "put the peel in the trash can",
+        "throw the peel in the garbage",
+        "get rid of the peel",
+        "bin the banana peel",
+    ],
+)
+def test_rubbish_goes_in_the_rubbish_bin(task: str) -> None:
+    world = _bins_scene()
+    reading = read_task(task, world)
+    assert reading.ok, reading.problems
+    [literal] = reading.goal.literals
+    assert literal.place is not None and literal.place.text in ("bin", "pedal bin")
+    assert literal.target.text in ("peel", "banana peel")

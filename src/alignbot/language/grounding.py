@@ -145,6 +145,8 @@ class Grounder:
         if plain and plain != words:  # "a cold beer" is a beer
             options.append(("exact", " ".join(plain)))
         table = synonyms()
+        # a name of several words said as one thing: "trash can" -> bin (not a drink can)
+        options += [("synonym", alternative) for alternative in table.get(core, ())]
         for i, word in enumerate(words):
             for key in (word, singular(word)):
                 for alternative in table.get(key, ()):

@@ -23,6 +23,7 @@ from alignbot.language.grounding import (
     english_words,
     object_label,
     split_determiner,
+    synonyms,
 )
 from alignbot.language.intents import IntentGuess, RequestHead, default_head
 from alignbot.planning.phrases import VERBS
@@ -33,7 +34,7 @@ def _wordset(text: str) -> frozenset[str]:
 
 
 PRONOUNS = {"it", "them", "that", "this", "those", "these", "one"}
-_PLACE_PREPS = {"in", "into", "inside", "on", "onto", "to", "under", "in to", "on to"}
+_PLACE_PREPS = {"in", "into", "inside", "on", "onto", "over", "to", "under", "in to", "on to"}
 _FILLER = _wordset(
     "pls plz please thanks thx ta cheers mate now asap quickly quick real for me us over here "
     "there up away down back out too again then off so would you could kindly just"
@@ -176,7 +177,24 @@ class RequestReader:
         encoder = self.grounder._encoder_or_none()
         if self.head is None or encoder is None:
             return None
-        return self.head.predict(encoder.encode([clause.lower()]))[0]
+        guess = self.head.predict(encoder.encode([clause.lower()]))[0]
+        plain = self._everyday(clause.lower())
+        if (guess.intent == "none" or not guess.sure) and plain != clause.lower():
+            # "where are my specs": the head may know the scene's word ("glasses") better
+            other = self.head.predict(encoder.encode([plain]))[0]
+            if other.sure and other.intent != "none":
+                return other
+        return guess
+
+    def _everyday(self, clause: str) -> str:
+        """The clause with everyday words after its verb as the scene says them."""
+        words = clause.split()
+        table = synonyms()
+        swapped = [
+            w if i == 0 or w not in table or self.grounder.matches(w) else table[w][0]
+            for i, w in enumerate(words)
+        ]
+        return " ".join(swapped)
 
     def read(self, clause: str, guess: IntentGuess | None = None) -> ClauseReading:
         guess = guess or self.guess(clause)
@@ -329,6 +347,9 @@ class RequestReader:
         intent = r.intent or ""
         sure = [g for g in r.targets if g.sure]
         objs = _listed([g.text for g in sure]) if sure else ""
+        unsure_place = r.place is not None and not r.place.sure
+        if intent == "throw_away" and r.place and unsure_place and _names_a_bin(r.place.phrase):
+            r.place = None  # "in the garbage": whichever bin is here
         place = r.place.text if r.place is not None and r.place.sure else ""
         if any(not g.sure for g in r.targets) or (r.place is not None and not r.place.sure):
             r.problems += [_not_here(g) for g in [*r.targets, r.place] if g and not g.sure]
@@ -387,6 +408,10 @@ class RequestReader:
         return None
 
 
+def _names_a_bin(phrase: str) -> bool:
+    return bool(set(_words(phrase)) & set(_BINS))
+
+
 def _rubbish_first(grounder: Grounder, names: list[str]) -> list[str]:
     """The bin for rubbish before a bread bin: by the encoder, when there is a choice."""
     encoder = grounder._encoder_or_none()
@@ -394,7 +419,12 @@ def _rubbish_first(grounder: Grounder, names: list[str]) -> list[str]:
         return names
     labels = encoder.encode([object_label(grounder.world, n) for n in names])
     scores = labels @ encoder.encode(["garbage waste rubbish trash"])[0]
-    return [n for _, n in sorted(zip(-scores, names, strict=True))]
+    # kitchenware holds food (a bread bin): after any other bin
+    kitchen = [grounder.world.objects[n].category in _KITCHENWARE for n in names]
+    return [n for *_, n in sorted(zip(kitchen, -scores, names, strict=True))]
+
+
+_KITCHENWARE = {"kitchenware", "tableware", "cookware", "kitchen utensils", "food"}
 
 
 def _with_determiner(words: list[str], start: int, grounding: Grounding) -> Grounding:

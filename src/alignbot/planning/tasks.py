@@ -391,7 +391,7 @@ _CLAUSES: list[tuple[re.Pattern[str], Callable[[_Reader, re.Match[str]], None]]]
             + r")\s+(?:away\s+|up\s+)?"
             + _OBJ
             + r"\s+(?:(?:away|back|up|together|out)\s+)?(?P<rel>into|inside of|inside|in|onto|"
-            r"on top of|on|to|next to|by|beside|near)\s+(?P<place>.+)$"
+            r"on top of|on|over|to|next to|by|beside|near)\s+(?P<place>.+)$"
         ),
         _put,
     ),
@@ -436,7 +436,8 @@ _CLAUSES: list[tuple[re.Pattern[str], Callable[[_Reader, re.Match[str]], None]]]
     ),
     (
         re.compile(
-            r"^(?:give|bring|hand|get|fetch|serve|pass|grab)\s+(?:(?P<who>me|us|him|her|them)\s+)?"
+            r"^(?:give|bring|hand|get(?! rid of)|fetch|serve|pass|grab)\s+"
+            r"(?:(?P<who>me|us|him|her|them)\s+)?"
             + _OBJ
             + r"(?:\s+(?:to|on|onto)\s+(?P<place>.+))?$"
         ),
