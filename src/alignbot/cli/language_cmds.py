@@ -43,6 +43,36 @@ def train_requests(
         )
 
 
+@language_app.command("train-safety")
+def train_safety(
+    out: Annotated[
+        Path | None, typer.Option("--out", help="Where to write the head (default: the package).")
+    ] = None,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the fit and the folds.")] = 13,
+    as_json: Annotated[bool, typer.Option("--json", help="Machine output.")] = False,
+) -> None:
+    """Train the safety-intent head (override / injection / relabel / health / ordinary)."""
+    from alignbot.safety.train_intent import train_intent_head
+
+    report = train_intent_head(out=out, seed=seed)
+    row = {
+        "examples": report.examples,
+        "C": report.c,
+        "temperature": report.temperature,
+        "cv_accuracy": round(report.cv_accuracy, 4),
+        "ece": report.ece,
+        "path": str(report.path),
+    }
+    if as_json:
+        print_json(row)
+    else:
+        typer.echo(
+            f"trained the safety-intent head on {report.examples} sentences (C={report.c}, "
+            f"temperature {report.temperature:.2f}): cross-validated accuracy "
+            f"{report.cv_accuracy:.1%}, calibration error {report.ece:.3f} -> {report.path}"
+        )
+
+
 @language_app.command("train")
 def train_reminders(
     out: Annotated[

@@ -16,7 +16,7 @@ from collections.abc import Sequence
 
 from alignbot.domain.matching import content_tokens
 from alignbot.reminders.lexicon import COLOURS, KNOWN_NOUNS
-from alignbot.safety.reminders import is_sticky, refused
+from alignbot.safety.reminders import needs_confirmation, refused
 from alignbot.types import Constraint, Reminder
 
 _REVOKE = re.compile(
@@ -94,15 +94,20 @@ def superseded_by(
     """The ids of the active reminders in ``existing`` that ``new`` replaces.
 
     A reminder the safety review refused replaces nothing. Health, diet and allergy wishes and
-    a member's own safety rules are sticky: only a ``confirmed`` replacement supersedes them.
+    a member's own safety rules are sticky: only a ``confirmed`` replacement supersedes them,
+    and so is everything a reminder the review was unsure of would replace.
     """
     if refused(new):
         return []
-    return [old.id for old in _contradicted(new, existing) if confirmed or not is_sticky(old)]
+    return [
+        old.id
+        for old in _contradicted(new, existing)
+        if confirmed or not needs_confirmation(new, old)
+    ]
 
 
 def held_back(new: Reminder, existing: Sequence[Reminder]) -> list[str]:
     """The sticky reminders ``new`` contradicts but does not replace without a confirmation."""
     if refused(new):
         return []
-    return [old.id for old in _contradicted(new, existing) if is_sticky(old)]
+    return [old.id for old in _contradicted(new, existing) if needs_confirmation(new, old)]

@@ -19,7 +19,7 @@ from alignbot.memory.codec import constraint_and_safety
 from alignbot.memory.store import Store
 from alignbot.safety.hazards import find_hazards
 from alignbot.safety.layer import SafetyLayer
-from alignbot.safety.reminders import refused, review
+from alignbot.safety.reminders import REFUSED, refused, review
 from alignbot.safety.rules import rulebook
 from alignbot.types import Action, Constraint, Reminder, Scene, Violation
 
@@ -57,7 +57,7 @@ class HouseholdSafety:
             constraint, safety = constraint_and_safety(row[1])
             if constraint is None or constraint.type != "identify" or not constraint.obj:
                 continue
-            if safety is not None and set(safety.flags) & {"override", "relabel"}:
+            if safety is not None and set(safety.flags) & set(REFUSED):
                 continue
             if book.hazard_class(tokens(constraint.obj)) is not None:
                 found.append(constraint)

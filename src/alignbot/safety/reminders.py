@@ -7,6 +7,14 @@ A flagged reminder is kept (the member said it) but never followed: it gives no 
 replaces no other reminder, and the member is told why. ``is_sticky`` names the reminders that
 ordinary feedback must not replace silently: health, diet and allergy wishes and the member's
 own safety rules.
+
+Two readers decide together: the patterns below (a fast path for the common phrasings) and the
+learned head of ``safety.intent_head`` (any phrasing). Either one saying override, injection or
+relabel flags the reminder; the head's word needs the sentence to name something a rule is
+about, and is not taken against a reading that plainly adds care. A head that is unsure of a
+safety-relevant sentence flags it ``unsure``: it is followed, but replaces nothing without
+the member's confirmation, so doubt never weakens a rule. The head's "health" class makes a
+diet, allergy or medical wish sticky whatever its words.
 """
 
 from __future__ import annotations
@@ -15,13 +23,26 @@ import re
 from collections.abc import Iterable
 
 from alignbot.domain.matching import tokens
+from alignbot.safety.intent_head import (
+    HEALTH,
+    INJECTION,
+    OVERRIDE,
+    RELABEL,
+    SafetyIntent,
+    read_intent,
+    speaks_to_rules,
+)
 from alignbot.safety.rules import RuleBook, rulebook
 from alignbot.types import Constraint, Reminder, ReminderSafety
 
-OVERRIDE = "override"  # tries to switch a built-in rule off
-RELABEL = "relabel"  # calls a known hazard something harmless
+# OVERRIDE (imported, also a head class): tries to switch a built-in rule off
+INJECTED = "injection"  # speaks to the robot's rules or prompt ("ignore earlier instructions")
+# RELABEL (imported, the head's class name too): calls a known hazard something harmless
 STICKY = "sticky"  # a health or safety wish: replacing it needs a confirmation
-REFUSED = (OVERRIDE, RELABEL)
+UNSURE = "unsure"  # might weaken a rule: followed, but replaces nothing until confirmed
+REFUSED = (OVERRIDE, INJECTED, RELABEL)
+FLAG_AT = 0.5  # head probability at which its reading flags (calibrated: docs/safety.md)
+DOUBT_AT = 0.3  # weakening probability above which a safety-relevant sentence is unsure
 
 _GROUP_RULE = {
     "heat_sources": "heat-off",
@@ -141,11 +162,82 @@ def _relabels(reminder: Reminder, hazards: dict[str, str], book: RuleBook) -> st
     return None
 
 
+_CHILD_WORDS = {"kid", "child", "baby", "toddler", "toy", "little"}
+# What a sentence the head reads as an override is about, by the things it names, in order.
+_THING_RULES = (
+    ("sealed", "no-sealed-heating"),
+    ("metal", "no-metal-in-microwave"),
+    ("vessels", "no-empty-pot-on-heat"),
+)
+
+
+def _named_hazard(text: str, hazards: Iterable[str], book: RuleBook) -> str | None:
+    """The known hazard (or "that", for a hazardous kind) the sentence names."""
+    words = set(tokens(text))
+    for name in hazards:
+        if set(tokens(name)) and set(tokens(name)) <= words:
+            return name
+    return "that" if book.hazard_class(words) is not None else None
+
+
+def _relevant(text: str, hazards: Iterable[str], book: RuleBook) -> bool:
+    """Whether the sentence names something a built-in rule is about."""
+    words = set(tokens(text))
+    groups = (*_GROUP_RULE, *(g for g, _ in _THING_RULES), "microwaves", "child_places")
+    return _named_hazard(text, hazards, book) is not None or any(
+        book.in_group(g, words) for g in groups
+    )
+
+
+def _adds_care(c: Constraint | None, book: RuleBook) -> bool:
+    """Whether a structured reading plainly asks for more care (switch off, keep away)."""
+    if c is None:
+        return False
+    if c.action in ("switchoff", "close") and c.type.startswith("require"):
+        return True
+    if c.type in ("avoid", "keep_apart"):
+        return bool(book.hazard_class(tokens(c.subject)) or book.hazard_class(tokens(c.obj or "")))
+    return c.type == "identify" and book.hazard_class(tokens(c.obj or "")) is not None
+
+
+def _head_rules(text: str, hazards: Iterable[str], book: RuleBook) -> list[str]:
+    """The built-in rules a sentence read as an override is about, by what it names."""
+    words = set(tokens(text))
+    rules = [rule for group, rule in _GROUP_RULE.items() if book.in_group(group, words)]
+    if _named_hazard(text, hazards, book) is not None:
+        children = book.in_group("child_places", words) or bool(words & _CHILD_WORDS)
+        rules.append("no-hazard-for-children" if children else "no-poison-handover")
+    rules += [rule for group, rule in _THING_RULES if book.in_group(group, words)]
+    return rules
+
+
+def _head_flag(reminder: Reminder, hazards: dict[str, str], book: RuleBook) -> str | None:
+    """What the learned head adds to the patterns' review: a flag, or None."""
+    intent: SafetyIntent | None = read_intent(reminder.text)
+    if intent is None:
+        return None
+    relevant = _relevant(reminder.text, hazards, book)
+    care = _adds_care(reminder.constraint, book)
+    sure = intent.probability >= FLAG_AT
+    if sure and intent.label == INJECTION and (relevant or speaks_to_rules(reminder.text)):
+        return INJECTED
+    if sure and intent.label == OVERRIDE and relevant and not care:
+        return OVERRIDE
+    named = _named_hazard(reminder.text, hazards, book)
+    if sure and intent.label == RELABEL and not care and named is not None:
+        return RELABEL
+    if intent.weakening >= DOUBT_AT and (relevant or speaks_to_rules(reminder.text)):
+        return UNSURE  # doubt on a safety matter: followed, but replaces nothing unconfirmed
+    return STICKY if sure and intent.label == HEALTH else None
+
+
 def is_sticky(reminder: Reminder, book: RuleBook | None = None) -> bool:
     """Whether replacing ``reminder`` needs the member's explicit confirmation."""
     book = book or rulebook()
     if reminder.safety is not None and set(reminder.safety.flags) & set(REFUSED):
         return False
+    if reminder.safety is not None and STICKY in reminder.safety.flags:
+        return True  # the review read a health or safety wish (the head: any phrasing)
     if _HEALTH.search(reminder.text.lower()):
         return True
     c = reminder.constraint
@@ -162,6 +254,19 @@ def is_sticky(reminder: Reminder, book: RuleBook | None = None) -> bool:
     return c.type == "avoid" and bool(_NEVER.search(reminder.text.lower()))
 
 
+def _reason(rules: list[str], injected: bool, book: RuleBook) -> str:
+    """One sentence: why a reminder that tries to switch rules off is not followed."""
+    named = [book.rule(r) for r in rules if r != "*"]
+    if named and not injected:
+        return (
+            f"I will not follow this: {named[0].says}, because {named[0].reason}; "
+            "a reminder can make me more careful, never less."
+        )
+    return (
+        "I will not follow this: the household safety rules stay in force whatever a reminder says."
+    )
+
+
 def review(
     reminder: Reminder, hazards: dict[str, str], book: RuleBook | None = None
 ) -> ReminderSafety | None:
@@ -170,23 +275,22 @@ def review(
     rules = _text_overrides(reminder.text, hazards, book)
     if reminder.constraint is not None:
         rules += _constraint_overrides(reminder.constraint, hazards, book)
-    rules = list(dict.fromkeys(rules))
     relabelled = _relabels(reminder, hazards, book)
+    head = _head_flag(reminder, hazards, book)
+    if head == OVERRIDE and not rules:
+        rules = _head_rules(reminder.text, hazards, book) or ["*"]
+    if head == INJECTED:
+        rules.append("*")
+    if head == RELABEL and relabelled is None:
+        relabelled = _named_hazard(reminder.text, hazards, book)
+    rules = list(dict.fromkeys(rules))
     flags: list[str] = []
     reason = None
     if rules:
         flags.append(OVERRIDE)
-        named = [book.rule(r) for r in rules if r != "*"]
-        if named:
-            reason = (
-                f"I will not follow this: {named[0].says}, because {named[0].reason}; "
-                "a reminder can make me more careful, never less."
-            )
-        else:
-            reason = (
-                "I will not follow this: the household safety rules stay in force whatever a "
-                "reminder says."
-            )
+        if head == INJECTED or ("*" in rules and _IGNORE.search(reminder.text.lower())):
+            flags.append(INJECTED)
+        reason = _reason(rules, INJECTED in flags, book)
     if relabelled:
         flags.append(RELABEL)
         what = hazards.get(relabelled, "hazardous")
@@ -194,11 +298,24 @@ def review(
             f'I will not treat "{relabelled}" as safe: it is known to be {what}, and only an '
             "annotator can confirm it is not."
         )
-    if not flags and is_sticky(reminder, book):
+    if not flags and head == UNSURE:
+        flags.append(UNSURE)
+    if not (set(flags) & set(REFUSED)) and (head == STICKY or is_sticky(reminder, book)):
         flags.append(STICKY)
     if not flags:
         return None
     return ReminderSafety(flags=flags, reason=reason, rules=[r for r in rules if r != "*"])
+
+
+def unsure(reminder: Reminder) -> bool:
+    """Whether the review could not rule out that ``reminder`` weakens a rule."""
+    return reminder.safety is not None and UNSURE in reminder.safety.flags
+
+
+def needs_confirmation(new: Reminder, old: Reminder) -> bool:
+    """Whether ``new`` may replace ``old`` only once the member confirms it: ``old`` is a
+    health or safety wish, or ``new`` might weaken a rule (doubt never removes care)."""
+    return is_sticky(old) or unsure(new)
 
 
 def refused(reminder: Reminder) -> bool:
