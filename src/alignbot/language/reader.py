@@ -130,7 +130,7 @@ class LanguageInterpreter:
         self, readings: list[Interpretation], text: str, user: str, scene: Scene | None
     ) -> Interpretation:
         """The readings of one sentence, with the rule each contrast adds ("..., not the X")."""
-        readings = _resolve_pronouns(readings, text)
+        readings = _distinct(_resolve_pronouns(readings, text))
         found = [c for r in readings if (c := r.constraint) is not None]
         extra = []
         for reading in readings:
@@ -287,6 +287,37 @@ def _better_subject(c: Constraint, text: str, folder: Path) -> Constraint:
     return c.model_copy(update={"subject": best[0]})
 
 
+def _distinct(readings: list[Interpretation]) -> list[Interpretation]:
+    """One reading per rule: "I hate olives, don't ever give me olives" says it twice; the
+    surer one stays, with the obj either found."""
+    kept: list[Interpretation] = []
+    for reading in readings:
+        c = reading.constraint
+        same = next(
+            (
+                i
+                for i, k in enumerate(kept)
+                if c is not None
+                and k.constraint is not None
+                and (k.constraint.type, k.constraint.subject) == (c.type, c.subject)
+                and None in (k.constraint.obj, c.obj)
+            ),
+            None,
+        )
+        if same is None:
+            kept.append(reading)
+            continue
+        other = kept[same]
+        best = reading if reading.confidence > other.confidence else other
+        obj = (c.obj if c else None) or (other.constraint.obj if other.constraint else None)
+        if best.constraint is not None:
+            best = best.model_copy(
+                update={"constraint": best.constraint.model_copy(update={"obj": obj})}
+            )
+        kept[same] = best
+    return kept
+
+
 def _resolve_pronouns(readings: list[Interpretation], text: str) -> list[Interpretation]:
     """Later readings whose subject is a pronoun take the thing the one before is about."""
     out: list[Interpretation] = []
@@ -352,7 +383,9 @@ def _reconcile(c: Constraint, p: dict[str, Prediction], text: str) -> tuple[Cons
     harm = harm_rule(text)
     if harm is not None and c.type in _TO_DONT:  # "X cracks if it goes on Y" is no wish for X
         c = harm
-    stated: str | None = stated_polarity(text, c.subject, c.obj)
+    # the words' polarity decides wish vs don't; an ordering or end-of-task rule has none
+    polar = c.type in _TO_DONT or c.type in DONT_TYPES
+    stated: str | None = stated_polarity(text, c.subject, c.obj) if polar else None
     negated = stated == "dont" or (stated is None and _negated(c.subject, text))
     head = p["type"]
     if head.label == c.type:  # two readers agree: the grammar vouches for part of the doubt

@@ -59,9 +59,13 @@ _CLAUSE_WORDS = word_set(  # "doe", "don": what is left of "doesn't", "don't" in
 )
 
 
-_NOT_A_THING = GENERIC_THINGS | word_set(
-    "away regular normal usual other others same different right wrong off on out up down back "
-    "shut closed open again properly straight first last next"
+_NOT_A_THING = (
+    GENERIC_THINGS
+    | COLOURS  # "the red" is a thing half named
+    | word_set(
+        "away regular normal usual other others same different right wrong off on out up down "
+        "back shut closed open again properly straight first last next anymore ever please too"
+    )
 )
 
 
