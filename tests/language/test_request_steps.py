@@ -178,3 +178,27 @@ def test_rubbish_goes_in_the_rubbish_bin(task: str) -> None:
     [literal] = reading.goal.literals
     assert literal.place is not None and literal.place.text in ("bin", "pedal bin")
     assert literal.target.text in ("peel", "banana peel")
+
+
+@pytest.mark.parametrize(
+    ("task", "fact"),
+    [
+        ("put the hob on", ("switched_on", "hob", None)),
+        (
+            "pick the rag doll up off the bed and hang it on the toy box",
+            ("at", "rag doll", "toy box"),
+        ),
+        ("pass me the storybook, I've lost my place", ("at", "storybook", "kitchen table")),
+        ("storybook please", ("at", "storybook", "kitchen table")),
+    ],
+)
+def test_everyday_shapes(world: WorldState, task: str, fact: Fact) -> None:
+    assert _facts(world, task) == {fact}
+
+
+def test_a_kettle_put_on_is_boiled() -> None:
+    o = SceneObject
+    world = world_from_scene(
+        Scene(objects=[o(name="worktop"), o(name="kettle", category="appliance", states=["off"])])
+    )
+    assert _facts(world, "put the kettle on") == {("boiled", "kettle", None)}

@@ -296,7 +296,10 @@ class RequestReader:
 
         english = english_words()
         words = clause.split()
-        if not words or words[0] in VERBS or words[0] in english or len(words[0]) < 4:
+        # "i've" is no misspelt "give": only plain words are corrected
+        if not words or not words[0].isalpha() or words[0] in VERBS or words[0] in english:
+            return clause
+        if len(words[0]) < 4:
             return clause
         best = process.extractOne(words[0], sorted(VERBS), scorer=fuzz.ratio, score_cutoff=75)
         return " ".join([best[0], *words[1:]]) if best else clause

@@ -92,6 +92,7 @@ VERBS = {
     "throw",
     "childproof",
     "pour",
+    "hang",
     "lay",
 }
 GENERIC = {"thing", "item", "stuff", "everything", "object", "belonging", "tool", "all"}
@@ -232,6 +233,9 @@ _NOT_A_NOUN_PHRASE = {
 }
 
 
+_SAID_BY = re.compile(r"^(?:i|we|you|he|she|they|it|there|that)'")
+
+
 def _rejoin_lists(parts: list[str]) -> list[str]:
     """ "put away the apple, the milk, the bread": commas in a list do not end the clause."""
     joined: list[str] = []
@@ -241,6 +245,7 @@ def _rejoin_lists(parts: list[str]) -> list[str]:
             bool(words)
             and words[0] not in VERBS
             and not (set(words) & _NOT_A_NOUN_PHRASE or _POLITE.match(part) or _WANT.match(part))
+            and not _SAID_BY.match(part)  # "I've cut my finger" is no list item
         )
         if joined and noun_phrase and joined[-1].split()[0] in VERBS:
             joined[-1] = f"{joined[-1]}, {part}"

@@ -295,6 +295,16 @@ def _put_away(r: _Reader, m: re.Match[str]) -> None:
         r.problems.append("there is nothing to put away")
 
 
+def _put_on(r: _Reader, m: re.Match[str]) -> None:
+    """ "put the telly on": switched on; "put the kettle on": a kettle is put on to boil."""
+    for query in r.objects(m.group("obj"), movable=False, needs=_NEEDS["switched_on"]):
+        found = candidates(r.world, query)
+        boils = (
+            bool(found) and {"heater", "fillable"} <= r.world.objects[found[0]].affordances.flags
+        )
+        r.add("boiled" if boils else "switched_on", query)
+
+
 def _mention(r: _Reader, m: re.Match[str]) -> None:
     """ "pick up the toys (and put them ...)": a means, not a goal; it names what "them" is.
     Said alone of one thing ("pick up the toy car off the floor"), the robot ends holding it."""
@@ -370,7 +380,7 @@ def _secure(r: _Reader, m: re.Match[str]) -> None:
 _OBJ = r"(?P<obj>.+?)"
 _PUT_VERBS = (
     r"put|place|move|store|keep|set|leave|drop|stash|pack|load|sort|gather|arrange|"
-    r"collect|tidy|clear|clean|lock|secure|return|pick up|throw|organi[sz]e"
+    r"collect|tidy|clear|clean|lock|secure|return|pick up|throw|organi[sz]e|hang|drape"
 )
 _CLAUSES: list[tuple[re.Pattern[str], Callable[[_Reader, re.Match[str]], None]]] = [
     (
@@ -420,7 +430,9 @@ _CLAUSES: list[tuple[re.Pattern[str], Callable[[_Reader, re.Match[str]], None]]]
         ),
         _put,
     ),
+    (re.compile(r"^(?:put|stick|pop|get)\s+" + _OBJ + r"\s+on$"), _put_on),
     (re.compile(r"^(?:pick up|grab|take|lift)\s+(?!(?:me|us)\b)" + _OBJ + r"$"), _mention),
+    (re.compile(r"^pick\s+" + _OBJ + r"\s+up\s+(?:off|from)\s+.+$"), _mention),
     (
         re.compile(r"^(?:secure|childproof|make)\b.*\b(?:safe|secure|childproof)\b.*$|^secure$"),
         _secure,
@@ -599,6 +611,8 @@ def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> Claus
             return None
         reading.problems += _missing(reader.world, reader.literals[mark:])
     del reader.literals[mark:], reader.problems[problems:]
+    if reading.intent in (None, "none") and _bare_thing(reader, language, clause):
+        return None  # "hairdryer please": a thing named alone is asked for
     if grammar is not None and grammar[1]:
         # the grammar read it and said what is missing ("no reminder says where ..."): keep that
         reader.literals += grammar[0]
@@ -606,6 +620,18 @@ def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> Claus
         return None
     reader.mentions.restore(last)
     return reading
+
+
+def _bare_thing(reader: _Reader, language: RequestReader, clause: str) -> bool:
+    """A clause that is only the name of a thing here, which the robot can bring."""
+    found = language.grounder.ground(clause, movable=True)
+    if not found.sure or found.how == "weak" or found.how == "semantic":
+        return False
+    mark = len(reader.literals)
+    if reader.clause(f"bring me {found.text}") and _grounded(reader.world, reader.literals[mark:]):
+        return True
+    del reader.literals[mark:]
+    return False
 
 
 def _rename(reader: _Reader, old: GoalLiteral, new: GoalLiteral) -> None:
