@@ -16,23 +16,20 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from alignbot.domain.goals import Goal, GoalLiteral, ObjectQuery, candidates
-from alignbot.domain.matching import modifier_only, tokens
+from alignbot.domain.matching import tokens
 from alignbot.domain.world import WorldState
-from alignbot.language.grounding import split_determiner
 from alignbot.language.requests import (
     SAID,
-    SHAPES_OF,
     ClauseReading,
     RequestReader,
     offers,
-    trim,
 )
+from alignbot.planning.clause_reading import missing, read_clause
 from alignbot.planning.mentions import PRONOUNS, Mentions
 from alignbot.planning.phrases import (
     clauses,
     generic_items,
     is_context,
-    is_statement,
     names_a_category,
     normalise,
     read_phrase,
@@ -67,7 +64,7 @@ def _items(phrase: str) -> list[str]:
     return [p.strip() for p in parts if p.strip()]
 
 
-class _Reader:
+class GoalBuilder:
     def __init__(self, world: WorldState, placement: Placement | None) -> None:
         self.world = world
         self.placement = placement
@@ -216,7 +213,7 @@ def _wanted_as_request(thing: str) -> str:
     return f"bring me {thing}"
 
 
-def _give(r: _Reader, m: re.Match[str]) -> None:
+def _give(r: GoalBuilder, m: re.Match[str]) -> None:
     place = m.group("place")
     # given to someone else ("give him his teddy", "take it to sam"): handed over, held
     other = m.group("who") in _OTHERS or (place or "").strip() in _OTHERS
@@ -226,7 +223,7 @@ def _give(r: _Reader, m: re.Match[str]) -> None:
 _OTHERS = ("him", "her", "them")
 
 
-def _serve(r: _Reader, obj: str, place: str | None, hand_over: bool = False) -> None:
+def _serve(r: GoalBuilder, obj: str, place: str | None, hand_over: bool = False) -> None:
     # with no table or counter in the room, it is handed over: held at the end
     hand_over = hand_over or (not place and not r.has_serving_place())
     where = None if hand_over else r.serve_place(place)
@@ -241,7 +238,7 @@ def _serve(r: _Reader, obj: str, place: str | None, hand_over: bool = False) -> 
             r.add("at", query, where)
 
 
-def _take_out(r: _Reader, m: re.Match[str]) -> None:
+def _take_out(r: GoalBuilder, m: re.Match[str]) -> None:
     """ "take the milk out (of the fridge)": fetched, as with "get me the milk", unless a later
     clause says where it goes ("... and put it on the bed")."""
     mark = len(r.literals)
@@ -249,12 +246,12 @@ def _take_out(r: _Reader, m: re.Match[str]) -> None:
     r.tentative += r.literals[mark:]
 
 
-def _pour(r: _Reader, m: re.Match[str]) -> None:
+def _pour(r: GoalBuilder, m: re.Match[str]) -> None:
     """ "pour me a glass (of it)": the drink named, else the thing just named, is served."""
     _serve(r, m.group("obj") or ("it" if r.last_object else "a drink"), None)
 
 
-def _put(r: _Reader, m: re.Match[str]) -> None:
+def _put(r: GoalBuilder, m: re.Match[str]) -> None:
     where = r.place(m.group("place"))
     if m.group("rel") in _BESIDE:  # "by the hob": where the hob stands
         where = _beside(r.world, where)
@@ -273,7 +270,7 @@ def _beside(world: WorldState, place: ObjectQuery) -> ObjectQuery:
     return ObjectQuery(text=holder) if holder else place
 
 
-def _put_away(r: _Reader, m: re.Match[str]) -> None:
+def _put_away(r: GoalBuilder, m: re.Match[str]) -> None:
     phrase = (m.group("obj") or "").strip() or "things"
     surface = resolve_place(r.world, phrase)
     things = candidates(r.world, ObjectQuery(text=read_phrase(phrase, r.world).text, movable=True))
@@ -295,7 +292,7 @@ def _put_away(r: _Reader, m: re.Match[str]) -> None:
         r.problems.append("there is nothing to put away")
 
 
-def _put_on(r: _Reader, m: re.Match[str]) -> None:
+def _put_on(r: GoalBuilder, m: re.Match[str]) -> None:
     """ "put the telly on": switched on; "put the kettle on": a kettle is put on to boil."""
     for query in r.objects(m.group("obj"), movable=False, needs=_NEEDS["switched_on"]):
         found = candidates(r.world, query)
@@ -305,7 +302,7 @@ def _put_on(r: _Reader, m: re.Match[str]) -> None:
         r.add("boiled" if boils else "switched_on", query)
 
 
-def _mention(r: _Reader, m: re.Match[str]) -> None:
+def _mention(r: GoalBuilder, m: re.Match[str]) -> None:
     """ "pick up the toys (and put them ...)": a means, not a goal; it names what "them" is.
     Said alone of one thing ("pick up the toy car off the floor"), the robot ends holding it."""
     queries = r.objects(m.group("obj"), collective=True)
@@ -323,8 +320,8 @@ _NEEDS = {
 }
 
 
-def _state(predicate: str) -> Callable[[_Reader, re.Match[str]], None]:
-    def handler(r: _Reader, m: re.Match[str]) -> None:
+def _state(predicate: str) -> Callable[[GoalBuilder, re.Match[str]], None]:
+    def handler(r: GoalBuilder, m: re.Match[str]) -> None:
         needs = _NEEDS.get(predicate, frozenset())
         for query in r.objects(m.group("obj"), movable=False, needs=needs):
             r.add(predicate, query)
@@ -332,7 +329,7 @@ def _state(predicate: str) -> Callable[[_Reader, re.Match[str]], None]:
     return handler
 
 
-def _boil(r: _Reader, m: re.Match[str]) -> None:
+def _boil(r: GoalBuilder, m: re.Match[str]) -> None:
     vessel = m.group("vessel")
     query = r.place(vessel) if vessel else ObjectQuery(text="pot", quantifier="any")
     if not vessel and not candidates(r.world, query):
@@ -340,7 +337,7 @@ def _boil(r: _Reader, m: re.Match[str]) -> None:
     r.add("boiled", query)
 
 
-def _cook(r: _Reader, m: re.Match[str]) -> None:
+def _cook(r: GoalBuilder, m: re.Match[str]) -> None:
     vessel = m.group("vessel")
     for query in r.objects(m.group("obj")):
         if vessel:
@@ -350,7 +347,7 @@ def _cook(r: _Reader, m: re.Match[str]) -> None:
         r.add("heated", query)
 
 
-def _toast(r: _Reader, m: re.Match[str]) -> None:
+def _toast(r: GoalBuilder, m: re.Match[str]) -> None:
     toasters = ObjectQuery(text="toaster", quantifier="any")
     phrase = m.group("obj") or "some bread"
     for query in r.objects(phrase):
@@ -361,14 +358,14 @@ def _toast(r: _Reader, m: re.Match[str]) -> None:
         r.add("heated", query)
 
 
-def _coffee(r: _Reader, m: re.Match[str]) -> None:
+def _coffee(r: GoalBuilder, m: re.Match[str]) -> None:
     cup = r.place(m.group("cup")) if m.group("cup") else ObjectQuery(text="mug", quantifier="any")
     if not candidates(r.world, cup):
         cup = ObjectQuery(text="cup", quantifier="any")
     r.add("brewed", ObjectQuery(text=cup.text, quantifier="any", var="coffee"))
 
 
-def _secure(r: _Reader, m: re.Match[str]) -> None:
+def _secure(r: GoalBuilder, m: re.Match[str]) -> None:
     del m
     for name, obj in sorted(r.world.objects.items()):
         if "openable" in obj.affordances and r.world.is_open(name):
@@ -382,7 +379,7 @@ _PUT_VERBS = (
     r"put|place|move|store|keep|set|leave|drop|stash|pack|load|sort|gather|arrange|"
     r"collect|tidy|clear|clean|lock|secure|return|pick up|throw|organi[sz]e|hang|drape"
 )
-_CLAUSES: list[tuple[re.Pattern[str], Callable[[_Reader, re.Match[str]], None]]] = [
+_CLAUSES: list[tuple[re.Pattern[str], Callable[[GoalBuilder, re.Match[str]], None]]] = [
     (
         re.compile(
             r"^(?:make|brew|prepare|pour)(?: me| us)? (?:a |some |the )?(?:cup of |mug of )?"
@@ -490,7 +487,7 @@ def read_task(
     objects match nothing here, goes to the trained reader (shape head + grounding), whose
     reading is rephrased plainly and built into literals the same way.
     """
-    reader = _Reader(world, placement)
+    reader = GoalBuilder(world, placement)
     language = language or RequestReader(world)
     text = normalise(task)
     reader.securing = bool(re.search(r"\b(?:safe|secure|lock|childproof)\b", text))
@@ -500,14 +497,14 @@ def read_task(
     pending: list[ClauseReading] = []  # "I'm parched": a request only if nothing else is
     failed: list[ClauseReading] = []
     for clause in parts:
-        outcome = _read_clause(reader, language, clause)
+        outcome = read_clause(reader, language, clause)
         if isinstance(outcome, ClauseReading):
             pending_one = outcome.indirect and not outcome.problems
             (pending if pending_one else failed).append(outcome)
     if not reader.literals:
         for reading in pending[:1]:
             if reading.phrasing and reader.clause(reading.phrasing):
-                reading.problems += _missing(world, reader.literals)
+                reading.problems += missing(world, reader.literals)
             if reading.problems or not reader.literals:
                 reader.literals.clear()
                 failed.append(reading)
@@ -534,7 +531,7 @@ def read_task(
     )
 
 
-def _settled(reader: _Reader) -> list[GoalLiteral]:
+def _settled(reader: GoalBuilder) -> list[GoalLiteral]:
     """Without the fetches a later clause made a means ("take it out ... put it on the bed",
     "... and heat it")."""
     placed = {lit.target.text for lit in reader.literals if lit not in reader.tentative}
@@ -543,133 +540,6 @@ def _settled(reader: _Reader) -> list[GoalLiteral]:
         for lit in reader.literals
         if not (lit in reader.tentative and lit.target.text in placed)
     ]
-
-
-def _missing(world: WorldState, literals: list[GoalLiteral]) -> list[str]:
-    queries = [q for lit in literals for q in (lit.target, lit.place) if q is not None]
-    return [f"there is no {q.text} here" for q in queries if not candidates(world, q)]
-
-
-def _grounded(world: WorldState, literals: list[GoalLiteral]) -> bool:
-    return bool(literals) and all(
-        candidates(world, q) for lit in literals for q in (lit.target, lit.place) if q is not None
-    )
-
-
-def _meant(literal: GoalLiteral, language: RequestReader) -> GoalLiteral:
-    """A phrase that matches only by a modifier ("the bread": the bread knife, the bread bin)
-    is taken as the thing the encoder is sure it means, when that is another (the loaf)."""
-
-    def fix(query: ObjectQuery | None) -> ObjectQuery | None:
-        world = language.world
-        found = candidates(world, query) if query is not None else []
-        if query is None or not found:
-            return query
-        if not all(modifier_only(query.text, n, world.tokens_of(n)) for n in found):
-            return query
-        meant = language.grounder.ground(query.text, movable=query.movable)
-        if meant.how in ("weak", "none") or not meant.sure or set(meant.names) & set(found):
-            return query
-        return query.model_copy(update={"text": split_determiner(meant.text)[1]})
-
-    return literal.model_copy(update={"target": fix(literal.target), "place": fix(literal.place)})
-
-
-def _read_clause(reader: _Reader, language: RequestReader, clause: str) -> ClauseReading | None:
-    """Grammar, then grammar with grounded words, then the trained reader; None when read."""
-    mark, problems, last = len(reader.literals), len(reader.problems), reader.mentions.snapshot()
-    clause = trim(clause)
-    grammar: tuple[list[GoalLiteral], list[str]] | None = None
-    if reader.clause(clause) or reader.clause(clause := language.fix_typos(clause)):
-        new = reader.literals[mark:]
-        if (not new or _grounded(reader.world, new)) and len(reader.problems) == problems:
-            reader.literals[mark:] = [_meant(lit, language) for lit in new]
-            return None  # read, and what it names is here ("pick up the toys" adds nothing)
-        fixes = [_reground(lit, language) for lit in new]
-        regrounded = [lit for lit, _ in fixes]
-        cheap = all(whole for _, whole in fixes)
-        if _grounded(reader.world, regrounded) and (
-            cheap or _head_agrees(language, clause, regrounded)
-        ):
-            for before, after in zip(new, regrounded, strict=True):
-                _rename(reader, before, after)
-            reader.literals[mark:] = regrounded
-            del reader.problems[problems:]
-            return None
-        grammar = (reader.literals[mark:], reader.problems[problems:])
-    del reader.literals[mark:], reader.problems[problems:]
-    reader.mentions.restore(last)
-    reading = language.read(clause)
-    if is_statement(clause) and reading.targets and not reading.problems:
-        # "the towel's soaking, hang it up": it names what "it" is, and asks only if alone
-        reader.mentions.objects([split_determiner(g.text)[1] for g in reading.targets if g.sure])
-        reading.aside = True
-    if reading.indirect and not reading.problems:
-        return reading  # "I'm parched": used only if no other clause asks for something
-    if reading.phrasing and not reading.problems and reader.clause(reading.phrasing):
-        if _grounded(reader.world, reader.literals[mark:]):
-            return None
-        reading.problems += _missing(reader.world, reader.literals[mark:])
-    del reader.literals[mark:], reader.problems[problems:]
-    if reading.intent in (None, "none") and _bare_thing(reader, language, clause):
-        return None  # "hairdryer please": a thing named alone is asked for
-    if grammar is not None and grammar[1]:
-        # the grammar read it and said what is missing ("no reminder says where ..."): keep that
-        reader.literals += grammar[0]
-        reader.problems += grammar[1]
-        return None
-    reader.mentions.restore(last)
-    return reading
-
-
-def _bare_thing(reader: _Reader, language: RequestReader, clause: str) -> bool:
-    """A clause that is only the name of a thing here, which the robot can bring."""
-    found = language.grounder.ground(clause, movable=True)
-    if not found.sure or found.how == "weak" or found.how == "semantic":
-        return False
-    mark = len(reader.literals)
-    if reader.clause(f"bring me {found.text}") and _grounded(reader.world, reader.literals[mark:]):
-        return True
-    del reader.literals[mark:]
-    return False
-
-
-def _rename(reader: _Reader, old: GoalLiteral, new: GoalLiteral) -> None:
-    """Later pronouns and tentative fetches follow what a phrase was grounded as."""
-    for before, after in ((old.target, new.target), (old.place, new.place)):
-        if before is not None and after is not None and before.text != after.text:
-            reader.mentions.rename(before.text, after.text)
-    reader.tentative = [new if lit == old else lit for lit in reader.tentative]
-
-
-def _head_agrees(language: RequestReader, clause: str, literals: list[GoalLiteral]) -> bool:
-    """A grammar reading that needed its words regrounded stands unless the head is sure of
-    another shape ("get the soup warmed up": heat, not fetch)."""
-    guess = language.guess(clause)
-    if guess is None or not guess.sure:
-        return True
-    return any(guess.intent in SHAPES_OF.get(lit.predicate, set()) for lit in literals)
-
-
-def _reground(literal: GoalLiteral, language: RequestReader) -> tuple[GoalLiteral, bool]:
-    """The literal with phrases that match nothing here replaced by what they name, and
-    whether every phrase was matched whole by its words (an everyday word, a typo)."""
-    whole = True
-
-    def fix(query: ObjectQuery | None) -> ObjectQuery | None:
-        nonlocal whole
-        if query is None or candidates(language.world, query):
-            return query
-        found = language.grounder.ground(query.text, movable=query.movable, semantic=False)
-        if not found.names:
-            whole = False  # trimmed, or the encoder's: the head checks the reading
-            found = language.ground_phrase(query.text, movable=query.movable) or found
-        if not found.sure:
-            return query
-        return query.model_copy(update={"text": split_determiner(found.text)[1]})
-
-    fixed = literal.model_copy(update={"target": fix(literal.target), "place": fix(literal.place)})
-    return fixed, whole
 
 
 def explain(world: WorldState, readings: list[ClauseReading], language: RequestReader) -> str:
