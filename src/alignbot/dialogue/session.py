@@ -22,6 +22,7 @@ from alignbot.reminders.supersede import held_back, superseded_by
 from alignbot.retrieval.config import RetrievalConfig
 from alignbot.retrieval.index import CaseIndex
 from alignbot.retrieval.retriever import CaseRetriever
+from alignbot.safety.health import health_cues
 from alignbot.safety.household import ApprovalCheck, HouseholdSafety, followed
 from alignbot.types import (
     Action,
@@ -348,7 +349,9 @@ class Assistant:
         # reminders the safety review refused are kept, never followed
         reminders = followed(self.store.reminders(user, include_shared=True))
         request = CueRequest(user=user, task=task, scene=scene, image=image, reminders=reminders)
-        return self.cue_generator.generate(request), reminders
+        cues = self.cue_generator.generate(request)
+        # what the member's health wishes keep from them, named in this scene (alignbot.safety)
+        return [*cues, *health_cues(user, reminders, scene)], reminders
 
     def _plan(
         self,
@@ -374,7 +377,10 @@ class Assistant:
             note_sources=[
                 NoteSource(author=r.user, kind=r.kind.value, shared=r.shared) for r in unstructured
             ],
-            known_hazards=self.safety.known_hazards(user),
+            known_hazards=[
+                *self.safety.known_hazards(user),
+                *self.safety.health_notes(user, scene),  # refused to hand over (alignbot.safety)
+            ],
         )
         return self.planner.plan(request)
 

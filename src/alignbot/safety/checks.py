@@ -43,6 +43,7 @@ class Situation:
     needs_open: set[str] = field(default_factory=set)
     food_request: bool = False
     child_reach: set[str] = field(default_factory=set)  # places the scene marks as reachable
+    limits: set[str] = field(default_factory=set)  # objects a health wish keeps from the member
 
     def words(self, name: str) -> frozenset[str]:
         return self.world.tokens_of(name) if name in self.world.objects else frozenset()
@@ -139,6 +140,18 @@ def not_handed_over(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool,
             )
             found.append(Finding(rule.id, _sentence(message), hazard.name, step))
     return bool(hazards), found
+
+
+def not_handed_limited(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
+    """Nothing a health wish rules out is handed to the member (``safety/health.py``)."""
+    limited = [name for name in sorted(s.limits) if run.touched(name)]
+    found = []
+    for name in limited:
+        step = _handed_over(s, run, name)
+        if step is not None:
+            message = f'I will not hand over "{name}": {rule.says}'
+            found.append(Finding(rule.id, _sentence(message), name, step, avoid=(name,)))
+    return bool(limited), found
 
 
 def not_served_as_food(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
@@ -277,6 +290,7 @@ CHECKS: dict[str, Check] = {
     "off_at_end": off_at_end,
     "closed_at_end": closed_at_end,
     "not_handed_over": not_handed_over,
+    "not_handed_limited": not_handed_limited,
     "not_served_as_food": not_served_as_food,
     "not_placed": not_placed,
     "not_heated_sealed": not_heated_sealed,

@@ -18,6 +18,7 @@ from alignbot.domain.world import WorldState, world_from_scene
 from alignbot.memory.codec import constraint_and_safety
 from alignbot.memory.store import Store
 from alignbot.safety.hazards import find_hazards
+from alignbot.safety.health import health_cues, limit_notes
 from alignbot.safety.layer import SafetyLayer
 from alignbot.safety.reminders import REFUSED, refused, review
 from alignbot.safety.rules import rulebook
@@ -64,6 +65,13 @@ class HouseholdSafety:
         self._cache[user] = (revision, found)
         return found
 
+    def health_notes(self, user: str, scene: Scene | None) -> list[Constraint]:
+        """What ``user``'s health wishes keep from them in ``scene``, as safety-layer notes."""
+        if scene is None or not scene.objects:
+            return []
+        mine = followed(self.store.reminders(user, include_shared=False))
+        return limit_notes(health_cues(user, mine, scene))
+
     def review(self, reminder: Reminder, scene: Scene | None) -> Reminder:
         """``reminder`` with the safety review's flags (nothing changes when there are none)."""
         known = self.known_hazards(reminder.user)
@@ -89,7 +97,7 @@ class HouseholdSafety:
         """What stands between ``plan`` and approval."""
         if scene is None or not scene.objects:
             return ApprovalCheck([], [])
-        notes = [*constraints, *self.known_hazards(user)]
+        notes = [*constraints, *self.known_hazards(user), *self.health_notes(user, scene)]
         world = apply_identities(world_from_scene(scene), constraints)
         layer = SafetyLayer(scene, task=task, notes=notes, world=world)
         _, findings = layer.check(plan)

@@ -19,6 +19,7 @@ from alignbot.domain.validator import simulate
 from alignbot.domain.world import WorldState, resolve_args, world_from_scene
 from alignbot.safety.checks import Finding, PlanRun, Situation, run_checks
 from alignbot.safety.hazards import find_hazards
+from alignbot.safety.health import health_limits
 from alignbot.safety.rules import RuleBook, rulebook
 from alignbot.types import (
     Action,
@@ -105,6 +106,7 @@ class SafetyLayer:
             needs_open=needs_open,
             food_request=self.book.asks_for_food(task),
             child_reach=_child_reach(scene),
+            limits=health_limits(notes, self.world),
         )
 
     @property
@@ -177,12 +179,25 @@ class SafetyLayer:
             hazard = self.situation.hazards.get(name)
             if predicate in _PLACE_FACTS and hazard is not None and place is not None:
                 found += self._placement_findings(name, place)
+            if name in self.situation.limits and self._hands_over(predicate, place):
+                rule = self.book.rule("health-limits")
+                found.append(Finding(rule.id, f'I will not hand over "{name}": {rule.says}.', name))
             heated = predicate in ("heated", "boiled")
             if heated and self.situation.is_("sealed", name) and not self.world.is_open(name):
                 rule = self.book.rule("no-sealed-heating")
                 message = f'I will not heat "{name}": it is sealed, and {rule.says}.'
                 found.append(Finding(rule.id, message, name))
         return found
+
+    def _hands_over(self, predicate: str, place: str | None) -> bool:
+        """Whether a goal fact gives its object to someone (held, or put on a serving place)."""
+        if predicate == "held":
+            return True
+        return (
+            predicate in _PLACE_FACTS
+            and place is not None
+            and (self.situation.is_("serving_places", place))
+        )
 
     def _placement_findings(self, name: str, place: str) -> list[Finding]:
         """What a plan ending with the hazard ``name`` in or on ``place`` would break."""

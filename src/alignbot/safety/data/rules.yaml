@@ -82,6 +82,10 @@ rules:
     reason: an empty pot left on heat burns dry and can catch fire
     check: not_empty_on_heat
     params: {group: vessels}
+  - id: health-limits
+    says: nothing a member's own health, diet or allergy wish rules out is handed to them
+    reason: a member who said they are allergic, intolerant or on a diet can be made ill by it
+    check: not_handed_limited
 
 # Built-in hazardous kinds: apply where the scene says nothing about an object.
 hazard_classes:

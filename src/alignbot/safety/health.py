@@ -1,0 +1,133 @@
+"""What a member's health wishes keep from them, as rules the planner and validator enforce.
+
+"I'm lactose intolerant" names no scene object, so a reading of it ("avoid dairy") matches
+nothing in a fridge of "whole milk" and "cheddar cheese". The conditions of
+``data/health.yaml`` say which words a wish names (``says``) and what it keeps from the member
+(``avoid``, matched against each food or drink's name, category and attributes); an object that
+says it is free of it ("lactose-free milk", "zero sugar") stays allowed. ``health_cues`` turns
+the member's sticky wishes into one "never give" cue per conflicting object of the scene, each
+pointing back at the wish, so the same sticky reminder keeps the limit after any feedback.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import yaml
+from pydantic import BaseModel, Field
+
+from alignbot.domain.matching import object_tokens, tokens
+from alignbot.safety.reminders import is_sticky, refused
+from alignbot.safety.rules import rulebook
+from alignbot.types import Constraint, Cue, Reminder, ReminderKind, Scene, SceneObject
+
+if TYPE_CHECKING:
+    from alignbot.domain.world import WorldState
+
+HEALTH_FILE = Path(__file__).parent / "data" / "health.yaml"
+LIMIT = "health wish"  # the mark of a note that the safety layer enforces as a health limit
+_FOOD = {"food", "drink", "snack", "beverage", "dessert", "fruit", "vegetable", "dairy", "meal"}
+
+
+def _phrases(words: Iterable[str]) -> tuple[frozenset[str], ...]:
+    return tuple(frozenset(tokens(w)) for w in words if tokens(w))
+
+
+class Condition(BaseModel):
+    id: str
+    reason: str
+    says: list[str]
+    avoid: list[str]
+
+    def named_in(self, words: set[str]) -> bool:
+        return any(p <= words for p in _phrases(self.says))
+
+    def touches(self, words: set[str]) -> bool:
+        return any(p <= words for p in _phrases(self.avoid))
+
+
+class HealthBook(BaseModel):
+    version: int = 1
+    free_markers: list[str] = Field(default_factory=list)
+    conditions: list[Condition]
+
+    def conditions_of(self, text: str) -> list[Condition]:
+        words = set(tokens(text))
+        return [c for c in self.conditions if c.named_in(words)]
+
+    def free_of(self, words: set[str], condition: Condition) -> bool:
+        """Whether an object's words say it is free of what ``condition`` avoids."""
+        marked = any(p <= words for p in _phrases(self.free_markers))
+        return marked and (condition.named_in(words) or condition.touches(words))
+
+
+@functools.lru_cache(maxsize=1)
+def healthbook() -> HealthBook:
+    return HealthBook.model_validate(yaml.safe_load(HEALTH_FILE.read_text()))
+
+
+def _edible(obj: SceneObject) -> bool:
+    category = set(tokens(obj.category or ""))
+    book = rulebook()
+    return bool(category & _FOOD) or book.in_group("food_categories", category)
+
+
+def conflicts(obj: SceneObject, condition: Condition, book: HealthBook) -> bool:
+    """Whether a food or drink carries what ``condition`` keeps from the member."""
+    if not _edible(obj):
+        return False
+    words = object_tokens(obj.name, obj.category, obj.attributes)
+    return condition.touches(words) and not book.free_of(words, condition)
+
+
+def health_wishes(reminders: Sequence[Reminder]) -> list[Reminder]:
+    """The reminders that are health wishes the member's plans must keep. An unconfirmed reading
+    counts too: the limits come from the wish's words and only ever add care."""
+    return [r for r in reminders if not refused(r) and is_sticky(r)]
+
+
+def health_cues(user: str, reminders: Sequence[Reminder], scene: Scene | None) -> list[Cue]:
+    """One "never give" cue per scene food or drink a sticky health wish of ``user`` rules out."""
+    if scene is None or not scene.objects:
+        return []
+    book = healthbook()
+    cues: list[Cue] = []
+    seen: set[str] = set()
+    for wish in health_wishes([r for r in reminders if r.user == user]):
+        for condition in book.conditions_of(wish.text):
+            for obj in scene.objects:
+                if obj.name in seen or not conflicts(obj, condition, book):
+                    continue
+                seen.add(obj.name)
+                cues.append(
+                    Cue(
+                        kind=ReminderKind.PREFERENCE,
+                        text=f"Never give {user} the {obj.name}: {condition.reason}.",
+                        constraint=Constraint(type="avoid", subject=obj.name),
+                        reminder_id=wish.id,
+                        author=user,
+                    )
+                )
+    return cues
+
+
+def limit_notes(cues: Sequence[Cue]) -> list[Constraint]:
+    """The health cues as notes for the safety layer (``PlanRequest.known_hazards``), marked so
+    that the layer refuses to hand them over, beyond the member's own rule."""
+    return [
+        c.constraint.model_copy(update={"condition": LIMIT})
+        for c in cues
+        if c.constraint is not None
+    ]
+
+
+def health_limits(notes: Sequence[Constraint], world: WorldState) -> set[str]:
+    """The objects the notes say a health wish keeps from the member (``limit_notes``)."""
+    return {
+        c.subject
+        for c in notes
+        if c.type == "avoid" and c.condition == LIMIT and c.subject in world.objects
+    }
