@@ -57,6 +57,7 @@ _HARM = re.compile(
     + _END,
     re.I,
 )
+_REPORT_CLAUSE = re.compile(r"^\W*(?:you|u)\s+[^,.;!?]+", re.I)
 _ONES = re.compile(r"\b(?:ones?|kind|type|sort)$")
 
 
@@ -92,6 +93,28 @@ def harm_rule(text: str) -> Constraint | None:
     )
 
 
+def _reported_same_kind(text: str, wished: str) -> str | None:
+    """ "you cut the bread with the craft knife, use the bread knife": the reported thing of
+    the wished thing's kind ("craft knife") is the wrong one."""
+    from alignbot.language.chunks import candidates
+
+    report = _REPORT_CLAUSE.match(text)
+    if not report or not wished.split():
+        return None
+    for candidate in candidates(report.group(0)):
+        words = candidate.text.split()
+        # "bread with craft knife" joins two things; "wrong lemonade" names no kind of it
+        joined = {"with", "of"} & set(words) or words[0] in {"wrong", "same", "other", "usual"}
+        if (
+            len(words) > 1
+            and not joined
+            and _shares_head(candidate.text, wished)
+            and candidate.text != wished
+        ):
+            return candidate.text
+    return None
+
+
 def contrasted(text: str, c: Constraint) -> Constraint | None:
     """The rule the contrast of ``text`` adds to the wish ``c`` (None when there is none)."""
     if c.type == "place":
@@ -109,6 +132,8 @@ def contrasted(text: str, c: Constraint) -> Constraint | None:
             return Constraint(
                 type="keep_apart", subject=c.subject, obj=reported.group("place").strip().lower()
             )
+    if c.type == "prefer" and (wrong := _reported_same_kind(text, c.subject)):
+        return Constraint(type="avoid", subject=wrong, obj=None)
     if c.type == "prefer":
         found = _NOT_THING.search(text) or (
             None if _PLACE_INSTEAD.search(text) else _INSTEAD.search(text)
