@@ -20,6 +20,7 @@ from alignbot.domain.world import WorldState, resolve_args, world_from_scene
 from alignbot.safety.checks import Finding, PlanRun, Situation, run_checks
 from alignbot.safety.hazards import find_hazards
 from alignbot.safety.health import health_limits
+from alignbot.safety.reach import described_reach
 from alignbot.safety.rules import RuleBook, rulebook
 from alignbot.types import (
     Action,
@@ -51,8 +52,9 @@ class Guarded:
 
 
 def _child_reach(scene: Scene | None) -> set[str]:
-    """Places the scene marks as within a child's reach (``"child_reach": true``)."""
-    marked = set()
+    """Places the scene marks as within a child's reach (``"child_reach": true``), or its
+    description says a child can reach (``safety/reach.py``)."""
+    marked = described_reach(scene)
     for obj in scene.objects if scene is not None else ():
         extra = obj.model_extra or {}
         value = extra.get("child_reach", obj.attributes.get("child_reach"))
