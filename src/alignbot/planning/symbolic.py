@@ -200,6 +200,15 @@ def _screened(
     return kept, refused
 
 
+def _refused_unsafe(result: PlanResult, guarded: Guarded) -> PlanResult:
+    """The answer when the best plan still breaks a safety rule: no plan, and why."""
+    result.error = guarded.report.refused[0].reason if guarded.report.refused else None
+    result.error = result.error or guarded.violations[0].message
+    result.violations = list(guarded.violations)
+    result.safety = guarded.report
+    return result
+
+
 def _refused(result: PlanResult, refusals: Sequence[Finding]) -> PlanResult:
     unique = list({f.message: f for f in refusals}.values())
     result.error = unique[0].message
@@ -305,6 +314,8 @@ class SymbolicPlanner:
             result.error = "cannot plan this: no sequence of actions reaches the goal in this scene"
             return result
         guarded, result.violations = best
+        if guarded.violations:  # no plan could keep a household rule: a refusal, not a plan
+            return _refused_unsafe(result, guarded)
         result.plan = guarded.plan
         result.program = format_program(result.task, result.plan)
         result.valid = not result.violations

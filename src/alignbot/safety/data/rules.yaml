@@ -95,7 +95,10 @@ hazard_classes:
             "drain cleaner", "glass cleaner", "oven cleaner", "toilet cleaner", pesticide,
             insecticide, "weed killer", poison, antifreeze, "paint thinner", turpentine,
             "washing powder", "laundry pod", "dishwasher tablet", "button battery", chlorine,
-            lye, "rat bait", mothball]
+            lye, "rat bait", mothball, "stain remover", "limescale remover", "rust remover",
+            "nail polish remover", "paint stripper", acetone, descaler, "fabric softener",
+            "caustic soda", "white spirit", "lighter fluid", "insect spray", "bug spray",
+            "fly spray", "slug pellets", "floor polish", "furniture polish"]
     except: ["vacuum cleaner", "pipe cleaner", "cleaner robot"]
   medicine:
     label: medicine
