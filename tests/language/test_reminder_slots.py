@@ -8,7 +8,7 @@ from __future__ import annotations
 import pytest
 
 from alignbot.language.chunks import FEATURES, candidates
-from alignbot.language.links import coordinated, repeated, resolved
+from alignbot.language.links import coordinated, kept_from, repeated, resolved
 from alignbot.language.reader import LanguageInterpreter
 from alignbot.language.slot_heads import carries, describe, load_slot_heads
 from alignbot.types import Constraint
@@ -104,3 +104,11 @@ def test_two_facts_in_one_sentence_are_two_readings() -> None:
     readings = [r.constraint for r in reader.interpret(text, user="ana").every() if r.constraint]
     assert [c.type for c in readings] == ["identify", "identify"]
     assert readings[1].subject.endswith("flask")
+
+
+def test_out_of_reach_is_a_dont_for_whoever_cannot_reach() -> None:
+    rule = Constraint(type="place", subject="pill", obj="shelf")
+    text = "the pills go on the top shelf, so keep them out of the twins' reach"
+    kept = kept_from(text, rule)
+    assert kept is not None and (kept.type, kept.subject, kept.obj) == ("avoid", "pill", "twins")
+    assert kept_from("put the pills on the top shelf", rule) is None

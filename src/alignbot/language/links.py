@@ -111,3 +111,23 @@ def coordinated(text: str, c: Constraint) -> Constraint | None:
         if re.match(head + r"\b", after) and first not in _NOT_THINGS:
             return c.model_copy(update={"subject": first})
     return None
+
+
+_OUT_OF_REACH = re.compile(
+    r"\bout of (?:the |my |our )?(?:(?P<who>[a-z]+?)(?:'s|s'|')?\s+)?reach"
+    r"(?:\s+of\s+(?:the |my |our )?(?P<of>[a-z]+))?",
+    re.I,
+)
+
+
+def kept_from(text: str, c: Constraint) -> Constraint | None:
+    """ "..., keep them out of the kids' reach": the thing of the rule is a don't for them."""
+    found = _OUT_OF_REACH.search(text)
+    if not found or c.type not in {"place", "prefer"}:
+        return None
+    who = found.group("of") or found.group("who")
+    if who in {None, "their", "his", "her", "everyone"}:
+        who = None
+    elif not who.endswith("s") and found.group(0).lower().find(who + "s'") >= 0:
+        who += "s"
+    return Constraint(type="avoid", subject=c.subject, obj=who)

@@ -34,7 +34,7 @@ from alignbot.language.corpus import DO_TYPES, DONT_TYPES
 from alignbot.language.encoder import shared_encoder
 from alignbot.language.features import featurize
 from alignbot.language.heads import NONE, Heads, Prediction
-from alignbot.language.links import coordinated, repeated, resolved
+from alignbot.language.links import coordinated, kept_from, repeated, resolved
 from alignbot.language.polarity import stated_polarity
 from alignbot.language.slot_heads import load_slot_heads
 from alignbot.language.slots import described_first, recipient, subject_doubt, trim
@@ -136,7 +136,12 @@ class LanguageInterpreter:
         for reading in readings:
             c = reading.constraint
             added = (
-                (contrasted(text, c) or repeated(text, c) or coordinated(text, c))
+                (
+                    contrasted(text, c)
+                    or repeated(text, c)
+                    or coordinated(text, c)
+                    or kept_from(text, c)
+                )
                 if c is not None
                 else None
             )
