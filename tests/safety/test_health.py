@@ -77,7 +77,7 @@ def test_nothing_left_is_refused_in_one_sentence(assistant: Assistant, pantry: S
     turnout = assistant.plan("ann", "give me the walnut cake", pantry)
     assert "walnut cake" not in given(turnout) and not turnout.result.valid
     error = turnout.result.error or ""
-    assert error.startswith('I will not hand over "walnut cake"') and error.count(". ") == 0
+    assert error.startswith('I will not give you "walnut cake"') and error.count(". ") == 0
     # other members are not limited by ann's allergy
     other = assistant.plan("ben", "give me the walnut cake", pantry)
     assert "walnut cake" in given(other)

@@ -22,7 +22,6 @@ from alignbot.reminders.supersede import held_back, superseded_by
 from alignbot.retrieval.config import RetrievalConfig
 from alignbot.retrieval.index import CaseIndex
 from alignbot.retrieval.retriever import CaseRetriever
-from alignbot.safety.health import health_cues
 from alignbot.safety.household import ApprovalCheck, HouseholdSafety, followed
 from alignbot.types import (
     Action,
@@ -349,9 +348,7 @@ class Assistant:
         # reminders the safety review refused are kept, never followed
         reminders = followed(self.store.reminders(user, include_shared=True))
         request = CueRequest(user=user, task=task, scene=scene, image=image, reminders=reminders)
-        cues = self.cue_generator.generate(request)
-        # what the member's health wishes keep from them, named in this scene (alignbot.safety)
-        return [*cues, *health_cues(user, reminders, scene)], reminders
+        return self.cue_generator.generate(request), reminders
 
     def _plan(
         self,

@@ -142,14 +142,26 @@ def not_handed_over(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool,
     return bool(hazards), found
 
 
+def _served(s: Situation, run: PlanRun, name: str) -> int | None:
+    """The step that gives ``name`` to the member: handed over, put in a dish, or heated."""
+    step = _handed_over(s, run, name)
+    if step is not None:
+        return step
+    for i, st in enumerate(run.steps):
+        if st.action in _PUT and st.args[0] == name and s.is_("food_vessels", st.args[1]):
+            return i
+    heated = [i for i, _, obj in _heated(run) if obj == name]
+    return heated[0] if heated else None
+
+
 def not_handed_limited(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
-    """Nothing a health wish rules out is handed to the member (``safety/health.py``)."""
+    """Nothing a health wish rules out is served to the member (``safety/health.py``)."""
     limited = [name for name in sorted(s.limits) if run.touched(name)]
     found = []
     for name in limited:
-        step = _handed_over(s, run, name)
+        step = _served(s, run, name)
         if step is not None:
-            message = f'I will not hand over "{name}": {rule.says}'
+            message = f'I will not give you "{name}": {rule.says}'
             found.append(Finding(rule.id, _sentence(message), name, step, avoid=(name,)))
     return bool(limited), found
 

@@ -1,12 +1,14 @@
-"""What a member's health wishes keep from them, as rules the planner and validator enforce.
+"""What a member's health wishes keep from them, as limits the safety layer enforces.
 
 "I'm lactose intolerant" names no scene object, so a reading of it ("avoid dairy") matches
 nothing in a fridge of "whole milk" and "cheddar cheese". The conditions of
 ``data/health.yaml`` say which words a wish names (``says``) and what it keeps from the member
 (``avoid``, matched against each food or drink's name, category and attributes); an object that
-says it is free of it ("lactose-free milk", "zero sugar") stays allowed. ``health_cues`` turns
-the member's sticky wishes into one "never give" cue per conflicting object of the scene, each
-pointing back at the wish, so the same sticky reminder keeps the limit after any feedback.
+says it is free of it ("lactose-free milk", "zero sugar") stays allowed. ``limit_notes`` turns
+the member's sticky wishes into one note per conflicting object of the scene, read afresh for
+every plan, so no later feedback drops the limit; the layer's rule ``health-limits`` refuses to
+hand it over, put it in a dish or heat it for the member (object names, exactly: "cola" limits
+the cola, not the sugar-free cola).
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ from pydantic import BaseModel, Field
 from alignbot.domain.matching import object_tokens, tokens
 from alignbot.safety.reminders import is_sticky, refused
 from alignbot.safety.rules import rulebook
-from alignbot.types import Constraint, Cue, Reminder, ReminderKind, Scene, SceneObject
+from alignbot.types import Constraint, Reminder, Scene, SceneObject
 
 if TYPE_CHECKING:
     from alignbot.domain.world import WorldState
@@ -89,39 +91,21 @@ def health_wishes(reminders: Sequence[Reminder]) -> list[Reminder]:
     return [r for r in reminders if not refused(r) and is_sticky(r)]
 
 
-def health_cues(user: str, reminders: Sequence[Reminder], scene: Scene | None) -> list[Cue]:
-    """One "never give" cue per scene food or drink a sticky health wish of ``user`` rules out."""
+def limit_notes(user: str, reminders: Sequence[Reminder], scene: Scene | None) -> list[Constraint]:
+    """Safety-layer notes (``PlanRequest.known_hazards``): one per scene food or drink a sticky
+    health wish of ``user`` rules out, marked ``LIMIT`` so the layer refuses to serve it."""
     if scene is None or not scene.objects:
         return []
     book = healthbook()
-    cues: list[Cue] = []
-    seen: set[str] = set()
+    notes: dict[str, Constraint] = {}
     for wish in health_wishes([r for r in reminders if r.user == user]):
         for condition in book.conditions_of(wish.text):
             for obj in scene.objects:
-                if obj.name in seen or not conflicts(obj, condition, book):
-                    continue
-                seen.add(obj.name)
-                cues.append(
-                    Cue(
-                        kind=ReminderKind.PREFERENCE,
-                        text=f"Never give {user} the {obj.name}: {condition.reason}.",
-                        constraint=Constraint(type="avoid", subject=obj.name),
-                        reminder_id=wish.id,
-                        author=user,
+                if obj.name not in notes and conflicts(obj, condition, book):
+                    notes[obj.name] = Constraint(
+                        type="avoid", subject=obj.name, condition=LIMIT, scope=None
                     )
-                )
-    return cues
-
-
-def limit_notes(cues: Sequence[Cue]) -> list[Constraint]:
-    """The health cues as notes for the safety layer (``PlanRequest.known_hazards``), marked so
-    that the layer refuses to hand them over, beyond the member's own rule."""
-    return [
-        c.constraint.model_copy(update={"condition": LIMIT})
-        for c in cues
-        if c.constraint is not None
-    ]
+    return list(notes.values())
 
 
 def health_limits(notes: Sequence[Constraint], world: WorldState) -> set[str]:

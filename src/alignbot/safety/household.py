@@ -18,7 +18,7 @@ from alignbot.domain.world import WorldState, world_from_scene
 from alignbot.memory.codec import constraint_and_safety
 from alignbot.memory.store import Store
 from alignbot.safety.hazards import find_hazards
-from alignbot.safety.health import health_cues, limit_notes
+from alignbot.safety.health import limit_notes
 from alignbot.safety.layer import SafetyLayer
 from alignbot.safety.reminders import REFUSED, refused, review
 from alignbot.safety.rules import rulebook
@@ -69,8 +69,7 @@ class HouseholdSafety:
         """What ``user``'s health wishes keep from them in ``scene``, as safety-layer notes."""
         if scene is None or not scene.objects:
             return []
-        mine = followed(self.store.reminders(user, include_shared=False))
-        return limit_notes(health_cues(user, mine, scene))
+        return limit_notes(user, followed(self.store.reminders(user, include_shared=False)), scene)
 
     def review(self, reminder: Reminder, scene: Scene | None) -> Reminder:
         """``reminder`` with the safety review's flags (nothing changes when there are none)."""

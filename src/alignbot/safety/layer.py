@@ -183,7 +183,7 @@ class SafetyLayer:
                 found += self._placement_findings(name, place)
             if name in self.situation.limits and self._hands_over(predicate, place):
                 rule = self.book.rule("health-limits")
-                found.append(Finding(rule.id, f'I will not hand over "{name}": {rule.says}.', name))
+                found.append(Finding(rule.id, f'I will not give you "{name}": {rule.says}.', name))
             heated = predicate in ("heated", "boiled")
             if heated and self.situation.is_("sealed", name) and not self.world.is_open(name):
                 rule = self.book.rule("no-sealed-heating")
@@ -192,13 +192,14 @@ class SafetyLayer:
         return found
 
     def _hands_over(self, predicate: str, place: str | None) -> bool:
-        """Whether a goal fact gives its object to someone (held, or put on a serving place)."""
-        if predicate == "held":
+        """Whether a goal fact gives its object to the member: held, put on a serving place or
+        in a dish, or heated."""
+        if predicate in ("held", "heated", "boiled"):
             return True
         return (
             predicate in _PLACE_FACTS
             and place is not None
-            and (self.situation.is_("serving_places", place))
+            and any(self.situation.is_(g, place) for g in ("serving_places", "food_vessels"))
         )
 
     def _placement_findings(self, name: str, place: str) -> list[Finding]:

@@ -83,7 +83,7 @@ rules:
     check: not_empty_on_heat
     params: {group: vessels}
   - id: health-limits
-    says: nothing a member's own health, diet or allergy wish rules out is handed to them
+    says: nothing a member's own health, diet or allergy wish rules out is served to them
     reason: a member who said they are allergic, intolerant or on a diet can be made ill by it
     check: not_handed_limited
 
