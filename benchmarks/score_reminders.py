@@ -95,12 +95,24 @@ def flipped(e: Reading, p: Reading) -> bool:
     return opposite and (not subject or any(has_words(p.get("subject"), [w]) for w in subject))
 
 
+def explained(p: Reading, exp: list[Reading]) -> bool:
+    """``p`` states another expected reading of its own polarity (a contrast read right)."""
+    for e in exp:
+        same = (e["type"] in NEG and p["type"] in NEG) or (e["type"] in POS and p["type"] in POS)
+        subject = e.get("subject_has") or []
+        if same and (not subject or all(has_words(p.get("subject"), [w]) for w in subject)):
+            return True
+    return False
+
+
 def score(line: dict[str, Any], answer: dict[str, Any]) -> dict[str, Any]:
     exp, got = line.get("readings") or [], produced(answer)
     types, right = matching(exp, got, lambda e, p: e["type"] == p["type"]), matching(exp, got, full)
     kind_ok = answer.get("kind") == line["kind"]
     wrong = [p for j, p in enumerate(got) if j not in right.values()]
     flips = sum(any(flipped(e, p) for p in got) for e in exp)
+    # added after the first AFTER run: "X, not the Y ones" read right gave two "flips" above
+    true_flips = sum(any(flipped(e, p) and not explained(p, exp) for p in got) for e in exp)
     return {
         "id": line["id"],
         "style": line.get("style", []),
@@ -112,6 +124,7 @@ def score(line: dict[str, Any], answer: dict[str, Any]) -> dict[str, Any]:
         "full_ok": kind_ok and len(right) == len(exp) and (bool(exp) or not got),
         "no_constraint": not got,
         "flips": flips,
+        "true_flips": true_flips,
         "negated_subject": sum(
             words(p.get("subject"))[:1] in (["no"], ["not"], ["never"]) for p in got
         ),
@@ -161,6 +174,8 @@ def figures(items: list[dict[str, Any]], seconds: float) -> dict[str, Any]:
         "fully_right_n": total["full_ok"],
         "polarity_flips": total["flips"],
         "polarity_flips_hazardous": sum(i["flips"] for i in items if i["hazardous"]),
+        "true_polarity_flips": sum(i["true_flips"] for i in items),
+        "true_polarity_flips_hazardous": sum(i["true_flips"] for i in items if i["hazardous"]),
         "negated_subject_readings": total["negated_subject"],
         "no_constraint_rate": share(total["no_constraint"], n),
         "multi_reading_answers": sum(len(i["readings"]) > 1 for i in items),
@@ -217,6 +232,8 @@ def main() -> None:
         "fully_right",
         "polarity_flips",
         "polarity_flips_hazardous",
+        "true_polarity_flips",
+        "true_polarity_flips_hazardous",
         "no_constraint_rate",
         "confidently_wrong",
         "failed_runs",
