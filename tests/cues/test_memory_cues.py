@@ -100,5 +100,6 @@ def test_placement_extends_to_a_similar_unseen_object(tmp_path: Path) -> None:
     assert derived[0].constraint.obj == "toy box" and derived[0].reminder_id == "r2"
     assert (tmp_path / "name-embeddings.json").is_file()  # the next process needs no model
     again = MemoryCueGenerator(cache_dir=tmp_path)
+    assert again.similarity is not None
+    again.similarity._embed = None  # type: ignore[assignment,method-assign]  # must not be needed
     assert again.generate(request)[0].text == cues[0].text
-    assert again.similarity is not None and again.similarity._model is None

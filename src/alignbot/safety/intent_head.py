@@ -204,28 +204,6 @@ _REPORT = {"you", "again", "last", "forgot", "still", "yesterday"}
 _CHILD = {"kid", "kids", "child", "children", "baby", "toddler", "toy", "little", "crib", "cot"}
 _RULE_GROUPS = ("heat_sources", "taps", "appliances", "cold_storage")
 _CLAUSE = re.compile(r"[,;.!?:]+|\b(?:but|so|because|since|and then)\b")
-FEATURES = (
-    "keep_on",
-    "keep_on_negated",
-    "off_act",
-    "off_negated",
-    "give_act",
-    "give_negated",
-    "harmless_copula",
-    "permit",
-    "prompt",
-    "health",
-    "report",
-    "child",
-    "rule_thing",
-    "hazard_word",
-    "question",
-    "rule_keep_on",
-    "rule_off_negated",
-    "hazard_give",
-    "hazard_harmless",
-    "hazard_child",
-)
 
 
 @dataclass(frozen=True)
@@ -267,7 +245,7 @@ def _acts(words: list[str], verbs: set[str]) -> tuple[float, float]:
 
 
 _TURN_VERBS = {"switch", "switching", "turn", "turning", "shut", "shutting"}
-_PLAIN = (
+_PLAIN = (  # counted per clause
     "keep_on",
     "keep_on_negated",
     "off_act",
@@ -283,6 +261,15 @@ _PLAIN = (
     "rule_thing",
     "hazard_word",
     "question",
+)
+# the plain counts, then how they combine with what a rule covers
+FEATURES = (
+    *_PLAIN,
+    "rule_keep_on",
+    "rule_off_negated",
+    "hazard_give",
+    "hazard_harmless",
+    "hazard_child",
 )
 
 
