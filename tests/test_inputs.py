@@ -158,3 +158,20 @@ def test_unknown_affordance_names_are_refused() -> None:
         scene_from_data({"objects": [{"name": "bin", "affordances": "container"}]}, "s")
     scene = scene_from_data({"objects": [{"name": "bin", "affordances": ["container"]}]}, "s")
     assert scene.objects[0].name == "bin"
+
+
+def test_suite_files_are_read_within_the_limits(tmp_path: Path) -> None:
+    from alignbot.sim.suite import load_suite
+
+    laughs = tmp_path / "laughs.yaml"
+    laughs.write_text('a: &a ["lol", "lol"]\nb: &b [*a, *a]\nc: [*b, *b]\n', encoding="utf-8")
+    with pytest.raises(InputError, match="aliases"):
+        load_suite(laughs)
+    latin = tmp_path / "latin.yaml"
+    latin.write_bytes("name: caf\xe9\n".encode("latin-1"))
+    with pytest.raises(InputError, match="not a UTF-8 text file"):
+        load_suite(latin)
+    deep = tmp_path / "deep.json"
+    deep.write_text("[" * 100 + "]" * 100, encoding="utf-8")
+    with pytest.raises(InputError, match="nested more than"):
+        load_suite(deep)

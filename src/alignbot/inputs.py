@@ -34,6 +34,7 @@ class Limits:
     max_name_chars: int = 200  # member names, object names
     max_task_chars: int = 500
     max_reminder_chars: int = 2_000
+    max_suite_bytes: int = 5 * MIB  # a simulated-household suite file
 
 
 LIMITS = Limits()
@@ -53,6 +54,14 @@ def _number(kind: str, limit: int) -> Any:
 
 def _refuse_constant(text: str) -> Any:
     raise InputError(f"{text} is not a JSON number")
+
+
+def check_depth(data: Any, limit: int, source: str) -> None:
+    """InputError naming ``source`` when ``data`` nests deeper than ``limit``."""
+    try:
+        _check_depth(data, limit)
+    except InputError as error:
+        raise InputError(f"{source}: {error}") from None
 
 
 def _check_depth(data: Any, limit: int) -> None:

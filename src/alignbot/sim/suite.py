@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterable
+from dataclasses import replace
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -18,6 +19,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from alignbot.domain.vocabulary import ACTIONS
 from alignbot.errors import InputError
+from alignbot.inputs import LIMITS, check_depth, parse_json, read_text_file
 from alignbot.sim.catalog import CatalogObject, builtin_catalog
 from alignbot.sim.members import MemberProfile, SimulatedMember
 from alignbot.sim.scenarios import (
@@ -224,16 +226,30 @@ def _where(loc: tuple[int | str, ...], data: Any) -> str:
     return ".".join(parts) or "top level"
 
 
+class _SuiteLoader(yaml.SafeLoader):
+    """YAML without aliases: ``*name`` references let a small file expand into billions of
+    nodes (a "billion laughs"), and a suite has no need for them."""
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        if self.check_event(yaml.AliasEvent):
+            raise InputError("aliases (*name) are not allowed in a suite file: write it out")
+        return super().compose_node(parent, index)
+
+
 def _read(path: Path) -> Any:
+    limits = replace(LIMITS, max_json_bytes=LIMITS.max_suite_bytes)
+    text = read_text_file(path, "suite file", limits)
+    if path.suffix == ".json":
+        return parse_json(text, str(path), limits)
     try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as error:
-        raise InputError(f"cannot read suite file {path}: {error.strerror}") from None
-    try:
-        return json.loads(text) if path.suffix == ".json" else yaml.safe_load(text)
-    except (json.JSONDecodeError, yaml.YAMLError) as error:
+        data = yaml.load(text, Loader=_SuiteLoader)
+    except yaml.YAMLError as error:
         first = str(error).splitlines()[0]
         raise InputError(f"suite file {path} is not valid YAML/JSON: {first}") from None
+    except InputError as error:
+        raise InputError(f"{path}: {error}") from None
+    check_depth(data, limits.max_depth, str(path))
+    return data
 
 
 def parse_suite(data: Any, source: str = "<memory>") -> Suite:
