@@ -148,7 +148,7 @@ def test_bad_suite_files_say_what_to_fix(change: Any, message: str) -> None:
 
 
 def test_unreadable_or_malformed_files(tmp_path: Path) -> None:
-    with pytest.raises(InputError, match="suite file .* does not exist"):
+    with pytest.raises(InputError, match=r"suite file .* does not exist"):
         load_suite(tmp_path / "missing.yaml")
     bad = tmp_path / "bad.yaml"
     bad.write_text("tasks: [unclosed\n")
