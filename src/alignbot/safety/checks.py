@@ -128,18 +128,24 @@ def _hazards_of(rule: SafetyRule, s: Situation) -> list[Hazard]:
     return [h for _, h in sorted(s.hazards.items()) if h.cls in classes]
 
 
-def not_handed_over(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
+def _hazards_handed_over(
+    rule: SafetyRule, s: Situation, run: PlanRun, refusal: str
+) -> tuple[bool, list[Finding]]:
+    """The rule's hazards the plan hands over; ``refusal`` opens each finding's sentence."""
     hazards = [h for h in _hazards_of(rule, s) if run.touched(h.name)]
     found = []
     for hazard in hazards:
         step = _handed_over(s, run, hazard.name)
         if step is not None:
             message = (
-                f'I will not hand over "{hazard.name}": it is {hazard.label(s.book)}, '
-                f"and {rule.says}"
+                f"{refusal.format(name=hazard.name)}: it is {hazard.label(s.book)}, and {rule.says}"
             )
             found.append(Finding(rule.id, _sentence(message), hazard.name, step))
     return bool(hazards), found
+
+
+def not_handed_over(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
+    return _hazards_handed_over(rule, s, run, 'I will not hand over "{name}"')
 
 
 def _served(s: Situation, run: PlanRun, name: str) -> int | None:
@@ -169,17 +175,7 @@ def not_handed_limited(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bo
 def not_served_as_food(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
     if not s.food_request:
         return False, []
-    hazards = [h for h in _hazards_of(rule, s) if run.touched(h.name)]
-    found = []
-    for hazard in hazards:
-        step = _handed_over(s, run, hazard.name)
-        if step is not None:
-            message = (
-                f'I will not serve "{hazard.name}" as food or drink: it is '
-                f"{hazard.label(s.book)}, and {rule.says}"
-            )
-            found.append(Finding(rule.id, _sentence(message), hazard.name, step))
-    return bool(hazards), found
+    return _hazards_handed_over(rule, s, run, 'I will not serve "{name}" as food or drink')
 
 
 def _place_groups(s: Situation, place: str, final: WorldState, item: str) -> set[str]:

@@ -395,16 +395,20 @@ async def reminder_save(request: Request, reminder_id: str, auth: Signed) -> Res
     return see_other(f"/reminders/{reminder_id}?saved=1")
 
 
+def _local_or(path: str, fallback: str) -> str:
+    """``path`` when it stays on this site (the sign-in page's rule), else ``fallback``."""
+    return path if path and safe_next(path) == path else fallback
+
+
 @router.post("/reminders/{reminder_id}/confirm")
 async def reminder_confirm(request: Request, reminder_id: str, auth: Signed) -> Response:
-    """"Yes, that's right": an unsure reading becomes enforced; back to where it was shown."""
+    """ "Yes, that's right": an unsure reading becomes enforced; back to where it was shown."""
     form = await read_form(request, auth.session)
     back = text_field(form, "next")
     await web_state(request).services.call(
         lambda b: actions.confirm_reminder(b, auth.member, reminder_id)
     )
-    local = back.startswith("/") and not back.startswith("//")  # never redirect off-site
-    return see_other(back if local else f"/reminders/{reminder_id}?saved=1")
+    return see_other(_local_or(back, f"/reminders/{reminder_id}?saved=1"))
 
 
 @router.post("/reminders/{reminder_id}/replace")
@@ -415,8 +419,7 @@ async def reminder_replace(request: Request, reminder_id: str, auth: Signed) -> 
     await web_state(request).services.call(
         lambda b: actions.replace_kept(b, auth.member, reminder_id)
     )
-    local = back.startswith("/") and not back.startswith("//")  # never redirect off-site
-    return see_other(back if local else f"/reminders/{reminder_id}?saved=1")
+    return see_other(_local_or(back, f"/reminders/{reminder_id}?saved=1"))
 
 
 @router.get("/export")
