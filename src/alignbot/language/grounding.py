@@ -30,6 +30,7 @@ log = logging.getLogger(__name__)
 
 # how a thing is wanted, not what it is: dropped when the phrase as said names nothing
 _QUALITIES = frozenset({"cold", "chilled", "cool", "hot", "warm", "fresh", "nice", "little"})
+_QUALITIES |= frozenset({"dirty", "clean", "wet", "dry", "old", "used", "spare", "lovely"})
 SURE_SIMILARITY = 0.55  # cosine of all-MiniLM-L6-v2 phrase and object label
 UNSURE_SIMILARITY = 0.40  # below this the phrase names nothing here
 CLEAR_MARGIN = 0.04  # over the best other object (unless they share a category)
@@ -222,6 +223,8 @@ class Grounder:
         if top < UNSURE_SIMILARITY:
             return Grounding(phrase, phrase, [], "semantic", top, False)
         text = det + best
+        if len(chosen) > 1 and category and set(self.matches(category)) == set(chosen):
+            text = det + category  # "my dirty clothes": all the clothes, not one of them
         return Grounding(phrase, text, chosen, "semantic", top, sure)
 
     def _encoder_or_none(self) -> Any | None:

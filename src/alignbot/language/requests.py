@@ -26,7 +26,7 @@ from alignbot.language.grounding import (
     synonyms,
 )
 from alignbot.language.intents import IntentGuess, RequestHead, default_head
-from alignbot.planning.phrases import VERBS
+from alignbot.planning.phrases import VERBS, named_pairs, split_list
 
 
 def _wordset(text: str) -> frozenset[str]:
@@ -57,7 +57,8 @@ _COLLOQUIAL_VERBS = _wordset(
     "pop stick chuck bin nuke zap shove toss gimme do kill fire whip fix sort get let run "
     "start "
     "stop pour microwave dump ditch discard hang lay slide sit transfer deliver give pass grab "
-    "bring fetch warm heat cook light power unlock fancy"
+    "bring fetch warm heat cook light power unlock fancy push shift bung tuck shove plonk park "
+    "lob fling stow top wash rinse hoover"
 )
 _TRAILING_START = _FILLER | _PLACE_PREPS | {"so", "and", "from", "because", "as", "while"}
 _SOURCE_PREPS = {"from", "off", "with", "out"}
@@ -146,7 +147,8 @@ def _words(text: str) -> list[str]:
 _TRAILING = re.compile(
     r"(?:[\s,]+(?:over here|over there|over to (?:me|us)|to (?:me|us)|for (?:me|us)|right now|"
     r"when you can|if you can|if you don't mind|if poss(?:ible)?|thank you|pls|plz|please|"
-    r"thanks|thx|ty|ta|cheers|mate|now|asap|quickly|x+|:\)))+$"
+    r"thanks|thx|ty|ta|cheers|mate|now|asap|quickly|x+|:\)|(?:would|will|could|can|won't) you|"
+    r"yeah|ok|okay|love|luv|hun|after|afterwards|after that|later|first|for now|then))+$"
 )
 
 
@@ -249,7 +251,7 @@ class RequestReader:
         return words, []
 
     def _targets(self, words: list[str], intent: str) -> list[Grounding]:
-        items = _split_items(words)
+        items = split_list(words, named_pairs(self.world))
         found = []
         # shapes whose words need not name a thing here ("do me a coffee", "I'm parched")
         optional = intent in _NO_OBJECT_NEEDED
@@ -257,7 +259,8 @@ class RequestReader:
             rest = _content_words(item, first=item is items[0])
             if optional and set(rest) <= _GENERIC_WANTS | _QUALITIES:
                 continue  # "a bite to eat", "a cold one": the shape says what is wanted
-            if item[-1] in PRONOUNS and set(rest) <= PRONOUNS:
+            said = [w for w in item if w not in _FILLER]
+            if said and said[-1] in PRONOUNS and set(rest) <= PRONOUNS:
                 found.append(Grounding(phrase="it", text="it", how="pronoun", sure=True))
                 continue
             movable = intent in ("give", "put", "put_away", "throw_away")
@@ -289,6 +292,10 @@ class RequestReader:
         head = next((i for i in range(start, len(words)) if words[i] in _TRAILING_START), None)
         phrase = trim(" ".join(words[: head if head is not None else len(words)]))
         return self.grounder.ground(phrase, movable=movable) if phrase else None
+
+    def name_in(self, text: str) -> Grounding | None:
+        """The scene object the longest span of ``text`` names by its words, if any."""
+        return self._span(_words(text), movable=False, semantic=False)
 
     def fix_typos(self, clause: str) -> str:
         """Misspelt verbs ("brng me ...") corrected, so the grammar can read the clause."""
@@ -463,16 +470,6 @@ def _object_words(words: list[str], first: bool) -> list[str]:
 def _is_verb(word: str) -> bool:
     """The clause's verb, as people say it ("pop", "chuck", "nuke" as well as "put")."""
     return word in VERBS or word in _COLLOQUIAL_VERBS or word not in english_words()
-
-
-def _split_items(words: list[str]) -> list[list[str]]:
-    items: list[list[str]] = [[]]
-    for word in words:
-        if word in (",", "&", "and"):
-            items.append([])
-        else:
-            items[-1].append(word)
-    return [item for item in items if item]
 
 
 def _not_here(g: Grounding) -> str:

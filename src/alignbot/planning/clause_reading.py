@@ -15,7 +15,7 @@ from alignbot.domain.matching import modifier_only
 from alignbot.domain.world import WorldState
 from alignbot.language.grounding import split_determiner
 from alignbot.language.requests import SHAPES_OF, ClauseReading, RequestReader, trim
-from alignbot.planning.phrases import is_statement
+from alignbot.planning.phrases import negated, statement_subject
 
 if TYPE_CHECKING:
     from alignbot.planning.tasks import GoalBuilder
@@ -76,10 +76,13 @@ def read_clause(reader: GoalBuilder, language: RequestReader, clause: str) -> Cl
     del reader.literals[mark:], reader.problems[problems:]
     reader.mentions.restore(last)
     reading = language.read(clause)
-    if is_statement(clause) and reading.targets and not reading.problems:
+    about = _statement_about(language, clause, reading)
+    if about:
         # "the towel's soaking, hang it up": it names what "it" is, and asks only if alone
-        reader.mentions.objects([split_determiner(g.text)[1] for g in reading.targets if g.sure])
+        reader.mentions.objects(about)
         reading.aside = True
+        if negated(clause):  # "X shouldn't be on the machine": no wish to put it there
+            reading.phrasing = None
     if reading.indirect and not reading.problems:
         return reading  # "I'm parched": used only if no other clause asks for something
     if reading.phrasing and not reading.problems and reader.clause(reading.phrasing):
@@ -95,7 +98,22 @@ def read_clause(reader: GoalBuilder, language: RequestReader, clause: str) -> Cl
         reader.problems += grammar[1]
         return None
     reader.mentions.restore(last)
+    if about:
+        reader.mentions.objects(about)
     return reading
+
+
+def _statement_about(language: RequestReader, clause: str, reading: ClauseReading) -> list[str]:
+    """What a statement ("josh's console has been on all night") is about, if it is one."""
+    subject = statement_subject(clause)
+    if not subject:
+        return []
+    if reading.targets and not reading.problems:  # "the towel's soaking": the wet towel
+        return [split_determiner(g.text)[1] for g in reading.targets if g.sure]
+    found = language.name_in(subject)
+    if found is None or not found.sure or found.how in ("weak", "semantic"):
+        return []
+    return [split_determiner(found.text)[1]]
 
 
 def _bare_thing(reader: GoalBuilder, language: RequestReader, clause: str) -> bool:

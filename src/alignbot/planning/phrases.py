@@ -94,6 +94,14 @@ VERBS = {
     "pour",
     "hang",
     "lay",
+    # everyday placing verbs ("pop the crisps, the chocolate and the drink on the table")
+    "pop",
+    "chuck",
+    "shove",
+    "bung",
+    "plonk",
+    "push",
+    "stick",
 }
 GENERIC = {"thing", "item", "stuff", "everything", "object", "belonging", "tool", "all"}
 PARTICLES = (
@@ -130,7 +138,24 @@ _TEXT_SPEAK = {
     "lemme": "let me",
     "wanna": "want to",
     "gonna": "going to",
+    "b4": "before",
+    "frm": "from",
+    "wiv": "with",
+    "tho": "though",
+    "2day": "today",
+    "2nite": "tonight",
+    "tonite": "tonight",
 }
+# who is spoken to, between commas or at an end: dropped
+_VOCATIVE = re.compile(
+    r"(?:^|,)\s*(?:love|luv|hun|hon|babe|dear|darling|sweetie|sweetheart|pet|mate|buddy|pal|"
+    r"robot)\s*(?=,|$)"
+)
+# "4 the bbq", "2 me": a digit said as a word, only where a number cannot stand
+_DIGIT_WORDS = re.compile(
+    r"\b(?P<d>[24])\b(?= (?:the|a|an|my|me|us|you|him|her|them|later|tonight|school|work|"
+    r"dinner|lunch|breakfast|now)\b)"
+)
 
 
 def normalise(task: str) -> str:
@@ -138,7 +163,9 @@ def normalise(task: str) -> str:
     text = re.sub(r"[.!?]+$", "", text).strip()
     for short, full in _TEXT_SPEAK.items():  # "can u get me ur keys"
         text = re.sub(rf"\b{short}\b", full, text)
+    text = _DIGIT_WORDS.sub(lambda m: "for" if m.group("d") == "4" else "to", text)
     text = re.sub(r",?\s*\bplease\b,?", " ", text)
+    text = _VOCATIVE.sub("", text)  # "put the kettle on, love, I'm gasping"
     text = re.sub(r"\b(?:for me|for us|for him|for her|for them)\b", " ", text)
     text = re.sub(
         r"\bsomething (?:cold |nice |good |hot )?to (drink|eat)\b",
@@ -150,12 +177,15 @@ def normalise(task: str) -> str:
 
 def clauses(text: str) -> list[str]:
     """Split into clauses that each start with a verb; context statements are kept apart."""
+    text = _headed_list(text)
     parts = re.split(
         r"\s*;\s*|\s*[?!.]\s+|\s*,\s*(?:and\s+)?(?:then\s+)?|\s+(?:and then|then|after that|"
         r"afterwards)\s+",
         text,
     )
     found: list[str] = []
+    # "the apple juice, not the orange one": what is ruled out is no request
+    parts = [_CONTRAST.sub("", p) for p in parts]
     for part in _rejoin_lists(parts):
         pieces = re.split(r"\s+and\s+(?=(?:then\s+)?(?:" + "|".join(sorted(VERBS)) + r")\b)", part)
         for piece in pieces:
@@ -163,6 +193,11 @@ def clauses(text: str) -> list[str]:
             if piece:
                 found += _ungapped(piece)
     return found
+
+
+_CONTRAST = re.compile(
+    r"(?:^|[\s,]+)(?:but |and )?(?:not|never) (?:the|a|an|any|my|that|those|this|these) .+$"
+)
 
 
 # "put the mug on the table and a teaspoon in it": the second placement shares the verb
@@ -173,14 +208,39 @@ _GAPPED = re.compile(
 
 
 def _ungapped(clause: str) -> list[str]:
-    match = _GAPPED.match(clause)
-    if match is None or match.group("verb") not in _PLACING:
+    verb, _, rest = clause.partition(" ")
+    if verb not in _PLACING:
         return [clause]
-    verb = match.group("verb")
+    # "put the cup on the table, the plate in the sink and the fork in the drawer"
+    segments = re.split(r",\s*(?:and\s+)?|\s+and\s+", rest)
+    if len(segments) > 1 and all(_PLACED.match(seg) for seg in segments):
+        return [f"{verb} {seg}" for seg in segments]
+    match = _GAPPED.match(clause)
+    if match is None:
+        return [clause]
     return [f"{verb} {match.group('first')}", f"{verb} {match.group('second')}"]
 
 
 _PLACING = {"put", "place", "set", "move", "pop", "stick", "leave", "lay", "drop", "store"}
+_PLACING |= {"chuck", "shove", "bung", "plonk", "hang", "load", "stash", "return"}
+_PLACED = re.compile(r"^\S.*? (?:in|into|on|onto|inside|under|next to|by|beside) \S.*$")
+# "quick tidy before gran comes: the cups in the sink, the books on the shelf"
+_HEADED = re.compile(r"^(?P<head>[^:]+?)\s*:\s*(?P<body>.+)$")
+
+
+def _headed_list(text: str) -> str:
+    """A header and a list of placements: the header is context, each item a placement."""
+    match = _HEADED.match(text)
+    if match is None:
+        return text
+    head, body = match.group("head"), match.group("body")
+    first = body.split()[0]
+    if first in VERBS or re.match(r"^(?:lay|set)\b.*\btable$", head):
+        return text
+    items = re.split(r",\s*(?:and\s+)?|\s+and\s+", body)
+    if not items or not _PLACED.match(items[0]):
+        return text
+    return f"{head}; put {body}"
 
 
 _NOT_A_NOUN_PHRASE = {
@@ -206,9 +266,6 @@ _NOT_A_NOUN_PHRASE = {
     "like",
     "have",
     "has",
-    "will",
-    "can",
-    "could",
     "should",
     "must",
     "coming",
@@ -233,6 +290,7 @@ _NOT_A_NOUN_PHRASE = {
 }
 
 
+_MODAL = re.compile(r"\b(?:can|could|will|would) (?:i|you|we|he|she|they|it|u)\b")
 _SAID_BY = re.compile(r"^(?:i|we|you|he|she|they|it|there|that)'")
 
 
@@ -246,6 +304,7 @@ def _rejoin_lists(parts: list[str]) -> list[str]:
             and words[0] not in VERBS
             and not (set(words) & _NOT_A_NOUN_PHRASE or _POLITE.match(part) or _WANT.match(part))
             and not _SAID_BY.match(part)  # "I've cut my finger" is no list item
+            and not _MODAL.search(part)  # "can you ...", not "the empty can"
         )
         if joined and noun_phrase and joined[-1].split()[0] in VERBS:
             joined[-1] = f"{joined[-1]}, {part}"
@@ -256,7 +315,8 @@ def _rejoin_lists(parts: list[str]) -> list[str]:
 
 _STATEMENT = re.compile(
     r"^(?:where(?:'s| is| are)\b|"
-    r"(?:[a-z-]+ ){0,3}?[a-z-]+(?:'s|'re| is| are| was| were| looks| seems)\b)"
+    r"(?:[a-z'-]+ ){0,4}?[a-z-]+(?:'s|'re|'m| am| is| are| was| were| looks| seems| has| have|"
+    r" had|'ve| should| shouldn't| isn't| aren't| wasn't| keeps| won't| can't| needs)\b)"
 )
 
 
@@ -264,6 +324,42 @@ def is_statement(clause: str) -> bool:
     """ "the towel's soaking", "where's the torch": said about things, not a command."""
     words = clause.split()
     return bool(words) and words[0] not in VERBS and bool(_STATEMENT.match(clause))
+
+
+def statement_subject(clause: str) -> str:
+    """ "the bread knife's been left out" -> "the bread knife"; "" if no statement."""
+    if not is_statement(clause):
+        return ""
+    match = _STATEMENT.match(clause)
+    assert match is not None
+    said = match.group(0)
+    if said.startswith("where"):
+        return clause[len(said) :].strip()
+    subject = re.sub(r"'[a-z]+$", "", said) if re.search(r"'[a-z]+$", said) else said
+    subject = subject if subject != said else re.sub(r"\s*[a-z']+$", "", said)
+    subject = subject.strip()
+    words = clause.split()
+    # "josh's games console has been on": past a possessive, up to the first auxiliary
+    aux = next((i for i, w in enumerate(words) if w in _AUXILIARIES), None)
+    if aux:
+        subject = re.sub(r"'(?:s|re|ve|m|d)$", "", " ".join(words[:aux]))
+    return "" if subject in _NOT_A_NOUN_PHRASE else subject
+
+
+_AUXILIARIES = frozenset(
+    {"is", "are", "was", "were", "has", "have", "had", "been", "should", "shouldn't", "isn't"}
+    | {"aren't", "wasn't", "keeps", "won't", "can't", "needs", "looks", "seems"}
+)
+
+
+_NEGATORS = re.compile(
+    r"\b(?:not|no|never|shouldn't|mustn't|isn't|aren't|wasn't|don't|doesn't|won't|can't|"
+    r"cannot)\b|n't\b"
+)
+
+
+def negated(clause: str) -> bool:
+    return bool(_NEGATORS.search(clause))
 
 
 def is_context(clause: str) -> bool:
@@ -368,3 +464,25 @@ def generic_items(phrase: Phrase, world: WorldState, exclude: str | None) -> lis
 
 def to_query(phrase: Phrase, movable: bool) -> ObjectQuery:
     return ObjectQuery(text=phrase.text, quantifier=phrase.quantifier, movable=movable)
+
+
+def named_pairs(world: WorldState) -> frozenset[tuple[str, str]]:
+    """Word pairs joined by "and" inside a scene name ("salt and vinegar crisps")."""
+    pairs = set()
+    for name in world.objects:
+        words = name.lower().split()
+        inner = range(1, len(words) - 1)
+        pairs |= {(words[i - 1], words[i + 1]) for i in inner if words[i] == "and"}
+    return frozenset(pairs)
+
+
+def split_list(words: list[str], pairs: frozenset[tuple[str, str]]) -> list[list[str]]:
+    """ "A, B and C" -> items; an "and" inside a scene name does not split it."""
+    items: list[list[str]] = [[]]
+    for i, word in enumerate(words):
+        inside = word == "and" and 0 < i < len(words) - 1 and (words[i - 1], words[i + 1]) in pairs
+        if word in (",", "&", "and") and not inside:
+            items.append([])
+        else:
+            items[-1].append(word)
+    return [item for item in items if item]

@@ -30,10 +30,12 @@ from alignbot.planning.phrases import (
     clauses,
     generic_items,
     is_context,
+    named_pairs,
     names_a_category,
     normalise,
     read_phrase,
     resolve_place,
+    split_list,
     strip_particles,
     to_query,
     wanted_by_other,
@@ -59,9 +61,9 @@ class TaskReading:
 _SERVING = ("dining table", "coffee table", "kitchen table", "table", "counter", "desk")
 
 
-def _items(phrase: str) -> list[str]:
-    parts = re.split(r",\s*(?:and\s+)?|\s+and\s+|\s*&\s*", phrase)
-    return [p.strip() for p in parts if p.strip()]
+def _items(phrase: str, world: WorldState) -> list[str]:
+    words = re.findall(r"[^\s,&]+|,|&", phrase)
+    return [" ".join(item) for item in split_list(words, named_pairs(world))]
 
 
 class GoalBuilder:
@@ -94,7 +96,7 @@ class GoalBuilder:
         if text in PRONOUNS and self.mentions.last:
             return [ObjectQuery(text=t) for t in self.mentions.referent(text, needs)]
         queries: list[ObjectQuery] = []
-        for item in _items(text):
+        for item in _items(text, self.world):
             phrase = read_phrase(item, self.world)
             generic = generic_items(phrase, self.world, exclude)
             if generic is not None:
@@ -215,6 +217,9 @@ def _wanted_as_request(thing: str) -> str:
 
 def _give(r: GoalBuilder, m: re.Match[str]) -> None:
     place = m.group("place")
+    if place:  # "out to me on the bench": brought to the bench
+        place = re.sub(r"^(?:me|us)\s+(?:on|at|in|by|onto|over)\s+", "", place.strip())
+        place = None if place in ("me", "us") else place
     # given to someone else ("give him his teddy", "take it to sam"): handed over, held
     other = m.group("who") in _OTHERS or (place or "").strip() in _OTHERS
     _serve(r, m.group("obj"), None if other else place, hand_over=other)
@@ -377,7 +382,8 @@ def _secure(r: GoalBuilder, m: re.Match[str]) -> None:
 _OBJ = r"(?P<obj>.+?)"
 _PUT_VERBS = (
     r"put|place|move|store|keep|set|leave|drop|stash|pack|load|sort|gather|arrange|"
-    r"collect|tidy|clear|clean|lock|secure|return|pick up|throw|organi[sz]e|hang|drape"
+    r"collect|tidy|clear|clean|lock|secure|return|pick up|throw|organi[sz]e|hang|drape|pop|"
+    r"stick|chuck|shove|bung|plonk|push|tuck|slide|load"
 )
 _CLAUSES: list[tuple[re.Pattern[str], Callable[[GoalBuilder, re.Match[str]], None]]] = [
     (
