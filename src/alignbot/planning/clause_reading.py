@@ -8,6 +8,7 @@ with the words grounding settled on.
 
 from __future__ import annotations
 
+import re
 from typing import TYPE_CHECKING
 
 from alignbot.domain.goals import GoalLiteral, ObjectQuery, candidates
@@ -54,7 +55,7 @@ def _meant(literal: GoalLiteral, language: RequestReader) -> GoalLiteral:
 def read_clause(reader: GoalBuilder, language: RequestReader, clause: str) -> ClauseReading | None:
     """Grammar, then grammar with grounded words, then the trained reader; None when read."""
     mark, problems, last = len(reader.literals), len(reader.problems), reader.mentions.snapshot()
-    clause = trim(clause)
+    clause = without_purpose(trim(clause), language)
     grammar: tuple[list[GoalLiteral], list[str]] | None = None
     if reader.clause(clause) or reader.clause(clause := language.fix_typos(clause)):
         new = reader.literals[mark:]
@@ -114,6 +115,32 @@ def _statement_about(language: RequestReader, clause: str, reading: ClauseReadin
     if found is None or not found.sure or found.how in ("weak", "semantic"):
         return []
     return [split_determiner(found.text)[1]]
+
+
+# "cut it up for sarnies", "put the shirt in the sink to soak", "... before gran comes"
+_PURPOSE = re.compile(
+    r"\s+(?P<prep>for|before|after|so|because|while|as|ready for|in time for|to|till|until)\s+"
+    r"(?P<rest>\S.*)$"
+)
+_NOT_PURPOSE = frozenset({"the", "a", "an", "my", "your", "his", "her", "our", "their", "one"})
+_NOT_PURPOSE |= frozenset({"me", "us", "him", "them", "this", "that", "it", "some", "each"})
+
+
+def without_purpose(clause: str, language: RequestReader) -> str:
+    """The clause without a trailing purpose or time ("for sarnies", "to soak", "before
+    school"), when that names nothing here; "to the table" and "for the cat's bowl" stay."""
+    for match in _PURPOSE.finditer(clause):
+        if len(clause[: match.start()].split()) < 2:
+            continue
+        prep, rest = match.group("prep"), match.group("rest")
+        first = rest.split()[0]
+        if prep == "to" and first in _NOT_PURPOSE:
+            continue
+        named = language.name_in(rest)
+        if named is not None and named.sure and prep in ("to", "for"):
+            continue
+        return clause[: match.start()]
+    return clause
 
 
 def _bare_thing(reader: GoalBuilder, language: RequestReader, clause: str) -> bool:

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from alignbot.domain.goals import ObjectQuery, candidates
 from alignbot.domain.world import WorldState
 
-SINGULAR = frozenset({"it", "that", "this", "that one", "this one", "the one"})
+SINGULAR = frozenset({"it", "that", "this", "that one", "this one", "the one", "one"})
 PLURAL = frozenset(
     {"them", "those", "these", "them both", "both of them", "all of them", "them all", "both"}
 )

@@ -26,7 +26,8 @@ _POLITE = re.compile(
 _WANT = re.compile(
     r"^(?:i(?:'d| would) (?:like|love|kill for|murder)|i want|i need|i could use|i'll have|"
     r"(?:i )?(?:could|would) do with|(?:i )?fancy|i'm after|i'm craving|i'm dying for|"
-    r"(?:can|could) i (?:have|get|grab)|may i have|get me)\s+(?P<thing>.+)$"
+    r"(?:can|could) i (?:maybe |possibly |just |please )?(?:have|get|grab)|may i have|get me)"
+    r"\s+(?P<thing>.+)$"
 )
 VERBS = {
     "put",

@@ -58,6 +58,7 @@ class TaskReading:
         return bool(self.goal.literals) and not self.problems
 
 
+_PARTS = frozenset({"door", "doors", "lid", "flap"})
 _SERVING = ("dining table", "coffee table", "kitchen table", "table", "counter", "desk")
 
 
@@ -92,7 +93,7 @@ class GoalBuilder:
     ) -> list[ObjectQuery]:
         """Queries for an object phrase; ``collective``: a category word means all of them;
         ``needs``: what the verb asks of a thing "it" may stand for (shut it: openable)."""
-        text = strip_particles(text.strip())
+        text = self._owner_of_part(strip_particles(text.strip()))
         if text in PRONOUNS and self.mentions.last:
             return [ObjectQuery(text=t) for t in self.mentions.referent(text, needs)]
         queries: list[ObjectQuery] = []
@@ -121,6 +122,20 @@ class GoalBuilder:
                 queries.append(query)
         self.mentions.objects([q.text for q in queries])
         return queries
+
+    def _owner_of_part(self, text: str) -> str:
+        """ "the door" of a room with no door is the door of what was named ("hang the jeans
+        in the wardrobe and close the door": the wardrobe); "the washing machine door" is the
+        washing machine's."""
+        words = text.split()
+        if (
+            not words
+            or words[-1] not in _PARTS
+            or any(words[-1] in self.world.tokens_of(n) for n in self.world.objects)
+        ):
+            return text
+        owner = [w for w in words[:-1] if w not in ("the", "its", "a", "that", "this")]
+        return " ".join(words[:-1]) if owner else "it"
 
     def place(self, text: str) -> ObjectQuery:
         text = strip_particles(text.strip())
@@ -158,8 +173,15 @@ class GoalBuilder:
     def clause(self, text: str) -> bool:
         thing = wanted_thing(text)
         if thing is not None:
-            text = _wanted_as_request(thing)
-        elif (thing := wanted_by_other(text)) is not None:
+            states = _resultatives(thing)
+            if states:  # "could I have the basket on the worktop and the door open"
+                return all([self.clause(s) for s in states])
+            mark = len(self.literals)
+            read = self.clause(_wanted_as_request(thing))
+            # "fancy a coke, bring one out to the bench": brought where a later clause says
+            self.tentative += self.literals[mark:]
+            return read
+        if (thing := wanted_by_other(text)) is not None:
             text = f"give him {thing}"  # "sam wants his teddy": handed to sam
         for pattern, handler in _CLAUSES:
             match = pattern.match(text)
@@ -202,6 +224,30 @@ def default_home(world: WorldState, name: str) -> str | None:
         and not {"fillable", "heater"} & o.affordances.flags
     )
     return receptacles[0] if receptacles else None
+
+
+_RESULT_PLACE = re.compile(
+    r"^(?P<obj>.+?)\s+(?:(?:up|back|out|down|over)\s+)?(?P<rel>on|onto|in|into|inside|next to|"
+    r"by)\s+(?P<place>.+)$"
+)
+_RESULT_STATE = re.compile(r"^(?P<obj>.+?)\s+(?P<state>open|opened|closed|shut|on|off)$")
+_STATE_VERB = {"open": "open", "opened": "open", "closed": "close", "shut": "close"}
+_STATE_VERB |= {"on": "switch on", "off": "switch off"}
+
+
+def _resultatives(thing: str) -> list[str]:
+    """ "the basket up on the worktop and the door open": how things should end up, as
+    requests; [] when the wanted thing is only a thing ("a coke")."""
+    parts = re.split(r"\s+and\s+(?=(?:the|a|an|my|your|some|his|her)\b)", thing)
+    said = []
+    for part in parts:
+        if (m := _RESULT_STATE.match(part)) is not None:
+            said.append(f"{_STATE_VERB[m.group('state')]} {m.group('obj')}")
+        elif (m := _RESULT_PLACE.match(part)) is not None:
+            said.append(f"put {m.group('obj')} {m.group('rel')} {m.group('place')}")
+        else:
+            return []
+    return said
 
 
 def _wanted_as_request(thing: str) -> str:
@@ -416,8 +462,26 @@ _CLAUSES: list[tuple[re.Pattern[str], Callable[[GoalBuilder, re.Match[str]], Non
         _put,
     ),
     (
+        # "get the stain remover out of the cupboard onto the worktop": moved there
+        re.compile(
+            r"^(?P<verb>get|take|fetch|grab|bring|move)\s+(?!(?:me|us)\b)" + _OBJ + r"\s+"
+            r"(?:out of|out from|from|off of|off)\s+.+?\s+(?P<rel>onto|into|on|in|to)\s+"
+            r"(?P<place>.+)$"
+        ),
+        _put,
+    ),
+    (
         re.compile(r"^(?:take|get|fetch|grab)\s+" + _OBJ + r"\s+out(?:\s+of\s+.+)?$"),
         _take_out,
+    ),
+    (
+        # "chuck us a cola": thrown to the speaker is handed over
+        re.compile(
+            r"^(?:chuck|toss|lob|throw|bung|sling)\s+(?P<who>me|us)\s+"
+            + _OBJ
+            + r"(?:\s+(?:to|on|onto)\s+(?P<place>.+))?$"
+        ),
+        _give,
     ),
     (
         re.compile(
