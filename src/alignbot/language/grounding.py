@@ -174,10 +174,19 @@ class Grounder:
         english = english_words()
         fixed = []
         for word in words:
-            if len(word) < 4 or singular(word) in known or not tokens(word) or word in synonyms():
+            short = len(word) == 3  # "egs": only a close match to the scene's own words
+            if len(word) < 3 or singular(word) in known or not tokens(word) or word in synonyms():
                 fixed.append(word)
                 continue
             best = None
+            if short and word not in english:
+                forms = sorted(known | {k + "s" for k in known})
+                best = process.extractOne(word, forms, scorer=fuzz.ratio, score_cutoff=85)
+                fixed.append(best[0] if best else word)
+                continue
+            if short:
+                fixed.append(word)
+                continue
             if word not in english:
                 # the scene's words and the everyday words ("cuboard" is a cupboard, not a board)
                 best = process.extractOne(

@@ -170,6 +170,7 @@ class RequestReader:
         self.world = world
         self.head = head or default_head()
         self.grounder = grounder or Grounder(world, encoder)
+        self._complaints: tuple[list[str], Any] | None = None
 
     @property
     def available(self) -> bool:
@@ -292,6 +293,27 @@ class RequestReader:
         head = next((i for i in range(start, len(words)) if words[i] in _TRAILING_START), None)
         phrase = trim(" ".join(words[: head if head is not None else len(words)]))
         return self.grounder.ground(phrase, movable=movable) if phrase else None
+
+    def comfort(self, clause: str) -> str | None:
+        """ "it's awfully dark in here": a complaint about the room, as the request that
+        fixes it here (a light switched on), by the encoder's nearest complaint; None if the
+        clause is no such complaint or nothing here fixes it."""
+        encoder = self.grounder._encoder_or_none()
+        if encoder is None:
+            return None
+        if self._complaints is None:
+            said = [(need, text) for need, texts in _COMPLAINTS.items() for text in texts]
+            self._complaints = ([n for n, _ in said], encoder.encode([t for _, t in said]))
+        needs, vectors = self._complaints
+        scores = vectors @ encoder.encode([clause.lower()])[0]
+        best: dict[str, float] = {}
+        for need, score in zip(needs, scores, strict=True):
+            best[need] = max(best.get(need, -1.0), float(score))
+        ranked = sorted(best.items(), key=lambda kv: -kv[1])
+        (need, top), (_, second) = ranked[0], ranked[1]
+        if top < COMPLAINT_SIMILARITY or top - second < COMPLAINT_MARGIN:
+            return None
+        return _fix_for(self.world, need)
 
     def name_in(self, text: str) -> Grounding | None:
         """The scene object the longest span of ``text`` names by its words, if any."""
@@ -416,6 +438,59 @@ class RequestReader:
             return f"put {objs} in the {bins[0]}" if objs else None
         r.problems.append("there is no bin here to throw things away in")
         return None
+
+
+# complaints about the room, in plain words; a clause is matched to them by the encoder
+_COMPLAINTS = {
+    "dark": (
+        "it is too dark in here",
+        "i can not see anything, it is dark",
+        "it is gloomy in here",
+        "it's pitch black",
+    ),
+    "cold": ("it is cold in here", "i am freezing", "it's chilly in here", "there's a draught"),
+    "hot": (
+        "it is too hot in here",
+        "i am boiling hot, it is stuffy",
+        "it's roasting in here",
+        "it's sweltering",
+    ),
+}
+COMPLAINT_SIMILARITY = 0.58  # cosine to the nearest complaint (all-MiniLM-L6-v2)
+COMPLAINT_MARGIN = 0.08  # over the next need (hot and cold lie close together)
+
+
+def _fix_for(world: WorldState, need: str) -> str | None:
+    """What fixes the complaint here: a light off -> on; cold: an open window or door shut,
+    else a heater on; hot: a fan on, else a shut window opened."""
+
+    def named(words: tuple[str, ...], flag: str, on: bool | None = None) -> list[str]:
+        found = []
+        for name, obj in sorted(world.objects.items()):
+            if flag not in obj.affordances or not any(w in name.lower() for w in words):
+                continue
+            if flag == "switchable" and on is not None and (name in world.switched_on) != on:
+                continue
+            if flag == "openable" and on is not None and world.is_open(name) != on:
+                continue
+            found.append(name)
+        return found
+
+    if need == "dark":
+        lights = named(("light", "lamp"), "switchable", on=False)
+        lights.sort(key=lambda n: ("ceiling" not in n and "main" not in n, n))
+        return f"switch on the {lights[0]}" if lights else None
+    if need == "cold":
+        opened = named(("window", "door"), "openable", on=True)
+        if opened:
+            return f"close the {opened[0]}"
+        heaters = named(("heater", "radiator", "fire"), "switchable", on=False)
+        return f"switch on the {heaters[0]}" if heaters else None
+    fans = named(("fan", "air con", "air conditioner"), "switchable", on=False)
+    if fans:
+        return f"switch on the {fans[0]}"
+    shut = named(("window",), "openable", on=False)
+    return f"open the {shut[0]}" if shut else None
 
 
 def _names_a_bin(phrase: str) -> bool:

@@ -16,7 +16,7 @@ from alignbot.domain.matching import modifier_only
 from alignbot.domain.world import WorldState
 from alignbot.language.grounding import split_determiner
 from alignbot.language.requests import SHAPES_OF, ClauseReading, RequestReader, trim
-from alignbot.planning.phrases import negated, statement_subject
+from alignbot.planning.phrases import is_context, negated, statement_subject
 
 if TYPE_CHECKING:
     from alignbot.planning.tasks import GoalBuilder
@@ -77,6 +77,9 @@ def read_clause(reader: GoalBuilder, language: RequestReader, clause: str) -> Cl
     del reader.literals[mark:], reader.problems[problems:]
     reader.mentions.restore(last)
     reading = language.read(clause)
+    if is_context(clause) and (fix := language.comfort(clause)) is not None:
+        # "it's freezing in here": the window shut, if nothing else is asked
+        return ClauseReading(clause=clause, guess=reading.guess, phrasing=fix, aside=True)
     about = _statement_about(language, clause, reading)
     if about:
         # "the towel's soaking, hang it up": it names what "it" is, and asks only if alone
