@@ -16,7 +16,7 @@ from alignbot.domain.matching import modifier_only
 from alignbot.domain.world import WorldState
 from alignbot.language.grounding import split_determiner
 from alignbot.language.requests import SHAPES_OF, ClauseReading, RequestReader, trim
-from alignbot.planning.phrases import is_context, negated, statement_subject
+from alignbot.planning.phrases import is_context, is_statement, negated, statement_subject
 
 if TYPE_CHECKING:
     from alignbot.planning.tasks import GoalBuilder
@@ -109,11 +109,13 @@ def read_clause(reader: GoalBuilder, language: RequestReader, clause: str) -> Cl
 
 def _statement_about(language: RequestReader, clause: str, reading: ClauseReading) -> list[str]:
     """What a statement ("josh's console has been on all night") is about, if it is one."""
-    subject = statement_subject(clause)
-    if not subject:
+    if not is_statement(clause):
         return []
     if reading.targets and not reading.problems:  # "the towel's soaking": the wet towel
         return [split_determiner(g.text)[1] for g in reading.targets if g.sure]
+    subject = statement_subject(clause)
+    if not subject:
+        return []
     found = language.name_in(subject)
     if found is None or not found.sure or found.how in ("weak", "semantic"):
         return []
