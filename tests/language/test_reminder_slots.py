@@ -63,7 +63,8 @@ def test_a_rule_the_grammar_misses_is_read_and_asked_back() -> None:
     assert reading.constraint is not None
     c = reading.constraint
     assert (c.type, c.subject, c.obj) == ("avoid", "walnuts", "twins")
-    assert reading.confidence < 0.9  # the grammar did not vouch for it
+    alone = reader.read_spans(text, user="ravi")
+    assert alone.confidence < 0.9  # without the frame tagger, nothing vouches for the heads
 
 
 def test_a_pronoun_takes_what_the_reading_before_is_about() -> None:

@@ -1,8 +1,10 @@
 """The labelled reminder corpus the heads are trained from (``language/data/reminders/*.jsonl``).
 
-One JSON object a line: ``text``, ``user``, ``kind`` (preference, correction, context, unknown),
-``type`` (a constraint type or null), ``strength`` (only, rather or null), ``condition`` (true
-when the sentence limits the rule to a time, a person present or a task) and ``source``.
+Also every line of ``frames/*.jsonl`` (the readings format of language/frame_labels.py), as
+its first reading. One JSON object a line: ``text``, ``user``, ``kind`` (preference,
+correction, context, unknown), ``type`` (a constraint type or null), ``strength`` (only,
+rather or null), ``condition`` (true when the sentence limits the rule to a time, a person
+present or a task) and ``source``.
 scripts/language_corpus.py rebuilds the files from their sources.
 """
 
@@ -12,6 +14,7 @@ import json
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
+from typing import Any
 
 from alignbot.errors import InputError
 from alignbot.language.heads import NONE
@@ -45,6 +48,21 @@ class Example:
         return str(getattr(self, head))
 
 
+def _flat(item: dict[str, Any]) -> dict[str, Any]:
+    """A line of the readings format (frames/*.jsonl) as one example: the first reading's
+    type and strength; a condition when any reading has one."""
+    readings = item.get("readings")
+    if not isinstance(readings, list):
+        return item
+    first = readings[0] if readings else {}
+    return {
+        **item,
+        "type": first.get("type"),
+        "strength": first.get("strength"),
+        "condition": any(r.get("condition_has") for r in readings),
+    }
+
+
 def data_folder() -> Path:
     return Path(str(resources.files("alignbot.language") / "data" / "reminders"))
 
@@ -52,7 +70,7 @@ def data_folder() -> Path:
 def load_corpus(folder: Path | None = None) -> list[Example]:
     """Every example of every ``*.jsonl`` file of ``folder`` (default: the package's)."""
     folder = folder or data_folder()
-    files = sorted(folder.glob("*.jsonl"))
+    files = sorted(folder.glob("*.jsonl")) + sorted((folder / "frames").glob("*.jsonl"))
     if not files:
         raise InputError(f"no labelled *.jsonl files in {folder}")
     examples = []
@@ -61,7 +79,7 @@ def load_corpus(folder: Path | None = None) -> list[Example]:
             if not line.strip():
                 continue
             try:
-                item = json.loads(line)
+                item = _flat(json.loads(line))
                 examples.append(
                     Example(
                         text=item["text"],

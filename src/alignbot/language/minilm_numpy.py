@@ -81,7 +81,20 @@ class NumpyMiniLM:
         norms = np.maximum(np.linalg.norm(pooled, axis=1, keepdims=True), 1e-12)
         return (pooled / norms).astype(np.float32)
 
-    def _forward(self, ids: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    def token_states(self, text: str, layers: tuple[int, ...]) -> tuple[np.ndarray, list[Any]]:
+        """The hidden states of one text's word pieces after each of ``layers`` (1-based),
+        side by side, and each piece's character offsets ((0, 0) for [CLS]/[SEP])."""
+        encoding = self.tokenizer.encode(text)
+        ids = np.array([encoding.ids], dtype=np.int64)
+        mask = np.ones_like(ids, dtype=np.float32)
+        kept: list[np.ndarray] = []
+        self._forward(ids, mask, keep=kept)
+        states = np.concatenate([kept[i - 1][0] for i in layers], axis=-1)
+        return states.astype(np.float32), list(encoding.offsets)
+
+    def _forward(
+        self, ids: np.ndarray, mask: np.ndarray, keep: list[np.ndarray] | None = None
+    ) -> np.ndarray:
         w = self.w
         positions = np.arange(ids.shape[1])
         x = (
@@ -95,6 +108,8 @@ class NumpyMiniLM:
         bias = ((1.0 - mask) * np.finfo(np.float32).min)[:, None, None, :]
         for layer in range(self.layers):
             x = self._layer(x, bias, f"encoder.layer.{layer}.")
+            if keep is not None:
+                keep.append(x)
         return x
 
     def _dense(self, x: np.ndarray, name: str) -> np.ndarray:

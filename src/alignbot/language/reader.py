@@ -32,7 +32,10 @@ from alignbot.language.confidence import trust
 from alignbot.language.contrast import contrasted, harm_rule
 from alignbot.language.corpus import DO_TYPES, DONT_TYPES
 from alignbot.language.encoder import shared_encoder
+from alignbot.language.ensemble import combine
 from alignbot.language.features import featurize
+from alignbot.language.frame_reader import read_frames
+from alignbot.language.frame_tagger import load_frame_tagger
 from alignbot.language.heads import NONE, Heads, Prediction
 from alignbot.language.links import coordinated, kept_from, repeated, resolved
 from alignbot.language.polarity import stated_polarity
@@ -110,6 +113,44 @@ class LanguageInterpreter:
     ) -> Interpretation:
         if not isinstance(text, str) or not text.strip():
             raise InputError("the reminder text is empty; say what the robot should remember")
+        spanned = self.read_spans(text, user=user, task=task, scene=scene)
+        tagger = load_frame_tagger(self.heads_dir)
+        if tagger is None:
+            return spanned
+        combined = combine(spanned.every(), read_frames(tagger, text, user), text)
+        if not combined:
+            return spanned
+        return self._combined(combined, spanned.kind, text, user, scene)
+
+    def _combined(
+        self,
+        found: list[tuple[Constraint, float]],
+        kind: ReminderKind,
+        text: str,
+        user: str,
+        scene: Scene | None,
+    ) -> Interpretation:
+        """One Interpretation of the two readers' constraints, with strength and in/on."""
+        p = load_heads(self.heads_dir).predict(featurize([text], shared_encoder().encode([text])))[
+            0
+        ]
+        every = []
+        for c, confidence in found:
+            c = _details_kept(c, p, text)
+            bare = c.model_copy(update={"condition": None, "strength": None, "relation": None})
+            cue = realize(bare, user, kind, scene) or clean_text(text)
+            if c.condition and c.condition.lower() not in cue.lower():
+                cue = f"{cue.rstrip('.!')} {c.condition[:1].lower()}{c.condition[1:]}."
+            every.append(Interpretation(kind=kind, cue=cue, constraint=c, confidence=confidence))
+        if len(every) == 1:
+            return every[0]
+        confidence = min(r.confidence for r in every)
+        return every[0].model_copy(update={"readings": every, "confidence": confidence})
+
+    def read_spans(
+        self, text: str, *, user: str, task: str | None = None, scene: Scene | None = None
+    ) -> Interpretation:
+        """The span reader alone: the heads over the grammar's spans, clause by clause."""
         spans = instruction_spans(text)
         texts = [text, *spans] if len(spans) > 1 else [text]
         predictions = load_heads(self.heads_dir).predict(
@@ -462,6 +503,17 @@ def _details(c: Constraint, p: dict[str, Prediction], text: str, user: str) -> C
     if c.type == "identify":
         update["subject"], update["obj"] = described_first(c.subject, c.obj)
     return c.model_copy(update=update)
+
+
+def _details_kept(c: Constraint, p: dict[str, Prediction], text: str) -> Constraint:
+    """Strength and in/on where a reading does not have them yet."""
+    update: dict[str, object] = {}
+    strength = p["strength"]
+    if c.strength is None and strength.label != NONE and strength.probability > 0.5:
+        update["strength"] = strength.label
+    if c.relation is None and c.type in {"place", "keep_apart"}:
+        update["relation"] = relation(text, c.obj)
+    return c.model_copy(update=update) if update else c
 
 
 def _several(parts: list[Interpretation], spans: list[str]) -> list[Interpretation]:

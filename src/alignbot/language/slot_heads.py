@@ -112,16 +112,23 @@ def slot_examples(folder: Path | None = None) -> list[dict[str, Any]]:
     lines = []
     for path in sorted((folder / "slots").glob("*.jsonl")):
         lines += [json.loads(x) for x in path.read_text().splitlines() if x.strip()]
+    for path in sorted((folder / "frames").glob("*.jsonl")):  # one-reading lines of that format
+        for raw in path.read_text().splitlines():
+            item = json.loads(raw) if raw.strip() else {}
+            if len(item.get("readings") or []) == 1:
+                lines.append({**item, **item["readings"][0]})
     return lines
 
 
-def train_slot_heads(seed: int = 13) -> tuple[SlotHeads, dict[str, object]]:
+def train_slot_heads(
+    seed: int = 13, folder: Path | None = None
+) -> tuple[SlotHeads, dict[str, object]]:
     """Fit the two slot heads; return them with their training figures."""
     from sklearn.linear_model import LogisticRegression
 
     heads: dict[str, Head] = {}
     report: dict[str, object] = {}
-    examples = slot_examples()
+    examples = slot_examples(folder)
     for slot in SLOTS:
         xs, ys = [], []
         for line in examples:

@@ -90,12 +90,16 @@ def train_heads(
 
 
 def train(out: Path, seed: int = SEED) -> Heads:
+    from alignbot.language.frame_training import load_frames_corpus, train_frames
     from alignbot.language.slot_heads import train_slot_heads
 
     heads = train_heads(seed=seed)
     slots, report = train_slot_heads(seed=seed)
-    meta = {**heads.meta, "slots": report}
+    tagger, frames = train_frames(load_frames_corpus(), seed=seed)
+    meta = {**heads.meta, "slots": report, "frames": frames}
     heads = Heads(heads=heads.heads, meta=meta)
+    out.mkdir(parents=True, exist_ok=True)
     heads.save(out)
     slots.save(out)
+    tagger.save(out, frames)
     return heads
