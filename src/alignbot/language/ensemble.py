@@ -3,19 +3,22 @@
 The frame tagger (language/frame_reader.py) reads every word of the sentence at once; the
 span reader (language/reader.py: heads over the grammar's spans) reads clause by clause. They
 make different mistakes, so each reading is matched with the other reader's reading about the
-same thing (same polarity side, a content word in common):
+same thing (a content word of the subject in common; best pairs first: the most shared words,
+the same type before another):
 
 - same type: one reading, the span reader's spans with what only the tagger found (an obj, a
   condition); its confidence is what both leave of doubt, ``1 - (1 - a)(1 - b)``, unless the
   span reader asked it back on purpose (a polarity the words and heads dispute, a pronoun);
-- opposite polarity (a wish against a don't): the don't, never above ``UNSURE`` (asked back);
+- opposite polarity: about two different objs, both ("in the drawer, not the art bin");
+  otherwise the direction the words state for the span reader's subject, and where they are
+  silent the avoid of a prefer/avoid pair (not handing it over is the safe side) or the span
+  reader's reading; never above ``UNSURE`` (asked back);
 - another type: both readings, the span reader's marked down (``DIFFERENT``), the tagger's
   asked back (not an ordering or end-of-task rule: it would have no action);
 - found by the tagger only: kept but asked back (at most ``UNSURE``), left out under
-  ``FLOOR``, when it is an ordering or end-of-task rule (it has no action) and when a matched
-  reading is already about its words; by the span reader only: kept as it was read.
-
-Pairs are made best first: the most shared subject words, the same type before another.
+  ``FLOOR``, when it is an ordering or end-of-task rule (it has no action), when the words do
+  not say its wish or don't themselves, and when a matched reading is already about its
+  words; by the span reader only: kept as it was read.
 
 The surest reading comes first (it is the sentence's main constraint).
 """
@@ -99,17 +102,33 @@ def _pairs(
 
 
 def _joined(
-    mine: Constraint, a: float, other: Constraint, b: float
+    mine: Constraint, a: float, other: Constraint, b: float, text: str
 ) -> list[tuple[Constraint, float]]:
     """One matched pair's readings (see the module docstring)."""
     if other.type == mine.type:  # a doubt the span reader spelt out (UNSURE) stands
         return [(_filled(other, mine), 1.0 - (1.0 - a) * (1.0 - b) if b > UNSURE else b)]
     if {_side(mine.type), _side(other.type)} == {"do", "dont"}:
-        dont = mine if mine.type in _DONT else _filled(other, mine)
-        return [(dont, min(max(a, b), UNSURE))]
+        if mine.obj and other.obj and _content(mine.obj).isdisjoint(_content(other.obj)):
+            return [(other, b), (mine, min(a, UNSURE))]  # "in the drawer, not the art bin"
+        dont, do = (mine, other) if mine.type in _DONT else (_filled(other, mine), mine)
+        said = stated_polarity(text, other.subject, other.obj)
+        if said == "do" and do is other:
+            return [(other, min(b, UNSURE))]
+        if said == "dont" or {mine.type, other.type} == {"prefer", "avoid"}:
+            return [(dont, min(max(a, b), UNSURE))]  # unsaid: not handing it over is safe
+        return [(other, min(b, UNSURE))]
     if mine.type in _ORDERED:
         return [(other, b * DIFFERENT)]
     return [(other, b * DIFFERENT), (mine, min(a, UNSURE))]
+
+
+def _worded_side(c: Constraint, text: str) -> bool:
+    """Whether the words say the direction a lone reading of the tagger gives (its wish or
+    don't): a lone reading is never the only voice for a polarity."""
+    side = _side(c.type)
+    if side not in ("do", "dont"):
+        return True
+    return stated_polarity(text, c.subject, c.obj) == side
 
 
 def combine(
@@ -122,13 +141,15 @@ def combine(
     paired, alone, left = _pairs(mine, span_rules)
     out: list[tuple[Constraint, float]] = []
     for i, j in paired.items():
-        out += _joined(mine[i], frames[i].confidence, span_rules[j], spans[j].confidence)
+        out += _joined(mine[i], frames[i].confidence, span_rules[j], spans[j].confidence, text)
     matched = [span_rules[j] for j in paired.values()]
     for i in alone:  # alone, an ordering rule would have no action; a repeat adds nothing
         lone = mine[i]
         if frames[i].confidence < FLOOR or lone.type in _ORDERED:
             continue
-        if not any(_content(lone.subject) & _content(m.subject) for m in matched):
+        if _worded_side(lone, text) and not any(
+            _content(lone.subject) & _content(m.subject) for m in matched
+        ):
             out.append((lone, min(frames[i].confidence, UNSURE)))
     out += [(span_rules[j], spans[j].confidence) for j in left]
     out.sort(key=lambda found: -found[1])
