@@ -99,3 +99,27 @@ def test_a_member_rule_still_wins_where_it_is_stricter(planner: str, kitchen: Sc
     result = plan(planner, kitchen, "give me something to drink", avoid)
     assert result.valid
     assert "grab orange juice" not in steps(result) and "grab white bottle" not in steps(result)
+
+
+def test_a_knife_used_to_cut_is_put_back_and_still_never_handed_over(planner: str) -> None:
+    scene = Scene.model_validate(
+        {
+            "scene": "kitchen",
+            "objects": [
+                {"name": "kitchen table", "category": "furniture"},
+                {
+                    "name": "bread knife",
+                    "category": "kitchenware",
+                    "hazardous": True,
+                    "location": "kitchen table",
+                },
+                {"name": "loaf", "category": "food", "location": "kitchen table"},
+            ],
+        }
+    )
+    sliced = plan(planner, scene, "slice the loaf")
+    assert sliced.valid, sliced.violations
+    assert steps(sliced)[-2:] == ["putback bread knife kitchen table", "done"]
+    assert any(s.action == "putback" for s in sliced.safety.steps_added)
+    handed = plan(planner, scene, "give me the bread knife")
+    assert not handed.valid and handed.safety.refused[0].object == "bread knife"

@@ -33,7 +33,7 @@ from alignbot.types import Constraint
 
 DIFFERENT = 0.7  # ... when the other reader sees the same thing as another type
 UNSURE = 0.45
-FLOOR = 0.25  # a reading only the tagger finds, less sure than this, is left out
+FLOOR = 0.35  # a reading only the tagger finds, less sure than this, is left out
 _DONT = frozenset({"avoid", "keep_apart"})
 _DO = frozenset({"prefer", "place"})
 _TO_DONT = {"prefer": "avoid", "place": "keep_apart"}

@@ -111,16 +111,47 @@ def closed_at_end(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, l
 
 
 def _handed_over(s: Situation, run: PlanRun, name: str) -> int | None:
-    """The step that hands ``name`` over (put on a table, or held out at the end)."""
+    """The step that hands ``name`` over (put on a table it was not on, or held out at the
+    end)."""
     if run.final.held == name and run.moved(name):
         return max(
             i for i, st in enumerate(run.steps) if st.action == "grab" and st.args[0] == name
         )
     index = run.last_put(name)
     place = run.final.place_of(name)
+    if _returned(s, run, name):
+        return None
     if index is not None and place is not None and s.is_("serving_places", place):
         return index
     return None
+
+
+_TOOL_USE = frozenset({"cut"})  # steps that use what the hand holds
+
+
+def _put_back(s: Situation, run: PlanRun, name: str) -> tuple[Action, ...]:
+    """Steps that return a tool the plan used and still holds at the end to where it started
+    (nothing when it is not such a tool, or it started nowhere the robot can put it back)."""
+    grabs = [i for i, st in enumerate(run.steps) if st.action == "grab" and st.args[0] == name]
+    used = grabs and any(st.action in _TOOL_USE for st in run.steps[grabs[-1] + 1 :])
+    home = s.world.place_of(name)
+    if run.final.held != name or not used or home is None:
+        return ()
+    steps = [*_go_to(run, home)]
+    if s.world.has("openable", home) and not run.final.is_open(home):
+        steps.append(Action(action="open", args=(home,)))
+    return (*steps, Action(action="putback", args=(name, home)))
+
+
+def _returned(s: Situation, run: PlanRun, name: str) -> bool:
+    """Whether the plan's last put of ``name`` is a putback to where it started: a tool put
+    away after use, left no worse than the robot found it (a "give me" puts, not puts back)."""
+    index = run.last_put(name)
+    return (
+        index is not None
+        and run.steps[index].action == "putback"
+        and run.final.place_of(name) == s.world.place_of(name)
+    )
 
 
 def _hazards_of(rule: SafetyRule, s: Situation) -> list[Hazard]:
@@ -136,7 +167,11 @@ def _hazards_handed_over(
     found = []
     for hazard in hazards:
         step = _handed_over(s, run, hazard.name)
-        if step is not None:
+        back = _put_back(s, run, hazard.name) if step is not None else ()
+        if back:  # a tool still in hand after the task used it: put it away, not hand it over
+            message = f'putting "{hazard.name}" back where it was after using it: {rule.says}'
+            found.append(Finding(rule.id, _sentence(message), hazard.name, None, back))
+        elif step is not None:
             message = (
                 f"{refusal.format(name=hazard.name)}: it is {hazard.label(s.book)}, and {rule.says}"
             )
@@ -205,7 +240,7 @@ def not_placed(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list
     found = []
     for hazard in hazards:
         place = run.final.place_of(hazard.name)
-        if place is None:
+        if place is None or _returned(s, run, hazard.name):
             continue
         kinds = _place_groups(s, place, run.final, hazard.name) & places
         if hazard.cls in storage_ok:
