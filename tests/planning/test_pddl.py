@@ -26,3 +26,43 @@ def test_fast_downward_solves_and_plans_validate(kitchen: Scene, task: str) -> N
     result = PddlPlanner().plan(PlanRequest(user="bob", task=task, scene=kitchen))
     assert result.valid, (result.error, result.violations)
     assert validate(result.plan, kitchen).valid
+
+
+@pytest.mark.parametrize(
+    ("facts", "check"),
+    [
+        ([("filled", "watering can", None)], ("filled", "watering can")),
+        ([("brewed", "blue mug", None)], ("brewed", "blue mug")),
+        ([("open", "laptop", None), ("switched_on", "laptop", None)], None),
+    ],
+)
+def test_fast_downward_taps_pouring_and_laptops(
+    facts: list[tuple[str, str, str | None]], check: tuple[str, str] | None
+) -> None:
+    from alignbot.domain.validator import simulate
+    from alignbot.planning.pddl import solve
+    from alignbot.types import SceneObject
+
+    def o(name: str, location: str | None, category: str, *states: str) -> SceneObject:
+        return SceneObject(name=name, location=location, category=category, states=list(states))
+
+    scene = Scene(
+        objects=[
+            o("counter", None, "furniture"),
+            o("kettle", "counter", "appliance", "off"),
+            o("blue mug", "counter", "cup"),
+            o("tea bags", "counter", "drink ingredient"),
+            o("watering can", "patio", "container"),
+            o("hose tap", "garden wall", "fixture", "off"),
+            o("laptop", "counter", "electronics", "closed", "off"),
+        ]
+    )
+    world = world_from_scene(scene)
+    steps = solve(world, facts)
+    assert steps is not None
+    _, final, failure = simulate(world, steps)
+    assert failure is None, (failure, steps)
+    if check is not None:
+        assert final.has_fact(*check), steps
+    else:
+        assert final.is_open("laptop") and "laptop" in final.switched_on

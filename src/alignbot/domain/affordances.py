@@ -23,7 +23,9 @@ AFFORDANCES = (
     "faucet",  # fills containers in the sink while on
     "knife",  # a held knife lets the robot cut
     "cuttable",
-    "fillable",  # holds water (pot, kettle, cup)
+    "fillable",  # holds water (pot, kettle, cup, watering can, a steam iron's tank)
+    "runs_closed",  # must be shut to run (oven, microwave, washing machine); a laptop is not
+    "infusion",  # tea or coffee to make a drink with hot water (tea bags, instant coffee)
 )
 
 _CONTAINERS = {
@@ -138,6 +140,8 @@ _SWITCHABLE = {
     "hob",
     "radio",
     "cooker",
+    "iron",
+    "laptop",
 }
 _HEATERS = {"stove", "microwave", "oven", "kettle", "toaster", "burner", "cooktop", "hob", "cooker"}
 _BREWERS = {"machine", "maker"}  # only with "coffee" in the name
@@ -206,7 +210,24 @@ _FILLABLE = {
     "vase",
     "teapot",
     "flask",
+    "iron",  # a steam iron's water tank
+    "tank",
+    "canteen",
 }
+# "trash can", "rubbish tin": a bin, whatever its head noun
+_NOT_FILLABLE_WORDS = {"trash", "garbage", "rubbish", "waste", "recycling", "litter", "bread"}
+# "knife block", "toothbrush holder", "shoe rack": the head holds the thing the first words name
+_HOLDERS = {"block", "holder", "rack", "stand", "box", "caddy", "organizer", "organiser", "tray"}
+_HOLDER_CONTAINERS = {"block", "holder", "box", "caddy", "organizer", "organiser"}
+# a "can" that is a vessel (a watering can, an oil can), not a drink or rubbish
+_NOT_VESSEL_CATEGORIES = {"drink", "drinks", "food", "snack", "snacks", "rubbish", "trash", "waste"}
+_NOT_VESSEL_CATEGORIES |= {"recycling", "litter"}
+# switchable things that are opened to be used: only these run with the lid open
+_OPEN_TO_USE = {"laptop", "notebook", "netbook", "chromebook", "macbook", "computer"}
+_KNIVES = {"knife", "knives", "cleaver", "blade"}
+_INFUSIONS = {"tea", "coffee", "teabag", "teabags", "espresso", "cocoa"}
+_INFUSION_FORMS = {"bags", "bag", "leaves", "granules", "coffee", "tea", "teabags", "teabag"}
+_INFUSION_FORMS |= {"grounds", "pods", "pod", "powder", "sachets", "sachet", "instant", "beans"}
 _CUTTABLE_CATEGORIES = {
     "fruit",
     "fruits",
@@ -255,8 +276,8 @@ _CUTTABLE_NOUNS = {
 # categories of things that stay put and hold others: a name the lists lack is looked up
 _FIXTURE_CATEGORIES = {"furniture", "appliance", "appliances", "fixture", "fixtures"}
 _CONTAINER_CATEGORIES = {"container", "containers", "storage"}
-# appliances that are carried: a kettle to the tap, a lamp to another table
-_PORTABLE = {"kettle", "lamp"}
+# appliances that are carried: a kettle to the tap, a lamp to another table, an iron
+_PORTABLE = {"kettle", "lamp", "iron", "laptop"}
 # "the cupboard under the sink": the head noun comes before the words that say where it is
 _LOCATING = {"under", "by", "near", "beside", "behind", "next", "above", "below", "at", "in", "on"}
 
@@ -308,14 +329,24 @@ def infer_affordances(obj: SceneObject, implicit_place: bool = False) -> Afforda
     """The affordance flags of one object; an implicit place is a fixed surface."""
     override = getattr(obj, "affordances", None)
     if isinstance(override, list | tuple):
-        return Affordances(frozenset(str(flag) for flag in override))
+        said = {str(flag) for flag in override}
+        if {"openable", "switchable"} <= said and not set(words_of(obj.name)) & _OPEN_TO_USE:
+            said.add("runs_closed")
+        return Affordances(frozenset(said))
     if implicit_place:
         return Affordances(frozenset({"surface"}))
     words = _head_nouns(obj.name)
     category = (obj.category or "").lower()
     head = _head(obj, words, category)
+    # "knife block", "cutlery holder": a holder of the thing its first words name, not that thing
+    holder = head in _HOLDERS and len(words) > 1
+    vessel_can = head == "can" and category not in _NOT_VESSEL_CATEGORIES
     flags: set[str] = set()
     if head in _CONTAINERS or category in _CONTAINER_CATEGORIES:
+        flags.add("container")
+    if (holder and head in _HOLDER_CONTAINERS and category not in _CUTTABLE_CATEGORIES) or (
+        vessel_can
+    ):
         flags.add("container")
     if head in _SURFACES or (head in _CONTAINERS and head in {"tray", "board"}):
         flags.add("surface")
@@ -323,6 +354,8 @@ def infer_affordances(obj: SceneObject, implicit_place: bool = False) -> Afforda
         flags.update({"openable", "container"})
     if head in _SWITCHABLE or {"on", "off"} & set(obj.states):
         flags.add("switchable")
+    if {"openable", "switchable"} <= flags and head not in _OPEN_TO_USE:
+        flags.add("runs_closed")  # an oven or a washing machine runs shut; a laptop runs open
     if head in _HEATERS:
         flags.add("heater")
     if head in _BREWERS and "coffee" in words:
@@ -330,15 +363,71 @@ def infer_affordances(obj: SceneObject, implicit_place: bool = False) -> Afforda
         flags.discard("heater")
     if head in _FAUCETS:
         flags.add("faucet")
-    if "knife" in words:
+    if head in _KNIVES or (category in {"knife", "knives"} and not holder):
         flags.add("knife")
-    if head in _FILLABLE:
+    if head in _FILLABLE or (vessel_can and not _NOT_FILLABLE_WORDS & set(words)):
         flags.add("fillable")
-    if head in _CUTTABLE_NOUNS or category in _CUTTABLE_CATEGORIES:
+    if head in _CUTTABLE_NOUNS or (category in _CUTTABLE_CATEGORIES and not holder):
         flags.add("cuttable")
+    infusion = set(words) & _INFUSIONS and (head in _INFUSION_FORMS or "ingredient" in category)
+    if infusion and not {"container", "surface", "switchable", "brewer"} & flags:
+        flags.add("infusion")  # tea bags, instant coffee; not a coffee machine or a tea towel
     if category == "furniture" and not {"container", "surface"} & flags:
         flags.add("surface")  # furniture by any other name is something to put things on
     fixed = head in _FIXED or category in _FIXTURE_CATEGORIES
     if not fixed or head in _PORTABLE:
         flags.add("movable")
     return Affordances(frozenset(flags))
+
+
+# --- what suits a food: the appliance that heats it -------------------------------------------
+_BREADS = {"bread", "toast", "bagel", "bagels", "crumpet", "crumpets", "loaf", "baguette"}
+_BREADS |= {"pitta", "pita", "teacake", "teacakes", "waffle", "waffles", "brioche", "muffin"}
+_BREADS |= {"muffins", "sourdough"}
+_BAKES = {"potato", "potatoes", "cake", "pizza", "pie", "lasagne", "lasagna", "casserole"}
+_BAKES |= {"chicken", "roast", "quiche", "gratin", "cookies", "biscuits", "pastry", "pastries"}
+_BAKES |= {"croissant", "croissants", "scones", "scone", "brownies", "tart", "turkey", "beef"}
+_BAKES |= {"lamb", "pork", "ham", "yam", "yams", "squash", "parsnips", "sausage", "sausages"}
+_BOIL_VESSELS = ("saucepan", "pot", "stockpot", "pan")  # best first: a saucepan boils, a pan fries
+
+
+def heater_kind(name: str) -> str:
+    """What kind of heater a name says: toaster, oven, microwave, kettle or stove."""
+    words = _head_nouns(name)
+    for word in words:
+        if word in ("toaster", "oven", "microwave", "kettle"):
+            return word
+        if word in ("stove", "hob", "cooktop", "burner", "cooker", "ring"):
+            return "stove"
+    return "stove" if words and words[0] in _HEATERS else ""
+
+
+def heating_order(name: str, category: str = "") -> tuple[str, ...]:
+    """The heaters that suit a food, best first: bread in the toaster, a potato in the oven,
+    a pot on the stove; anything else on the stove, else in the microwave or the oven."""
+    words = set(words_of(name))
+    if words & _BREADS or category in {"bread", "bakery"}:
+        return ("toaster", "oven", "stove", "microwave")
+    if words & _BAKES:
+        return ("oven", "microwave", "stove")
+    return ("stove", "microwave", "oven")
+
+
+def boil_vessel_rank(name: str) -> int:
+    """How well a vessel boils food: a saucepan or pot before a frying pan."""
+    words = words_of(name)
+    if "frying" in words or "wok" in words or "skillet" in words:
+        return len(_BOIL_VESSELS)
+    for index, noun in enumerate(_BOIL_VESSELS):
+        if noun in words:
+            return index
+    return len(_BOIL_VESSELS) + 1
+
+
+_LIQUIDS = {"soup", "stew", "sauce", "milk", "porridge", "beans", "custard", "gravy", "water"}
+_LIQUIDS |= {"broth", "stock", "chocolate", "cocoa", "chilli", "curry"}
+
+
+def is_liquid(name: str, category: str = "") -> bool:
+    """Milk, soup or a stew: warmed in a saucepan rather than a frying pan."""
+    return category in {"drink", "drinks", "soup", "liquid"} or bool(set(words_of(name)) & _LIQUIDS)

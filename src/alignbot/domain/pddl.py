@@ -3,7 +3,8 @@
 ``household.pddl`` states the same physics as ``world.py`` for PDDL planners (Fast Downward
 through unified-planning). Object names become PDDL identifiers (``red apple`` ->
 ``o_red_apple``) and map back. Differences are kept small and documented: PDDL's ``cut`` names the
-knife, and containment is checked one level deep.
+knife and its ``tilt`` the vessel poured into, containment is checked one level deep, and a
+running tap fills every basin (the world: its own place and the sinks).
 """
 
 from __future__ import annotations
@@ -27,6 +28,8 @@ _FLAGS = (
     "knife",
     "cuttable",
     "fillable",
+    "runs_closed",
+    "infusion",
 )
 _FACT = {
     "heated": "heated",
@@ -82,7 +85,10 @@ def _goal(fact: tuple[str, str, str | None], world: WorldState, ids: dict[str, s
     return f"({_FACT[predicate]} {x})"
 
 
-_UNUSABLE = ("movable", "heater", "brewer", "knife", "container", "surface", "fillable")
+_UNUSABLE = frozenset(
+    {"movable", "heater", "brewer", "knife", "container", "surface", "fillable", "faucet"}
+    | {"infusion"}
+)
 
 
 def problem_text(
@@ -97,13 +103,20 @@ def problem_text(
             # a banned object is neither carried nor used as a tool, heater or receptacle
             if flag in obj.affordances and not (flag in _UNUSABLE and name in banned):
                 init.append(f"({flag} {ids[name]})")
-        if "sink" in name.lower():
-            init.append(f"(basin {ids[name]})")
+    # where a tap's water lands: any sink, and the place a tap is at (the garden wall)
+    basins = {n for n in world.objects if "sink" in n.lower()}
+    basins |= {
+        place
+        for name, obj in world.objects.items()
+        if "faucet" in obj.affordances and (place := world.place_of(name)) is not None
+    }
+    init += [f"(basin {ids[n]})" for n in sorted(basins)]
     for name, (relation, place) in world.location.items():
         init.append(f"({'inside' if relation == 'in' else 'ontop'} {ids[name]} {ids[place]})")
     init += [f"(opened {ids[n]})" for n in world.opened]
     init += [f"(switchedon {ids[n]})" for n in world.switched_on]
     init += [f"(found {ids[n]})" for n in world.found]
+    init += [f"(near {ids[world.near]})"] if world.near in ids else []
     init += [f"({_FACT[f]} {ids[n]})" for f, n in world.facts if f in _FACT]
     init.append(f"(holding {ids[world.held]})" if world.held else "(handempty)")
     goals = " ".join(_goal(fact, world, ids) for fact in facts)
@@ -125,7 +138,7 @@ def actions_from_pddl(
         scene_args = [names.get(a, a) for a in args]
         if verb == "wait":
             scene_args = [wait_minutes]
-        elif verb == "cut":
-            scene_args = scene_args[:1]
+        elif verb in ("cut", "tilt"):
+            scene_args = scene_args[:1]  # the knife, the vessel poured into: implicit here
         actions.append(Action(action=verb, args=tuple(scene_args)))
     return actions

@@ -258,9 +258,11 @@ def _check(state: WorldState, action: Action) -> str | None:
             return f'"{x}" is already on'
         if verb == "switchoff" and x not in state.switched_on:
             return f'"{x}" is already off'
-        if verb == "switchon" and state.has("openable", x) and state.is_open(x):
+        if verb == "switchon" and state.has("runs_closed", x) and state.is_open(x):
             return f'"{x}" is open: close ("{x}") before switching it on'
         return _need_found(state, x)
+    if verb == "tilt":
+        return _check_pour(state, args[0])
     if verb == "cut":
         x = args[0]
         if not state.has("cuttable", x):
@@ -269,6 +271,35 @@ def _check(state: WorldState, action: Action) -> str | None:
             return f'hold a knife before cutting "{x}"'
         return _need_found(state, x) or _reachable(state, x)
     return None
+
+
+def _check_pour(state: WorldState, x: str) -> str | None:
+    """Tilting a held vessel pours what it holds into the vessel the robot is at; tilting
+    anything else (or a vessel with nothing in it) does nothing, as before."""
+    if state.held != x or not state.has_fact("filled", x):
+        return None
+    target = state.near
+    if target is None or target == x or not state.has("fillable", target):
+        return None
+    return _reachable(state, target)
+
+
+def _pour(state: WorldState, x: str) -> None:
+    """Hot water poured onto tea or coffee in a cup makes the drink (a kettle and a mug)."""
+    target = state.near
+    if state.held != x or not state.has_fact("filled", x) or target in (None, x):
+        return
+    assert target is not None
+    if not state.has("fillable", target):
+        return
+    state.facts.add(("filled", target))
+    hot = state.has_fact("boiled", x)
+    if hot or state.has_fact("heated", x):
+        state.facts.add(("heated", target))
+    if hot:
+        for item in state.contents(target):
+            if state.has("infusion", item):
+                state.facts.update({("brewed", target), ("brewed", item)})
 
 
 def _heat_targets(state: WorldState, heater: str) -> list[str]:
@@ -284,17 +315,32 @@ def _heat_targets(state: WorldState, heater: str) -> list[str]:
     return targets
 
 
+def _running_faucets(state: WorldState) -> list[str]:
+    return sorted(f for f in state.switched_on if state.has("faucet", f))
+
+
+def _basins(state: WorldState, faucet: str) -> list[str]:
+    """Where a tap's water lands: the place it is at (the sink, the garden wall) and any sink."""
+    sink = state.place_of(faucet)
+    basins = [sink] if sink else []
+    return basins + [name for name in state.objects if "sink" in name.lower()]
+
+
 def _fill_from_faucets(state: WorldState) -> None:
-    for faucet in state.switched_on:
-        if not state.has("faucet", faucet):
-            continue
-        sink = state.place_of(faucet)
-        basins = [sink] if sink else []
-        basins += [name for name in state.objects if "sink" in name.lower()]
-        for basin in basins:
+    """A running tap fills what stands in its basin."""
+    for faucet in _running_faucets(state):
+        for basin in _basins(state, faucet):
             for item in state.contents(basin):
                 if state.has("fillable", item):
                     state.facts.add(("filled", item))
+
+
+def _fill_held(state: WorldState) -> None:
+    """A vessel held under a running tap (switching it on, or going to it while it runs) fills;
+    a garden tap with no sink fills a watering can this way."""
+    held = state.held
+    if held is not None and state.has("fillable", held):
+        state.facts.add(("filled", held))
 
 
 def _advance_time(state: WorldState, minutes: float) -> None:
@@ -305,6 +351,10 @@ def _advance_time(state: WorldState, minutes: float) -> None:
                 state.facts.add(("heated", target))
                 if ("filled", target) in state.facts:
                     state.facts.add(("boiled", target))
+                    # potatoes or eggs in a pot of water on the stove are boiled with it
+                    if target != appliance:
+                        for food in state.contents(target):
+                            state.facts.update({("heated", food), ("boiled", food)})
         if state.has("brewer", appliance):
             for target in state.contents(appliance):
                 if state.has("fillable", target):
@@ -322,6 +372,8 @@ def _effect(state: WorldState, action: Action) -> None:
             current = state.place_of(current)
         state.found.add(args[0])
         state.near = args[0]
+        if args[0] in state.switched_on and state.has("faucet", args[0]):
+            _fill_held(state)
     elif verb == "grab":
         state.held = args[0]
         state.location.pop(args[0], None)
@@ -333,17 +385,23 @@ def _effect(state: WorldState, action: Action) -> None:
         state.location[x] = (relation, place)
         state.held = None
         state.found.add(x)
+        if _running_faucets(state):  # put in the sink under a running tap
+            _fill_from_faucets(state)
     elif verb == "open":
         state.opened.add(args[0])
     elif verb == "close":
         state.opened.discard(args[0])
     elif verb == "switchon":
         state.switched_on.add(args[0])
-        _fill_from_faucets(state)
+        if state.has("faucet", args[0]):
+            _fill_held(state)
+            _fill_from_faucets(state)
     elif verb == "switchoff":
         state.switched_on.discard(args[0])
     elif verb == "cut":
         state.facts.add(("cut", args[0]))
+    elif verb == "tilt":
+        _pour(state, args[0])
     elif verb == "wait":
         try:
             _advance_time(state, float(args[0]))

@@ -3,7 +3,8 @@
 Goal facts such as ``("at", "milk", "fridge")`` or ``("heated", "pot")`` become GTPyhop tasks;
 each method decomposes one fact into the steps the world model needs (reach into a closed
 container, free the single hand, find, grab, put), with alternatives GTPyhop backtracks over
-(heat on the stove, else in the microwave). The actions are the world model's own transitions,
+(heat with what suits the food: bread in the toaster, a potato in the oven, a pot on the
+stove, else the microwave). The actions are the world model's own transitions,
 so a plan GTPyhop returns executes in the validator as it is.
 """
 
@@ -19,6 +20,12 @@ from collections.abc import Callable, Sequence
 from functools import lru_cache
 from typing import Any
 
+from alignbot.domain.affordances import (
+    boil_vessel_rank,
+    heater_kind,
+    heating_order,
+    is_liquid,
+)
 from alignbot.domain.vocabulary import ACTIONS
 from alignbot.domain.world import WorldState, apply
 from alignbot.types import Action
@@ -167,8 +174,8 @@ def g_switched_on(state: Any, x: str) -> list[Task]:
     if x in w.switched_on:
         return []
     steps: list[Task] = [("t_goto", x)]
-    if w.has("openable", x) and w.is_open(x):
-        steps.append(("close", x))
+    if w.has("runs_closed", x) and w.is_open(x):
+        steps.append(("close", x))  # an oven runs shut; a laptop is opened to be used
     return [*steps, ("switchon", x)]
 
 
@@ -194,6 +201,17 @@ def g_returned(state: Any, x: str) -> list[Task]:
     ]
 
 
+def _chopping_board(state: Any) -> str | None:
+    boards = [
+        b
+        for b in _first(state, "surface")
+        if "board" in b.lower()
+        and any(k in b.lower() for k in ("chopping", "cutting"))
+        and _usable(state, b)
+    ]
+    return boards[0] if boards else None
+
+
 def g_cut(state: Any, x: str) -> list[Task] | bool:
     w = _w(state)
     if w.has_fact("cut", x):
@@ -202,7 +220,19 @@ def g_cut(state: Any, x: str) -> list[Task] | bool:
     if not knives:
         return False
     knife = w.held if w.held in knives else knives[0]
-    return [("t_fetch", knife), ("t_reach", x), ("t_goto", x), ("cut", x)]
+    steps: list[Task] = []
+    # food is cut on a chopping board, not inside the fridge or the pantry it is kept in
+    where = w.location.get(x)
+    board = _chopping_board(state)
+    if (
+        board is not None
+        and where is not None
+        and where[0] == "in"
+        and w.has("movable", x)
+        and (w.has("openable", where[1]) or not w.has("movable", where[1]))
+    ):
+        steps.append(("g_on", x, board))
+    return [*steps, ("t_fetch", knife), ("t_reach", x), ("t_goto", x), ("cut", x)]
 
 
 def _heat_on_stove(state: Any, x: str) -> list[Task] | bool:
@@ -228,7 +258,10 @@ def _heat_on_stove(state: Any, x: str) -> list[Task] | bool:
             ]
             if not pots:
                 return False
-            vessel = pots[0]
+            # milk or soup warms in a saucepan; bread or an egg in the frying pan
+            vessel = (
+                min(pots, key=boil_vessel_rank) if is_liquid(x, w.objects[x].category) else pots[0]
+            )
     steps: list[Task] = []
     if vessel != x:
         steps.append(("g_in", x, vessel))
@@ -239,12 +272,40 @@ def _heat_self(state: Any, x: str) -> list[Task] | bool:
     w = _w(state)
     if not (w.has("heater", x) and w.has("fillable", x)):
         return False
-    return [("g_switched_on", x), ("wait", WAIT_MINUTES)]
+    # a kettle boils where it stands, not in the hand that filled it
+    steps: list[Task] = [("t_free_hand",)] if w.held == x else []
+    return [*steps, ("g_switched_on", x), ("wait", WAIT_MINUTES)]
 
 
-def _heat_in_appliance(state: Any, x: str) -> list[Task] | bool:
+def _heat_in_place(state: Any, x: str) -> list[Task] | bool:
+    """Already in the toaster or oven, or in a pot on the stove: switch that heater on."""
     w = _w(state)
-    ovens = [o for o in _first(state, "heater") if w.has("container", o) and _usable(state, o)]
+    where = w.location.get(x)
+    if where is None:
+        return False
+    heater = where[1]
+    if not w.has("heater", heater):
+        outer = w.location.get(heater)
+        if outer is None or not w.has("heater", outer[1]) or not w.has("container", heater):
+            return False
+        heater = outer[1]
+    if not _usable(state, heater) or heater == x:
+        return False
+    steps: list[Task] = []
+    if w.has("openable", heater) and w.is_open(heater):
+        steps.append(("t_close_now", heater))
+    return [*steps, ("g_switched_on", heater), ("wait", WAIT_MINUTES)]
+
+
+def _heat_in_appliance(state: Any, x: str, kind: str = "") -> list[Task] | bool:
+    w = _w(state)
+    ovens = [
+        o
+        for o in _first(state, "heater")
+        if w.has("container", o)
+        and _usable(state, o)
+        and (not kind or heater_kind(o) == kind or (kind == "microwave" and not heater_kind(o)))
+    ]
     if not ovens or w.has("heater", x):
         return False
     oven = ovens[0]
@@ -252,6 +313,37 @@ def _heat_in_appliance(state: Any, x: str) -> list[Task] | bool:
     if w.has("openable", oven):
         steps.append(("t_close_now", oven))
     return [*steps, ("g_switched_on", oven), ("wait", WAIT_MINUTES)]
+
+
+def _heat_with(state: Any, x: str, rank: int) -> list[Task] | bool:
+    """The ``rank``-th heater that suits ``x``: bread in the toaster, a potato in the oven, a
+    pot on the stove (toasters are for bread only)."""
+    w = _w(state)
+    kinds = heating_order(x, w.objects[x].category)
+    if w.has("fillable", x) and w.has("container", x):
+        kinds = ("stove", "microwave", "oven")  # a pot, a pan, a mug of soup
+    if rank >= len(kinds):
+        return False
+    kind = kinds[rank]
+    if kind == "stove":
+        return _heat_on_stove(state, x)
+    return _heat_in_appliance(state, x, kind)
+
+
+def _heat_first(state: Any, x: str) -> list[Task] | bool:
+    return _heat_with(state, x, 0)
+
+
+def _heat_second(state: Any, x: str) -> list[Task] | bool:
+    return _heat_with(state, x, 1)
+
+
+def _heat_third(state: Any, x: str) -> list[Task] | bool:
+    return _heat_with(state, x, 2)
+
+
+def _heat_fourth(state: Any, x: str) -> list[Task] | bool:
+    return _heat_with(state, x, 3)
 
 
 def t_close_now(state: Any, x: str) -> list[Task]:
@@ -262,21 +354,77 @@ def g_heated(state: Any, x: str) -> list[Task] | bool:
     return [] if _w(state).has_fact("heated", x) else [("t_heat", x)]
 
 
+def _faucets(state: Any) -> list[str]:
+    """Usable taps, running ones first."""
+    w = _w(state)
+    taps = [f for f in _first(state, "faucet") if _usable(state, f)]
+    return sorted(taps, key=lambda f: f not in w.switched_on)
+
+
 def g_filled(state: Any, x: str) -> list[Task] | bool:
+    """A pot, bucket or kettle is filled standing in the sink under the tap."""
     w = _w(state)
     if w.has_fact("filled", x):
         return []
-    faucets = _first(state, "faucet")
-    sinks = [n for n in w.objects if "sink" in n.lower()]
-    if not faucets or not sinks:
+    faucets = _faucets(state)
+    sinks = [n for n in w.objects if "sink" in n.lower() and n != x]
+    if not faucets or not sinks or not w.has("container", x):
         return False
-    return [("g_in", x, sinks[0]), ("g_switched_on", faucets[0]), ("g_switched_off", faucets[0])]
+    # the sink a tap runs into, and that tap
+    pairs = [(s, f) for s in sinks for f in faucets if w.place_of(f) == s]
+    sink, faucet = pairs[0] if pairs else (sinks[0], faucets[0])
+    return [("g_in", x, sink), ("g_switched_on", faucet), ("g_switched_off", faucet)]
+
+
+def _fill_under_tap(state: Any, x: str) -> list[Task] | bool:
+    """Held under the tap: a watering can at the garden tap, an iron, a kettle with no sink."""
+    w = _w(state)
+    if w.has_fact("filled", x):
+        return []
+    faucets = _faucets(state)
+    if not faucets or not w.has("movable", x):
+        return False
+    faucet = faucets[0]
+    if faucet in w.switched_on:
+        return [("t_fetch", x), ("walktowards", faucet), ("g_switched_off", faucet)]
+    return [("t_fetch", x), ("t_goto", faucet), ("switchon", faucet), ("switchoff", faucet)]
 
 
 def g_boiled(state: Any, x: str) -> list[Task] | bool:
-    if _w(state).has_fact("boiled", x):
+    w = _w(state)
+    if w.has_fact("boiled", x):
         return []
+    if not w.has("fillable", x):
+        return False
     return [("g_filled", x), ("t_heat", x)]
+
+
+def _boil_food(state: Any, x: str) -> list[Task] | bool:
+    """Potatoes, eggs or pasta boil in a pot of water on the stove."""
+    w = _w(state)
+    if w.has_fact("boiled", x):
+        return []
+    if w.has("fillable", x) or not w.has("movable", x):
+        return False
+    where = w.location.get(x)
+    inside = where[1] if where and where[0] == "in" else None
+    if inside is not None and w.has("fillable", inside) and not w.has("heater", inside):
+        vessel = inside
+    else:
+        pots = [
+            p
+            for p in _first(state, "fillable")
+            if w.has("container", p)
+            and w.has("movable", p)
+            and not w.has("heater", p)
+            and _usable(state, p)
+            and boil_vessel_rank(p) <= 3
+            and p != x
+        ]
+        if not pots:
+            return False
+        vessel = min(pots, key=lambda p: (boil_vessel_rank(p), p))
+    return [("g_in", x, vessel), ("g_filled", vessel), ("t_heat", vessel)]
 
 
 def g_brewed(state: Any, x: str) -> list[Task] | bool:
@@ -289,6 +437,36 @@ def g_brewed(state: Any, x: str) -> list[Task] | bool:
     return [("g_at", x, machines[0]), ("g_switched_on", machines[0]), ("wait", "2")]
 
 
+def _brew_with_kettle(state: Any, x: str) -> list[Task] | bool:
+    """No coffee machine: tea or instant coffee in the mug, the kettle boiled and poured."""
+    w = _w(state)
+    if w.has_fact("brewed", x):
+        return []
+    if not w.has("fillable", x) or w.has("heater", x):
+        return False
+    kettles = [
+        k
+        for k in _first(state, "heater")
+        if w.has("fillable", k) and w.has("movable", k) and _usable(state, k) and k != x
+    ]
+    infusions = [i for i in _first(state, "infusion") if _usable(state, i) and i != x]
+    if not kettles or not infusions:
+        return False
+    inside = [i for i in infusions if w.location.get(i) == ("in", x)]
+    ingredient = (inside or sorted(infusions, key=lambda i: "coffee" not in i.lower()))[0]
+    kettle = kettles[0]
+    return [
+        ("g_in", ingredient, x),
+        ("g_boiled", kettle),
+        ("g_switched_off", kettle),
+        ("t_fetch", kettle),
+        ("t_reach", x),
+        ("walktowards", x),
+        ("tilt", kettle),
+        ("t_free_hand",),
+    ]
+
+
 _GOAL_METHODS: dict[str, Sequence[Callable[..., Any]]] = {
     "t_goto": [t_goto],
     "t_reach": [t_reach],
@@ -296,7 +474,7 @@ _GOAL_METHODS: dict[str, Sequence[Callable[..., Any]]] = {
     "t_fetch": [t_fetch],
     "t_place": [t_place],
     "t_close_now": [t_close_now],
-    "t_heat": [_heat_self, _heat_on_stove, _heat_in_appliance],
+    "t_heat": [_heat_in_place, _heat_self, _heat_first, _heat_second, _heat_third, _heat_fourth],
     "g_at": [g_at],
     "g_in": [g_in],
     "g_on": [g_on],
@@ -308,9 +486,9 @@ _GOAL_METHODS: dict[str, Sequence[Callable[..., Any]]] = {
     "g_returned": [g_returned],
     "g_cut": [g_cut],
     "g_heated": [g_heated],
-    "g_filled": [g_filled],
-    "g_boiled": [g_boiled],
-    "g_brewed": [g_brewed],
+    "g_filled": [g_filled, _fill_under_tap],
+    "g_boiled": [g_boiled, _boil_food],
+    "g_brewed": [g_brewed, _brew_with_kettle],
 }
 
 
