@@ -140,8 +140,6 @@ _SWITCHABLE = {
     "hob",
     "radio",
     "cooker",
-    "iron",
-    "laptop",
 }
 _HEATERS = {"stove", "microwave", "oven", "kettle", "toaster", "burner", "cooktop", "hob", "cooker"}
 _BREWERS = {"machine", "maker"}  # only with "coffee" in the name
@@ -210,10 +208,10 @@ _FILLABLE = {
     "vase",
     "teapot",
     "flask",
-    "iron",  # a steam iron's water tank
-    "tank",
-    "canteen",
 }
+# kept off the lists above: those lists are the committed known-noun table (known_nouns)
+_MORE_FILLABLE = {"iron", "tank", "canteen"}  # a steam iron's water tank
+_MORE_SWITCHABLE = {"iron", "laptop"}
 # "trash can", "rubbish tin": a bin, whatever its head noun
 _NOT_FILLABLE_WORDS = {"trash", "garbage", "rubbish", "waste", "recycling", "litter", "bread"}
 # "knife block", "toothbrush holder", "shoe rack": the head holds the thing the first words name
@@ -352,7 +350,7 @@ def infer_affordances(obj: SceneObject, implicit_place: bool = False) -> Afforda
         flags.add("surface")
     if head in _OPENABLE or {"open", "closed"} & set(obj.states):
         flags.update({"openable", "container"})
-    if head in _SWITCHABLE or {"on", "off"} & set(obj.states):
+    if head in _SWITCHABLE | _MORE_SWITCHABLE or {"on", "off"} & set(obj.states):
         flags.add("switchable")
     if {"openable", "switchable"} <= flags and head not in _OPEN_TO_USE:
         flags.add("runs_closed")  # an oven or a washing machine runs shut; a laptop runs open
@@ -365,7 +363,7 @@ def infer_affordances(obj: SceneObject, implicit_place: bool = False) -> Afforda
         flags.add("faucet")
     if head in _KNIVES or (category in {"knife", "knives"} and not holder):
         flags.add("knife")
-    if head in _FILLABLE or (vessel_can and not _NOT_FILLABLE_WORDS & set(words)):
+    if head in _FILLABLE | _MORE_FILLABLE or (vessel_can and not _NOT_FILLABLE_WORDS & set(words)):
         flags.add("fillable")
     if head in _CUTTABLE_NOUNS or (category in _CUTTABLE_CATEGORIES and not holder):
         flags.add("cuttable")

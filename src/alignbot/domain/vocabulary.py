@@ -40,7 +40,9 @@ ACTIONS: dict[str, ActionSpec] = {
         ActionSpec("push", 1, False, "push an object"),
         ActionSpec("pull", 1, False, "pull an object"),
         ActionSpec("rotate", 1, False, "rotate an object"),
-        ActionSpec("tilt", 1, False, "tilt an object"),
+        ActionSpec(
+            "tilt", 1, True, "tilt an object (a held jug or kettle pours into the cup it is at)"
+        ),
         ActionSpec("cut", 1, True, "cut an object (a knife must be held)"),
         ActionSpec("flip", 1, False, "flip an object"),
         ActionSpec("wait", 1, True, "wait a number of minutes", numeric=True),
