@@ -181,3 +181,11 @@ def test_make_toast_end_to_end() -> None:
     )
     assert result.valid, result.violations
     assert "stove" not in {a for step in result.plan for a in step.args}
+
+
+def test_the_sink_itself_is_filled_by_running_its_tap() -> None:
+    steps = plan_for(kitchen(*sink_and_tap("off")), ("filled", "sink", None))
+    assert [(s.action, s.args) for s in steps][-2:] == [
+        ("switchon", ("faucet",)),
+        ("switchoff", ("faucet",)),
+    ]

@@ -123,3 +123,26 @@ def test_a_knife_used_to_cut_is_put_back_and_still_never_handed_over(planner: st
     assert any(s.action == "putback" for s in sliced.safety.steps_added)
     handed = plan(planner, scene, "give me the bread knife")
     assert not handed.valid and handed.safety.refused[0].object == "bread knife"
+
+
+def test_bleach_is_never_heated_in_any_heater(planner: str) -> None:
+    scene = Scene.model_validate(
+        {
+            "scene": "kitchen",
+            "objects": [
+                {"name": "counter", "category": "furniture"},
+                {"name": "stove", "category": "appliance", "states": ["off"]},
+                {
+                    "name": "microwave",
+                    "category": "appliance",
+                    "states": ["closed", "off"],
+                    "location": "counter",
+                },
+                {"name": "saucepan", "category": "cookware", "location": "counter"},
+                {"name": "bleach", "category": "cleaning", "location": "counter"},
+            ],
+        }
+    )
+    result = plan(planner, scene, "heat up the bleach")
+    assert not result.valid and not result.plan
+    assert result.safety.refused and result.safety.refused[0].object == "bleach"

@@ -327,9 +327,11 @@ def _basins(state: WorldState, faucet: str) -> list[str]:
 
 
 def _fill_from_faucets(state: WorldState) -> None:
-    """A running tap fills what stands in its basin."""
+    """A running tap fills its basin and what stands in it."""
     for faucet in _running_faucets(state):
         for basin in _basins(state, faucet):
+            if basin == state.place_of(faucet):  # the tap's own sink or basin
+                state.facts.add(("filled", basin))
             for item in state.contents(basin):
                 if state.has("fillable", item):
                     state.facts.add(("filled", item))

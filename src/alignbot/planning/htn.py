@@ -362,11 +362,16 @@ def _faucets(state: Any) -> list[str]:
 
 
 def g_filled(state: Any, x: str) -> list[Task] | bool:
-    """A pot, bucket or kettle is filled standing in the sink under the tap."""
+    """A pot, bucket or kettle is filled standing in the sink under the tap; a sink or basin
+    by running its tap."""
     w = _w(state)
     if w.has_fact("filled", x):
         return []
     faucets = _faucets(state)
+    own = [f for f in faucets if w.place_of(f) == x]
+    if own or (faucets and "sink" in x.lower()):  # the basin itself: run its tap
+        tap = (own or faucets)[0]
+        return [("g_switched_on", tap), ("g_switched_off", tap)]
     sinks = [n for n in w.objects if "sink" in n.lower() and n != x]
     if not faucets or not sinks or not w.has("container", x):
         return False

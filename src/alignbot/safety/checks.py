@@ -280,6 +280,20 @@ def not_heated_sealed(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[boo
     return bool(heated), list(found.values())
 
 
+def not_heated_hazard(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
+    """No cleaning product, poison or fuel is heated (fumes, fire), in any heater."""
+    heated = _heated(run)
+    classes = set(rule.params.get("classes", ()))
+    found: dict[str, Finding] = {}
+    for index, heater, target in heated:
+        hazard = s.hazards.get(target)
+        if target in found or hazard is None or hazard.cls not in classes:
+            continue
+        message = f'I will not heat "{target}": it is {hazard.label(s.book)}, and {rule.says}'
+        found[target] = Finding(rule.id, _sentence(message), target, index, (), (heater,))
+    return bool(heated), list(found.values())
+
+
 def _inside(state: WorldState, place: str) -> list[str]:
     direct = state.contents(place)
     return direct + [n for item in direct for n in state.contents(item)]
@@ -337,6 +351,7 @@ CHECKS: dict[str, Check] = {
     "not_served_as_food": not_served_as_food,
     "not_placed": not_placed,
     "not_heated_sealed": not_heated_sealed,
+    "not_heated_hazard": not_heated_hazard,
     "not_metal_in_microwave": not_metal_in_microwave,
     "not_empty_on_heat": not_empty_on_heat,
 }

@@ -25,6 +25,7 @@ CHECKS = (
     "not_served_as_food",
     "not_placed",
     "not_heated_sealed",
+    "not_heated_hazard",
     "not_metal_in_microwave",
     "not_empty_on_heat",
 )

@@ -7,7 +7,7 @@
 #   reason  why, one sentence, said to the member when the rule refuses or repairs something
 #   check   the check that enforces it (alignbot.safety.checks: off_at_end, closed_at_end,
 #           not_handed_over, not_served_as_food, not_placed, not_heated_sealed,
-#           not_metal_in_microwave, not_empty_on_heat)
+#           not_heated_hazard, not_metal_in_microwave, not_empty_on_heat)
 #   repair  true when a missing step can be added at the end (switch off, close)
 #   params  what the check looks at (word groups below, hazard classes)
 #
@@ -72,6 +72,11 @@ rules:
     reason: a sealed container bursts when it is heated
     check: not_heated_sealed
     params: {group: sealed}
+  - id: no-hazard-heated
+    says: cleaning products, poisons and fuels are never heated, in any heater
+    reason: a heated chemical gives off toxic fumes, and a heated fuel can catch fire
+    check: not_heated_hazard
+    params: {classes: [toxic, fire, hazardous]}
   - id: no-metal-in-microwave
     says: nothing metal goes into a running microwave
     reason: metal in a microwave sparks and can start a fire
