@@ -67,9 +67,16 @@ class SentenceEncoder:
         return np.stack([self._cache[t] for t in texts])
 
     def token_states(self, text: str, layers: tuple[int, ...]) -> tuple[np.ndarray, list[Any]]:
-        """Word-piece hidden states of ``text`` (numpy backend; see NumpyMiniLM.token_states)."""
+        """Word-piece hidden states of ``text`` (numpy backend; see NumpyMiniLM.token_states);
+        when the last layer is among them, the sentence vector is cached from the same pass."""
         self._embed_numpy([])
-        return self._numpy_model.token_states(text, layers)
+        states, offsets = self._numpy_model.token_states(text, layers)
+        if text not in self._cache and layers and layers[-1] == self._numpy_model.layers:
+            pooled = states[:, -DIMENSION:].mean(0)  # the sentence vector, for free
+            self._cache[text] = (pooled / max(float(np.linalg.norm(pooled)), 1e-12)).astype(
+                np.float32
+            )
+        return states, offsets
 
     def vocabulary(self) -> frozenset[str]:
         """The whole words of the encoder's word-piece vocabulary (a word outside it is rare

@@ -17,9 +17,8 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass
 
-from alignbot.language.encoder import shared_encoder
 from alignbot.language.frame_tagger import FrameTagger, Span
-from alignbot.language.frame_words import FIRST_PERSON, Word, join_words
+from alignbot.language.frame_words import FIRST_PERSON, Word, encoder_words, join_words
 from alignbot.types import Constraint
 
 _NEEDS_OBJ = frozenset({"place", "keep_apart", "identify"})
@@ -81,7 +80,7 @@ def _spelt(word: str) -> str:
     known = _known_words()
     if not low.isalpha() or len(low) < 4 or low in known or low.rstrip("s") in known:
         return word
-    if low in shared_encoder().vocabulary():
+    if low in encoder_words():
         return word
     from rapidfuzz import process
     from rapidfuzz.distance import Levenshtein

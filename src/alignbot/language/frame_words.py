@@ -137,7 +137,8 @@ def norm(word: str) -> str:
 
 
 @functools.cache
-def _vocabulary() -> frozenset[str]:
+def encoder_words() -> frozenset[str]:
+    """The encoder's whole-word vocabulary, read once."""
     return shared_encoder().vocabulary()
 
 
@@ -184,7 +185,7 @@ def _cues(words: list[Word], vocabulary: frozenset[str]) -> np.ndarray:
 def word_features(text: str) -> tuple[list[Word], np.ndarray]:
     """The words of ``text`` and one feature row per word (see the module docstring)."""
     words = split_words(text)
-    vocabulary = _vocabulary()
+    vocabulary = encoder_words()
     if not words:
         return words, np.zeros((0, 0), dtype=np.float32)
     states, offsets = shared_encoder().token_states(text, LAYERS)

@@ -113,11 +113,12 @@ class LanguageInterpreter:
     ) -> Interpretation:
         if not isinstance(text, str) or not text.strip():
             raise InputError("the reminder text is empty; say what the robot should remember")
-        spanned = self.read_spans(text, user=user, task=task, scene=scene)
         tagger = load_frame_tagger(self.heads_dir)
-        if tagger is None:
+        frames = read_frames(tagger, text, user) if tagger else None  # first: one encoder pass
+        spanned = self.read_spans(text, user=user, task=task, scene=scene)
+        if frames is None:
             return spanned
-        combined = combine(spanned.every(), read_frames(tagger, text, user), text)
+        combined = combine(spanned.every(), frames, text)
         if not combined:
             return spanned
         return self._combined(combined, spanned.kind, text, user, scene)
