@@ -32,10 +32,14 @@ class Example:
     strength: str  # NONE when unsaid
     condition: bool
     source: str
+    mixed: bool = False  # its readings wish for one thing and rule out another
 
     @property
     def polarity(self) -> str | None:
-        """do / dont for rules that say what to do; None for facts and chatter."""
+        """do / dont for rules that say what to do; None for facts, chatter and sentences
+        that say both ("oat milk, not cow's milk")."""
+        if self.mixed:
+            return None
         if self.type in DONT_TYPES:
             return "dont"
         return "do" if self.type in DO_TYPES else None
@@ -55,11 +59,13 @@ def _flat(item: dict[str, Any]) -> dict[str, Any]:
     if not isinstance(readings, list):
         return item
     first = readings[0] if readings else {}
+    types = {r.get("type") for r in readings}
     return {
         **item,
         "type": first.get("type"),
         "strength": first.get("strength"),
         "condition": any(r.get("condition_has") for r in readings),
+        "mixed": bool(types & DONT_TYPES) and bool(types & DO_TYPES),
     }
 
 
@@ -89,6 +95,7 @@ def load_corpus(folder: Path | None = None) -> list[Example]:
                         strength=item.get("strength") or NONE,
                         condition=bool(item.get("condition")),
                         source=item.get("source") or path.stem,
+                        mixed=bool(item.get("mixed")),
                     )
                 )
             except (ValueError, KeyError) as exc:

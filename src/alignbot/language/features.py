@@ -56,3 +56,17 @@ def featurize(texts: Sequence[str], vectors: np.ndarray) -> np.ndarray:
     """One row per text: the unit sentence vector followed by the word-class counts."""
     extra = np.stack([lexical(t) for t in texts]) if texts else np.zeros((0, len(NAMES)))
     return np.hstack([vectors, extra]).astype(np.float32)
+
+
+def as_speaker(text: str, user: str) -> str:
+    """The text as the member would say it of themself: "Alice only drinks sugar-free drinks",
+    said by Alice, reads as "I only drinks ..." to the heads (a wish of her own, not a fact
+    about someone in the home); "Alice's" is "my", "for Alice" is "for me"."""
+    if not user or not re.search(rf"\b{re.escape(user)}\b", text, re.IGNORECASE):
+        return text
+    name = re.escape(user)
+    text = re.sub(rf"\b{name}'s\b", "my", text, flags=re.IGNORECASE)
+    text = re.sub(
+        rf"\b(for|to|give|bring|hand|get|with|make) {name}\b", r"\1 me", text, flags=re.IGNORECASE
+    )
+    return re.sub(rf"\b{name}\b", "I", text, flags=re.IGNORECASE)

@@ -33,7 +33,7 @@ from alignbot.language.contrast import contrasted, harm_rule
 from alignbot.language.corpus import DO_TYPES, DONT_TYPES
 from alignbot.language.encoder import shared_encoder
 from alignbot.language.ensemble import combine
-from alignbot.language.features import featurize
+from alignbot.language.features import as_speaker, featurize
 from alignbot.language.frame_reader import read_frames
 from alignbot.language.frame_tagger import load_frame_tagger
 from alignbot.language.heads import NONE, Heads, Prediction
@@ -132,9 +132,7 @@ class LanguageInterpreter:
         scene: Scene | None,
     ) -> Interpretation:
         """One Interpretation of the two readers' constraints, with strength and in/on."""
-        p = load_heads(self.heads_dir).predict(featurize([text], shared_encoder().encode([text])))[
-            0
-        ]
+        p = self._predict([text], user)[0]
         every = []
         for c, confidence in found:
             c = _details_kept(c, p, text)
@@ -148,15 +146,18 @@ class LanguageInterpreter:
         confidence = min(r.confidence for r in every)
         return every[0].model_copy(update={"readings": every, "confidence": confidence})
 
+    def _predict(self, texts: list[str], user: str) -> list[dict[str, Prediction]]:
+        """The heads on each text, as the member says it of themself (features.as_speaker)."""
+        said = [as_speaker(t, user) for t in texts]
+        return load_heads(self.heads_dir).predict(featurize(said, shared_encoder().encode(said)))
+
     def read_spans(
         self, text: str, *, user: str, task: str | None = None, scene: Scene | None = None
     ) -> Interpretation:
         """The span reader alone: the heads over the grammar's spans, clause by clause."""
         spans = instruction_spans(text)
         texts = [text, *spans] if len(spans) > 1 else [text]
-        predictions = load_heads(self.heads_dir).predict(
-            featurize(texts, shared_encoder().encode(texts))
-        )
+        predictions = self._predict(texts, user)
         whole = self._read(_Span(text, predictions[0]), user, task, scene)
         if len(spans) > 1:
             parts = [
@@ -211,9 +212,7 @@ class LanguageInterpreter:
         result = self.interpret(text, user=user, task=task)
         spans = instruction_spans(text)
         texts = [text, *spans] if len(spans) > 1 else [text]
-        predictions = load_heads(self.heads_dir).predict(
-            featurize(texts, shared_encoder().encode(texts))
-        )
+        predictions = self._predict(texts, user)
         rows = []
         for span, p in zip(texts, predictions, strict=True):
             grammar = self.grammar.interpret(span, user=user, task=task).constraint

@@ -16,7 +16,7 @@ import numpy as np
 
 from alignbot.language.corpus import Example, load_corpus
 from alignbot.language.encoder import shared_encoder
-from alignbot.language.features import NAMES, featurize
+from alignbot.language.features import NAMES, as_speaker, featurize
 from alignbot.language.heads import HEAD_NAMES, Head, Heads
 
 log = logging.getLogger(__name__)
@@ -59,7 +59,7 @@ def train_heads(
     examples: list[Example] | None = None, seed: int = SEED, cross_validate: bool = True
 ) -> Heads:
     examples = examples or load_corpus()
-    texts = [e.text for e in examples]
+    texts = [as_speaker(e.text, e.user) for e in examples]  # as the reader sees them
     features = featurize(texts, shared_encoder().encode(texts))
     heads: dict[str, Head] = {}
     report: dict[str, object] = {}
