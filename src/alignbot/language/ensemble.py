@@ -14,11 +14,13 @@ the same type before another):
   silent the avoid of a prefer/avoid pair (not handing it over is the safe side) or the span
   reader's reading; never above ``UNSURE`` (asked back);
 - another type: both readings, the span reader's marked down (``DIFFERENT``), the tagger's
-  asked back (not an ordering or end-of-task rule: it would have no action);
+  asked back (not an ordering or end-of-task rule: it would have no action; not a wish in a
+  sentence that negates anything);
 - found by the tagger only: kept but asked back (at most ``UNSURE``), left out under
   ``FLOOR``, when it is an ordering or end-of-task rule (it has no action), when the words do
-  not say its wish or don't themselves, and when a matched reading is already about its
-  words; by the span reader only: kept as it was read.
+  not say its wish or don't themselves, when it is a wish in a sentence that negates anything,
+  and when a matched reading is already about its words; by the span reader only: kept as it
+  was read.
 
 The surest reading comes first (it is the sentence's main constraint).
 """
@@ -27,6 +29,7 @@ from __future__ import annotations
 
 from alignbot.language.frame_labels import singular
 from alignbot.language.frame_reader import FrameReading
+from alignbot.language.frame_words import NEGATORS, norm, split_words
 from alignbot.language.polarity import stated_polarity
 from alignbot.reminders.base import Interpretation
 from alignbot.types import Constraint
@@ -117,7 +120,7 @@ def _joined(
         if said == "dont" or {mine.type, other.type} == {"prefer", "avoid"}:
             return [(dont, min(max(a, b), UNSURE))]  # unsaid: not handing it over is safe
         return [(other, min(b, UNSURE))]
-    if mine.type in _ORDERED:
+    if mine.type in _ORDERED or not _may_wish(mine, text):
         return [(other, b * DIFFERENT)]
     return [(other, b * DIFFERENT), (mine, min(a, UNSURE))]
 
@@ -129,6 +132,14 @@ def _worded_side(c: Constraint, text: str) -> bool:
     if side not in ("do", "dont"):
         return True
     return stated_polarity(text, c.subject, c.obj) == side
+
+
+def _may_wish(c: Constraint, text: str) -> bool:
+    """A wish only the tagger reads is not added to a sentence that negates anything: there
+    the wish may be the very thing ruled out (the dangerous flip)."""
+    if c.type not in _DO:
+        return True
+    return not any(norm(w.text) in NEGATORS for w in split_words(text))
 
 
 def combine(
@@ -147,8 +158,10 @@ def combine(
         lone = mine[i]
         if frames[i].confidence < FLOOR or lone.type in _ORDERED:
             continue
-        if _worded_side(lone, text) and not any(
-            _content(lone.subject) & _content(m.subject) for m in matched
+        if (
+            _worded_side(lone, text)
+            and _may_wish(lone, text)
+            and not any(_content(lone.subject) & _content(m.subject) for m in matched)
         ):
             out.append((lone, min(frames[i].confidence, UNSURE)))
     out += [(span_rules[j], spans[j].confidence) for j in left]
