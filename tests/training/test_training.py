@@ -17,6 +17,10 @@ from alignbot.training.samples import load_phase
 from alignbot.training.schedule import TrainConfig
 from alignbot.training.trainer import TrainReport, train
 
+# the module's one training run takes about a minute on 2 quiet cores; a machine shared with
+# other runs can take several times that, which is no failure of the trainer
+pytestmark = pytest.mark.timeout(900)
+
 
 @pytest.fixture(scope="module")
 def trained(household_dataset: Path, tmp_path_factory: pytest.TempPathFactory) -> TrainReport:
