@@ -88,15 +88,17 @@ def main() -> None:
         start = time.time()
         train_heads(load_corpus(data), cross_validate=False).save(trained)
         train_slot_heads(folder=data)[0].save(trained)
-        seconds = round(time.time() - start, 1)
+        seconds = time.time() - start
         results: dict[str, Any] = {"test": sorted(test), "lines": len(lines)}
         if args.before:
             results["span reader, heads before"] = _score(args.before, lines, spans_only=True)
         results["span reader, retrained heads"] = _score(trained, lines, spans_only=True)
+        start = time.time()
         tagger, meta = train_frames(load_frames_corpus([data / "frames", data / "slots"]))
         tagger.save(trained, meta)
+        seconds += time.time() - start
         results["span reader + frame tagger"] = _score(trained, lines, spans_only=False)
-        results["training_seconds"] = round(seconds + time.time() - start, 1)
+        results["training_seconds"] = round(seconds, 1)
     args.out.write_text(json.dumps(results, indent=2) + "\n")
     print(json.dumps(results, indent=2))
 

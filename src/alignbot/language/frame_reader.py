@@ -6,8 +6,9 @@ type; its obj is the nearest obj span between it and the next subject (after it 
 before it), and a subject left without one in a coordination ("no nuts or sesame for Sam")
 takes the obj of the next subject of its type. Conditions govern every reading of the
 sentence. "me"/"my" as an obj is the member. Misspelt words of a span are written as the
-nearest known word (the training corpus and the scene nouns). An ordering or end-of-task
-reading has no action here: only the span reader's words give one (language/ensemble.py).
+nearest known word (the training corpus's slot words, saved with the tagger, and the known
+nouns). An ordering or end-of-task reading has no action here: only the span reader's words
+give one (language/ensemble.py).
 Each reading's confidence is the product
 of its spans' tag probabilities and of how much its subject's words agree on its type.
 """
@@ -50,34 +51,25 @@ class FrameReading:
     subject_span: tuple[int, int]
 
 
-def _phrase(words: list[Word], span: Span, user: str) -> str:
+def _phrase(words: list[Word], span: Span, user: str, known: frozenset[str]) -> str:
     picked = words[span.start : span.end]
     while picked and picked[0].norm in _LEADING and len(picked) > 1:
         picked = picked[1:]
     if len(picked) == 1 and picked[0].norm in FIRST_PERSON:
         return user
-    return join_words([_spelt(w.text) for w in picked]).lower()
+    return join_words([_spelt(w.text, known) for w in picked]).lower()
 
 
 @functools.cache
-def _known_words() -> frozenset[str]:
-    from alignbot.language.frame_training import load_frames_corpus
+def _noun_words() -> frozenset[str]:
     from alignbot.reminders.lexicon import KNOWN_NOUNS
 
-    known: set[str] = set()
-    for line in load_frames_corpus():
-        for reading in line.get("readings") or []:
-            for key in ("subject_has", "obj_has", "condition_has"):
-                known.update(str(w).lower() for w in reading.get(key) or [])
-    for noun in KNOWN_NOUNS:
-        known.update(noun.lower().split())
-    return frozenset(w for w in known if w.isalpha())
+    return frozenset(w for noun in KNOWN_NOUNS for w in noun.lower().split() if w.isalpha())
 
 
-def _spelt(word: str) -> str:
+def _spelt(word: str, known: frozenset[str]) -> str:
     """``word``, or the known word it is a misspelling of (one or two edits)."""
     low = word.lower()
-    known = _known_words()
     if not low.isalpha() or len(low) < 4 or low in known or low.rstrip("s") in known:
         return word
     if low in encoder_words():
@@ -109,6 +101,7 @@ def _type_of(span: Span) -> tuple[str, float]:
 
 def read_frames(tagger: FrameTagger, text: str, user: str) -> list[FrameReading]:
     tagged = tagger.tag(text)
+    known = tagger.known_words | _noun_words()
     subjects = [s for s in tagged.spans if s.label == "S"]
     objs = [s for s in tagged.spans if s.label == "OBJ"]
     conditions = [s for s in tagged.spans if s.label == "COND"]
@@ -122,9 +115,10 @@ def read_frames(tagger: FrameTagger, text: str, user: str) -> list[FrameReading]
     for span, obj in zip(subjects, found_objs, strict=True):
         kind, agreement = _type_of(span)
         confidence = span.probability * agreement
-        fields: dict[str, object] = {"type": kind, "subject": _phrase(tagged.words, span, user)}
+        subject = _phrase(tagged.words, span, user, known)
+        fields: dict[str, object] = {"type": kind, "subject": subject}
         if obj is not None:
-            fields["obj"] = _phrase(tagged.words, obj, user)
+            fields["obj"] = _phrase(tagged.words, obj, user, known)
             confidence *= obj.probability
         elif kind in _NEEDS_OBJ:
             confidence *= 0.3

@@ -68,6 +68,7 @@ class FrameTagger:
     out_b: np.ndarray
     tags: list[str]
     span_type: Softmax
+    known_words: frozenset[str] = frozenset()  # the corpus's slot words: typos are spelt to them
 
     def tag_probabilities(self, features: np.ndarray) -> np.ndarray:
         hidden = np.maximum(features @ self.hidden_w + self.hidden_b, 0.0)
@@ -109,6 +110,7 @@ class FrameTagger:
         names = {
             "tags": self.tags,
             "span_type": self.span_type.classes,
+            "known_words": sorted(self.known_words),
         }
         (path / "frames.json").write_text(json.dumps({**names, **meta}, indent=2) + "\n")
 
@@ -123,6 +125,7 @@ class FrameTagger:
             out_b=w["out_b"],
             tags=list(names["tags"]),
             span_type=Softmax(w["type_w"], w["type_b"], list(names["span_type"])),
+            known_words=frozenset(names.get("known_words", ())),
         )
 
 

@@ -43,6 +43,16 @@ def load_frames_corpus(folders: list[Path] | None = None) -> list[dict[str, Any]
     return lines
 
 
+def slot_words(lines: list[dict[str, Any]]) -> frozenset[str]:
+    """Every word the corpus names as a subject, obj or condition (what a typo is spelt to)."""
+    known: set[str] = set()
+    for line in lines:
+        for reading in line.get("readings") or []:
+            for key in ("subject_has", "obj_has", "condition_has"):
+                known.update(str(w).lower() for w in reading.get(key) or [])
+    return frozenset(w for w in known if w.isalpha())
+
+
 def _softmax_head(x: np.ndarray, y: list[str], seed: int) -> Softmax:
     from sklearn.linear_model import LogisticRegression
 
@@ -101,6 +111,7 @@ def train_frames(
         out_b,
         names,
         span_type,
+        slot_words(lines),
     )
     digest = hashlib.sha256(json.dumps([line["text"] for line in lines]).encode()).hexdigest()[:16]
     meta = {
