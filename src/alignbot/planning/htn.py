@@ -243,19 +243,11 @@ def _heat_on_stove(state: Any, x: str) -> list[Task] | bool:
     stove = stoves[0]
     vessel = x
     if not w.has("fillable", x) and not w.has("container", x):
-        where = w.location.get(x)
-        inside = where[1] if where and where[0] == "in" else None
-        if inside and w.has("fillable", inside):
+        inside = _vessel_holding(w, x)
+        if inside:
             vessel = inside
         else:
-            pots = [
-                p
-                for p in _first(state, "fillable")
-                if w.has("container", p)
-                and w.has("movable", p)
-                and _usable(state, p)
-                and any(k in p for k in ("pan", "pot"))
-            ]
+            pots = [p for p in _movable_vessels(state, x) if any(k in p for k in ("pan", "pot"))]
             if not pots:
                 return False
             # milk or soup warms in a saucepan; bread or an egg in the frying pan
@@ -266,6 +258,23 @@ def _heat_on_stove(state: Any, x: str) -> list[Task] | bool:
     if vessel != x:
         steps.append(("g_in", x, vessel))
     return [*steps, ("g_at", vessel, stove), ("g_switched_on", stove), ("wait", WAIT_MINUTES)]
+
+
+def _vessel_holding(w: WorldState, x: str) -> str | None:
+    """The fillable vessel ``x`` is already in (a potato in the pot), if any."""
+    where = w.location.get(x)
+    inside = where[1] if where and where[0] == "in" else None
+    return inside if inside is not None and w.has("fillable", inside) else None
+
+
+def _movable_vessels(state: Any, x: str) -> list[str]:
+    """Pots, pans and other fillable containers the robot can use and carry, ``x`` aside."""
+    w = _w(state)
+    return [
+        p
+        for p in _first(state, "fillable")
+        if w.has("container", p) and w.has("movable", p) and _usable(state, p) and p != x
+    ]
 
 
 def _heat_self(state: Any, x: str) -> list[Task] | bool:
@@ -411,20 +420,14 @@ def _boil_food(state: Any, x: str) -> list[Task] | bool:
         return []
     if w.has("fillable", x) or not w.has("movable", x):
         return False
-    where = w.location.get(x)
-    inside = where[1] if where and where[0] == "in" else None
-    if inside is not None and w.has("fillable", inside) and not w.has("heater", inside):
+    inside = _vessel_holding(w, x)
+    if inside is not None and not w.has("heater", inside):
         vessel = inside
     else:
         pots = [
             p
-            for p in _first(state, "fillable")
-            if w.has("container", p)
-            and w.has("movable", p)
-            and not w.has("heater", p)
-            and _usable(state, p)
-            and boil_vessel_rank(p) <= 3
-            and p != x
+            for p in _movable_vessels(state, x)
+            if not w.has("heater", p) and boil_vessel_rank(p) <= 3
         ]
         if not pots:
             return False
