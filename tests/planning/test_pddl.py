@@ -1,5 +1,7 @@
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from alignbot.domain.pddl import domain_text, problem_text
@@ -66,3 +68,18 @@ def test_fast_downward_taps_pouring_and_laptops(
         assert final.has_fact(*check), steps
     else:
         assert final.is_open("laptop") and "laptop" in final.switched_on
+
+
+def test_fast_downward_leaves_the_working_directory_alone(
+    kitchen: Scene, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from alignbot.planning.pddl import PddlPlanner
+
+    # Fast Downward's default translator output is ./output.sas: two planners in one working
+    # directory (the web app's workers) would overwrite each other's. Where that path cannot
+    # be a file, a planner that still wrote there finds no plan.
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "output.sas").mkdir()
+    result = PddlPlanner().plan(PlanRequest(user="bob", task="boil some water", scene=kitchen))
+    assert result.valid, (result.error, result.violations)
+    assert [p.name for p in tmp_path.iterdir()] == ["output.sas"]

@@ -22,14 +22,24 @@ from alignbot.types import Action, Constraint
 
 def _engine() -> Any:
     try:
-        from unified_planning.shortcuts import OneshotPlanner, get_environment
+        from unified_planning.shortcuts import get_environment
+        from up_fast_downward import FastDownwardPDDLPlanner
     except ImportError:
         raise BackendError(
             "the pddl planner needs unified-planning and up-fast-downward: "
             "pip install 'alignbot[pddl]'"
         ) from None
     get_environment().credits_stream = None
-    return OneshotPlanner(name="fast-downward")
+
+    class TemporarySasPlanner(FastDownwardPDDLPlanner):  # type: ignore[misc]
+        """Fast Downward with its translator's output beside the plan file, in the engine's
+        temporary folder: by default it writes ``output.sas`` into the working directory."""
+
+        def _base_cmd(self, plan_filename: str) -> list[str]:
+            cmd = super()._base_cmd(plan_filename)  # [python, fast-downward.py, options...]
+            return [*cmd[:2], "--sas-file", str(Path(plan_filename).with_suffix(".sas")), *cmd[2:]]
+
+    return TemporarySasPlanner()
 
 
 class PddlPlanner(SymbolicPlanner):
