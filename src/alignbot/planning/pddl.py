@@ -31,7 +31,7 @@ def _engine() -> Any:
         ) from None
     get_environment().credits_stream = None
 
-    class TemporarySasPlanner(FastDownwardPDDLPlanner):  # type: ignore[misc]
+    class TemporarySasPlanner(FastDownwardPDDLPlanner):
         """Fast Downward with its translator's output beside the plan file, in the engine's
         temporary folder: by default it writes ``output.sas`` into the working directory."""
 
