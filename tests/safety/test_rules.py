@@ -52,3 +52,11 @@ def test_a_context_reminder_adds_a_hazard_and_a_relabel_removes_none() -> None:
     relabel = Constraint(type="identify", subject="white bottle", obj="water", instead_of="bleach")
     assert find_hazards(scene, world, [told, relabel])["white bottle"].source == "reminder"
     assert find_hazards(scene, world, [relabel]) == {}
+
+
+@pytest.mark.parametrize("said", ["weedkiller", "Weed-Killers", "weed killer", "draincleaner"])
+def test_a_compound_is_known_closed_up_or_apart(said: str) -> None:
+    scene = Scene(objects=[SceneObject(name="orange-cap bottle", category="drink")])
+    told = Constraint(type="identify", subject="orange-cap bottle", obj=said)
+    found = find_hazards(scene, world_from_scene(scene), [told])
+    assert found["orange-cap bottle"].cls == "toxic"

@@ -56,7 +56,16 @@ class HazardClass(BaseModel):
 
 
 def _phrases(words: Iterable[str]) -> tuple[frozenset[str], ...]:
-    return tuple(frozenset(tokens(w)) for w in words if tokens(w))
+    """Each entry as the set of words it needs; a two-word entry also written closed up
+    ("weed killer": "weedkiller"), as people spell such compounds either way."""
+    found: list[frozenset[str]] = []
+    for entry in words:
+        parts = tokens(entry)
+        if parts:
+            found.append(frozenset(parts))
+        if len(parts) > 1:
+            found += [frozenset(tokens("".join(parts)))]
+    return tuple(found)
 
 
 class RuleBook(BaseModel):
