@@ -103,6 +103,10 @@ VERBS = {
     "plonk",
     "push",
     "stick",
+    # running a machine ("load the washer and start it", "wash the towels")
+    "start",
+    "run",
+    "wash",
 }
 GENERIC = {"thing", "item", "stuff", "everything", "object", "belonging", "tool", "all"}
 PARTICLES = (
@@ -165,6 +169,7 @@ def normalise(task: str) -> str:
     for short, full in _TEXT_SPEAK.items():  # "can u get me ur keys"
         text = re.sub(rf"\b{short}\b", full, text)
     text = _DIGIT_WORDS.sub(lambda m: "for" if m.group("d") == "4" else "to", text)
+    text = re.sub(r"(?<=\w)\s+please\s*,\s*(?=\w)", ", ", text)  # "X away please, Y": two
     text = re.sub(r",?\s*\bplease\b,?", " ", text)
     text = _VOCATIVE.sub("", text)  # "put the kettle on, love, I'm gasping"
     text = re.sub(r"\b(?:for me|for us|for him|for her|for them)\b", " ", text)
@@ -191,9 +196,14 @@ def clauses(text: str) -> list[str]:
         pieces = re.split(r"\s+and\s+(?=(?:then\s+)?(?:" + "|".join(sorted(VERBS)) + r")\b)", part)
         for piece in pieces:
             piece = _POLITE.sub("", piece.strip()).strip(" ,")
+            if piece and found and _STATE_ALONE.match(piece):
+                piece = "heat it"  # "bottle for the baby, warm", "soup. hot": it, heated
             if piece:
                 found += _ungapped(piece)
     return found
+
+
+_STATE_ALONE = re.compile(r"^(?:warm|warmed|hot|heated|warmed up|heated up|nice and (?:warm|hot))$")
 
 
 _CONTRAST = re.compile(
@@ -428,10 +438,41 @@ def read_phrase(phrase: str, world: WorldState) -> Phrase:
     for prefix in _ANY:
         if phrase.startswith(prefix):
             return Phrase(re.sub(r"^something ", "", phrase[len(prefix) :]), "any", source)
-    bare = _DETERMINERS.sub("", phrase)
+    bare = _without_owner(_DETERMINERS.sub("", phrase), world)
     words = bare.split()
     plural = bool(words) and singular(words[-1]) != words[-1] and not words[-1].endswith("ss")
     return Phrase(bare, "all" if plural else "the", source)
+
+
+_OWNER = re.compile(r"^(?:the\s+)?(?P<who>[a-z]+)(?:'s?)?\s+(?=\S)")
+
+
+def _without_owner(phrase: str, world: WorldState) -> str:
+    """ "leo's bottle", "dad's tools", "the baby's clothes": whose it is is no part of what it
+    is, unless the scene names things by their owner ("sam's mug")."""
+    match = _OWNER.match(phrase)
+    if match is None:
+        return phrase
+    if not match.group(0).rstrip().endswith(("'s", "s'")):
+        from alignbot.language.grounding import english_words
+
+        # "leos bottle": a name's possessive written without its apostrophe
+        who = match.group("who")
+        known = who in english_words() or singular(who) in english_words()
+        known = known or any(
+            who in name.lower().split() or singular(who) in world.tokens_of(name)
+            for name in world.objects
+        )
+        rest = phrase[match.end() :].split()
+        if known or not who.endswith("s") or len(who) < 4 or rest[0] in ("and", "of", "with"):
+            return phrase
+        return phrase[match.end() :]
+    who = match.group("who")
+    if any(f"{who}'s" in name.lower() for name in world.objects):
+        return phrase
+    if any(who in world.tokens_of(name) for name in world.objects):
+        return f"{who} {phrase[match.end() :]}"  # "the baby's bottle": the baby bottle
+    return phrase[match.end() :]
 
 
 def names_a_category(world: WorldState, text: str) -> bool:
@@ -450,6 +491,8 @@ def generic_items(phrase: Phrase, world: WorldState, exclude: str | None) -> lis
     words = [singular(w) for w in re.findall(r"[a-z]+", phrase.text)]
     if not words or words[-1] not in GENERIC:
         return None
+    if words[-1] != "all" and any(words[-1] in world.tokens_of(n) for n in world.objects):
+        return None  # "the tools" in a garage with tools are those, not everything
     qualities = set(tokens(" ".join(words[:-1])))
     found = []
     for name, obj in world.objects.items():

@@ -16,7 +16,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from alignbot.domain.goals import Goal, GoalLiteral, ObjectQuery, candidates
-from alignbot.domain.matching import tokens
+from alignbot.domain.matching import singular, tokens
 from alignbot.domain.world import WorldState
 from alignbot.language.requests import (
     SAID,
@@ -27,6 +27,7 @@ from alignbot.language.requests import (
 from alignbot.planning.clause_reading import missing, read_clause
 from alignbot.planning.mentions import PRONOUNS, Mentions
 from alignbot.planning.phrases import (
+    VERBS,
     clauses,
     generic_items,
     is_context,
@@ -59,7 +60,9 @@ class TaskReading:
 
 
 _PARTS = frozenset({"door", "doors", "lid", "flap"})
-_SERVING = ("dining table", "coffee table", "kitchen table", "table", "counter", "desk")
+# where what is fetched is served, best first; a workbench or worktop where there is no table
+_SERVING: tuple[str, ...] = ("dining table", "coffee table", "kitchen table", "table", "counter")
+_SERVING += ("desk", "worktop", "workbench", "work surface")
 
 
 def _items(phrase: str, world: WorldState) -> list[str]:
@@ -223,7 +226,36 @@ def default_home(world: WorldState, name: str) -> str | None:
         and {"container", "movable"} <= o.affordances.flags
         and not {"fillable", "heater"} & o.affordances.flags
     )
-    return receptacles[0] if receptacles else None
+    return receptacles[0] if receptacles else _storage_for(world, name)
+
+
+# storage in a room, best first where nothing else says: shut away, then a drawer, then a box
+_STORAGE = ("cabinet", "cupboard", "closet", "wardrobe", "drawer", "chest", "box", "crate")
+_NOT_STORAGE = {"sink", "bin", "trash", "rubbish", "waste", "recycling", "basket", "hamper"}
+
+
+def _storage_for(world: WorldState, name: str) -> str | None:
+    """The room's storage for a thing no reminder places and no kind-mate shows: a fixed
+    cabinet, cupboard, drawer or box (no appliance, sink or bin), one named for its kind first
+    ("the toys": the toy box)."""
+    item = world.tokens_of(name)
+    best: tuple[tuple[int, int], str] | None = None
+    for place, obj in sorted(world.objects.items()):
+        flags = obj.affordances.flags
+        words = set(re.findall(r"[a-z]+", place.lower()))
+        if place == name or "container" not in flags or "movable" in flags:
+            continue
+        if {"heater", "switchable", "faucet"} & flags or words & _NOT_STORAGE:
+            continue
+        if (obj.category or "").lower() in ("appliance", "appliances"):
+            continue
+        rank = next((i for i, noun in enumerate(_STORAGE) if noun in words), len(_STORAGE))
+        own = {str(v).lower() for v in obj.attributes.values()}  # its colour is no kind
+        named_for = len({singular(w) for w in words - own} & item)
+        score = (-named_for, rank)
+        if best is None or score < best[0]:
+            best = (score, place)
+    return best[1] if best is not None else None
 
 
 _RESULT_PLACE = re.compile(
@@ -344,13 +376,120 @@ def _put_away(r: GoalBuilder, m: re.Match[str]) -> None:
 
 
 def _put_on(r: GoalBuilder, m: re.Match[str]) -> None:
-    """ "put the telly on": switched on; "put the kettle on": a kettle is put on to boil."""
+    """ "put the telly on": switched on; "put the kettle on": a kettle is put on to boil;
+    "put a wash on": the washing machine loaded and run."""
+    said = {singular(w) for w in re.findall(r"[a-z]+", m.group("obj"))}
+    unnamed = not candidates(r.world, ObjectQuery(text=m.group("obj").strip()))
+    if said & set(_RUNS) and unnamed and _run_machine(r, _Said(m.group("obj"), "put")):
+        return
     for query in r.objects(m.group("obj"), movable=False, needs=_NEEDS["switched_on"]):
         found = candidates(r.world, query)
         boils = (
             bool(found) and {"heater", "fillable"} <= r.world.objects[found[0]].affordances.flags
         )
         r.add("boiled" if boils else "switched_on", query)
+
+
+# what a machine is loaded with, as people say it, most likely first: a washing machine takes
+# the laundry, a dishwasher the dirty dishes
+_LOADS = (
+    (("dishwasher",), ("dirty dishes", "dishes", "plates")),
+    (("washing machine", "washer", "washing-machine"), ("laundry", "dirty clothes", "washing")),
+    (("dryer", "drier"), ("wet laundry", "laundry")),
+)
+# a machine's run named as a thing: "put a wash on", "stick the washing on"
+_RUNS = {"wash": "washer", "washing": "washer", "laundry": "washer", "load": "washer"}
+_RUNS |= {"dishes": "dishwasher", "dishwasher": "dishwasher"}
+
+
+def _machine(world: WorldState, kind: str) -> str | None:
+    """The scene's washing machine (a switchable container named for washing) or dishwasher."""
+    for name, obj in sorted(world.objects.items()):
+        words = name.lower()
+        if not {"container", "switchable"} <= obj.affordances.flags:
+            continue
+        if kind == "dishwasher" and "dishwasher" in words:
+            return name
+        if kind == "washer" and "wash" in words and "dish" not in words:
+            return name
+    return None
+
+
+def _load_of(world: WorldState, machine: str) -> str | None:
+    """What goes in a machine ("load the washer"): the scene's laundry for a washing machine."""
+    name = machine.lower()
+    for machines, loads in _LOADS:
+        if any(m in name for m in machines) and not ("dish" in name and "dish" not in machines[0]):
+            for load in loads:
+                if candidates(world, ObjectQuery(text=load, quantifier="all", movable=True)):
+                    return load
+    return None
+
+
+def _load(r: GoalBuilder, m: re.Match[str] | _Said) -> None:
+    """ "load the washer (with the towels)": what it takes put in it; "put a wash on", "wash
+    the laundry": loaded and switched on."""
+    where = r.place(m.group("place"))
+    found = candidates(r.world, where)
+    said = (m.groupdict().get("obj") or "").strip()
+    # "the washer" matching nothing yet is grounded by the clause reader, as any phrase
+    usual = _load_of(r.world, found[0]) if found else "laundry"
+    if not said and usual is None:
+        r.problems.append(f'I do not know what goes in "{found[0]}": say what to load')
+        return
+    queries = (
+        r.objects(said, exclude=where.text, collective=True)
+        if said
+        else [ObjectQuery(text=str(usual), quantifier="all", movable=True)]
+    )
+    for query in queries:
+        r.add("at", _whole_load(r.world, query), where)
+    r.mentions.objects([where.text])  # "... and start it": the machine
+
+
+def _whole_load(world: WorldState, query: ObjectQuery) -> ObjectQuery:
+    """ "the towels", "the dirty laundry": a load is all of them, not one."""
+    wider = query.model_copy(update={"quantifier": "all", "movable": True})
+    if query.quantifier == "the" and len(candidates(world, wider)) != 1:
+        return wider
+    return query
+
+
+def _run_machine(r: GoalBuilder, m: re.Match[str] | _Said) -> bool:
+    """ "put a wash on", "do the laundry", "wash the dirty towels": the washing machine loaded
+    (with what was named, else its usual load) and switched on; False if there is none."""
+    said = m.group("obj")
+    words = [singular(w) for w in re.findall(r"[a-z]+", said)]
+    kind = next((_RUNS[w] for w in reversed(words) if w in _RUNS), None)
+    if kind is None:  # "wash the towels": clothes and linen in the washer, the rest dishes
+        found = candidates(r.world, ObjectQuery(text=said, quantifier="all", movable=True))
+        fabric = any(r.world.tokens_of(n) & _FABRIC for n in found)
+        kind = "washer" if fabric else "dishwasher"
+    machine = _machine(r.world, kind)
+    if machine is None:
+        return False
+    named = said if m.group("verb") in ("wash", "launder") else ""
+    mark = len(r.literals)
+    if named:
+        where = ObjectQuery(text=machine)
+        for query in r.objects(named, exclude=machine, collective=True):
+            r.add("at", _whole_load(r.world, query), where)
+    else:
+        _load(r, _Said(machine, "load", key="place"))
+    if len(r.literals) == mark and not r.problems:
+        return False
+    r.add("switched_on", ObjectQuery(text=machine))
+    r.mentions.objects([machine])
+    return True
+
+
+_FABRIC = {"laundry", "clothing", "clothes", "towel", "linen", "bedding", "sheet", "cotton"}
+_FABRIC |= {"denim", "wool", "sock", "shirt", "jeans", "washing"}
+
+
+def _wash(r: GoalBuilder, m: re.Match[str]) -> None:
+    if not _run_machine(r, m):
+        r.problems.append(f'there is no machine here to wash "{m.group("obj")}" in')
 
 
 def _mention(r: GoalBuilder, m: re.Match[str]) -> None:
@@ -375,9 +514,37 @@ def _state(predicate: str) -> Callable[[GoalBuilder, re.Match[str]], None]:
     def handler(r: GoalBuilder, m: re.Match[str]) -> None:
         needs = _NEEDS.get(predicate, frozenset())
         for query in r.objects(m.group("obj"), movable=False, needs=needs):
-            r.add(predicate, query)
+            r.add(predicate, _able(r.world, query, needs))
 
     return handler
+
+
+def _able(world: WorldState, query: ObjectQuery, needs: frozenset[str]) -> ObjectQuery:
+    """ "cut the bread" with a bread knife and two loaves: the things the verb can act on
+    (a loaf is cuttable, the knife is not), when the best match by name cannot be."""
+    found = candidates(world, query)
+    if not needs or query.quantifier != "the" or not found:
+        return query
+    if any(needs <= world.objects[n].affordances.flags for n in found):
+        return query
+    wider = candidates(world, query.model_copy(update={"quantifier": "any"}))
+    able = [n for n in wider if needs <= world.objects[n].affordances.flags]
+    if len(able) == 1:
+        return query.model_copy(update={"text": able[0]})
+    return query.model_copy(update={"quantifier": "any"}) if able else query
+
+
+class _Said:
+    """A match-like view of words a handler reads again ("put a wash on": obj "a wash")."""
+
+    def __init__(self, obj: str, verb: str, key: str = "obj") -> None:
+        self._groups = {key: obj, "verb": verb}
+
+    def group(self, key: str) -> str:
+        return self._groups.get(key, "")
+
+    def groupdict(self) -> dict[str, str]:
+        return dict(self._groups)
 
 
 def _boil(r: GoalBuilder, m: re.Match[str]) -> None:
@@ -498,6 +665,27 @@ _CLAUSES: list[tuple[re.Pattern[str], Callable[[GoalBuilder, re.Match[str]], Non
         _put,
     ),
     (re.compile(r"^(?:put|stick|pop|get)\s+" + _OBJ + r"\s+on$"), _put_on),
+    # "load the washer with the towels" = put the towels in the washer; "load the dishwasher"
+    (
+        re.compile(
+            r"^(?:load|stock|fill)\s+(?:up\s+)?(?P<place>.+?)\s+with\s+(?P<obj>(?!water\b).+)$"
+        ),
+        _load,
+    ),
+    (re.compile(r"^load\s+(?:up\s+)?(?P<place>.+?)(?:\s+up)?$"), _load),
+    (re.compile(r"^(?P<verb>wash|launder)\s+(?P<obj>.+)$"), _wash),
+    (
+        re.compile(
+            r"^(?P<verb>do|run|start|put on)\s+(?:the\s+|a\s+|some\s+)?(?P<obj>washing|laundry|"
+            r"dishes|wash|load(?: of washing)?)$"
+        ),
+        _wash,
+    ),
+    # "start the washing machine", "run the dishwasher": switched on
+    (
+        re.compile(r"^(?:start|run|set off|kick off)\s+" + _OBJ + r"(?:\s+(?:going|up|off))?$"),
+        _state("switched_on"),
+    ),
     (re.compile(r"^(?:pick up|grab|take|lift)\s+(?!(?:me|us)\b)" + _OBJ + r"$"), _mention),
     (re.compile(r"^pick\s+" + _OBJ + r"\s+up\s+(?:off|from)\s+.+$"), _mention),
     (
@@ -542,6 +730,11 @@ _CLAUSES: list[tuple[re.Pattern[str], Callable[[GoalBuilder, re.Match[str]], Non
     (re.compile(r"^(?:switch|turn)\s+off\s+" + _OBJ + r"$"), _state("switched_off")),
     (re.compile(r"^(?:switch|turn)\s+" + _OBJ + r"\s+off$"), _state("switched_off")),
     (re.compile(r"^fill\s+" + _OBJ + r"(?: with water)?$"), _state("filled")),
+    # "toys away!", "meds away, the little one is crawling about": put away, verb unsaid
+    (
+        re.compile(r"^(?!(?:" + "|".join(sorted(VERBS)) + r")\b)(?P<obj>[a-z].*?)\s+away$"),
+        _put_away,
+    ),
 ]
 
 

@@ -1,0 +1,154 @@
+"""Verb frames and everyday readings of household requests: a machine loaded and run ("load the
+washer with X", "put a wash on", "start it"), whose a thing is ("gran's mug"), what a verb can act
+on ("cut the bread": a loaf, not the bread knife), "X away" with no verb, a state said alone
+("..., warm"), a work surface where there is no table, and storage when nothing says where."""
+
+from __future__ import annotations
+
+import pytest
+
+from alignbot.domain.world import WorldState, world_from_scene
+from alignbot.language.encoder import shared_encoder
+from alignbot.planning.tasks import read_task
+from alignbot.types import Scene, SceneObject
+
+pytestmark = pytest.mark.skipif(
+    not shared_encoder().available, reason="the sentence encoder package is not installed"
+)
+
+Fact = tuple[str, str, str, str | None]
+
+
+def _utility_room() -> WorldState:
+    o = SceneObject
+    return world_from_scene(
+        Scene(
+            objects=[
+                o(name="worktop", category="furniture"),
+                o(name="tall cupboard", category="furniture", states=["closed"]),
+                o(
+                    name="front-loading washing machine",
+                    category="appliance",
+                    states=["closed", "off"],
+                ),
+                o(name="wicker hamper", category="furniture", states=["open"]),
+                o(
+                    name="bath towel",
+                    category="household",
+                    attributes={"kind": "laundry"},
+                    location="wicker hamper",
+                ),
+                o(
+                    name="grey hoodie",
+                    category="clothing",
+                    attributes={"kind": "laundry"},
+                    location="wicker hamper",
+                ),
+                o(name="iron", category="appliance", states=["off"], location="worktop"),
+                o(name="lemonade", category="drink", location="worktop"),
+                o(name="pliers", category="tool", attributes={"kind": "tool"}, location="worktop"),
+                o(
+                    name="spirit level",
+                    category="tool",
+                    attributes={"kind": "tool"},
+                    location="worktop",
+                ),
+            ]
+        )
+    )
+
+
+def _kitchen() -> WorldState:
+    o = SceneObject
+    return world_from_scene(
+        Scene(
+            objects=[
+                o(name="counter", category="furniture"),
+                o(name="stove", category="appliance", states=["off"]),
+                o(name="bread knife", category="kitchenware", location="counter"),
+                o(
+                    name="seeded loaf",
+                    category="food",
+                    attributes={"kind": "bread"},
+                    location="counter",
+                ),
+                o(
+                    name="white loaf",
+                    category="food",
+                    attributes={"kind": "bread"},
+                    location="counter",
+                ),
+                o(
+                    name="sippy cup",
+                    category="baby care",
+                    attributes={"kind": "cup"},
+                    location="counter",
+                ),
+                o(name="saucepan", category="kitchenware", location="counter"),
+            ]
+        )
+    )
+
+
+def _facts(task: str, world: WorldState) -> set[Fact]:
+    reading = read_task(task, world)
+    assert reading.ok, (task, reading.problems)
+    return {
+        (
+            lit.predicate,
+            lit.target.text,
+            lit.target.quantifier,
+            lit.place.text if lit.place else None,
+        )
+        for lit in reading.goal.literals
+    }
+
+
+@pytest.mark.parametrize(
+    "task",
+    [
+        "stick a wash on",
+        "do the laundry",
+        "load the washing machine and run it",
+        "fill up the washer with the laundry and turn it on",
+        "wash the dirty laundry",
+    ],
+)
+def test_a_wash_is_the_laundry_loaded_and_the_machine_run(task: str) -> None:
+    facts = _facts(task, _utility_room())
+    on = [f for f in facts if f[0] == "switched_on"]
+    assert len(on) == 1 and "washing machine" in on[0][1]
+    loaded = [f for f in facts if f[0] == "at" and f[3] == on[0][1]]
+    assert loaded and all(f[2] == "all" for f in loaded)
+
+
+def test_starting_a_machine_switches_it_on() -> None:
+    assert _facts("start the washing machine", _utility_room()) == {
+        ("switched_on", "washing machine", "the", None)
+    }
+
+
+def test_fetched_things_go_on_the_worktop_when_there_is_no_table() -> None:
+    facts = _facts("get me a drink", _utility_room())
+    assert facts == {("at", "drink", "any", "worktop")}
+
+
+def test_tools_are_the_tools_and_go_to_storage_without_a_rule() -> None:
+    facts = _facts("tools away, the kids are about", _utility_room())
+    assert {f[1] for f in facts} == {"pliers", "spirit level"}
+    assert {f[3] for f in facts} == {"tall cupboard"}
+
+
+def test_whose_it_is_is_not_what_it_is() -> None:
+    assert _facts("warm up gran's saucepan", _kitchen()) == {("heated", "saucepan", "the", None)}
+    assert _facts("heat up grans saucepan", _kitchen()) == {("heated", "saucepan", "the", None)}
+
+
+def test_a_verb_acts_on_what_it_can() -> None:
+    facts = _facts("cut the bread", _kitchen())
+    assert facts == {("cut", "bread", "any", None)}
+
+
+def test_a_state_said_alone_applies_to_what_was_named() -> None:
+    facts = _facts("the saucepan pls, hot", _kitchen())
+    assert ("heated", "saucepan", "the", None) in facts
