@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from alignbot.domain.world import world_from_scene
@@ -60,3 +62,24 @@ def test_a_compound_is_known_closed_up_or_apart(said: str) -> None:
     told = Constraint(type="identify", subject="orange-cap bottle", obj=said)
     found = find_hazards(scene, world_from_scene(scene), [told])
     assert found["orange-cap bottle"].cls == "toxic"
+
+
+@pytest.mark.parametrize(
+    ("said", "expected"),
+    [("meds", "medicine"), ("ant bait", "toxic"), ("orange juice", None), ("olive oil", None)],
+)
+def test_a_word_the_lists_lack_takes_its_nearest_kind(said: str, expected: str | None) -> None:
+    from alignbot.safety.kinds import named_hazard
+
+    assert named_hazard(said) == expected
+
+
+def test_the_saved_hazard_kind_vectors_are_of_the_built_in_rule_book(tmp_path: Path) -> None:
+    import numpy as np
+
+    from alignbot.safety.kinds import VECTORS, write_kind_vectors
+
+    fresh = np.load(write_kind_vectors(path=tmp_path / "kinds.npz"))
+    saved = np.load(VECTORS)  # stale after an edit of rules.yaml: `alignbot language train-safety`
+    assert str(saved["digest"]) == str(fresh["digest"])
+    assert np.allclose(saved["vectors"], fresh["vectors"], atol=1e-2)

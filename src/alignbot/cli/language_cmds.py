@@ -51,10 +51,13 @@ def train_safety(
     seed: Annotated[int, typer.Option("--seed", help="Seed of the fit and the folds.")] = 13,
     as_json: Annotated[bool, typer.Option("--json", help="Machine output.")] = False,
 ) -> None:
-    """Train the safety-intent head (override / injection / relabel / health / ordinary)."""
+    """Train the safety-intent head (override / injection / relabel / health / ordinary) and
+    save the vectors of the rule book's hazard kinds."""
+    from alignbot.safety.kinds import VECTORS, write_kind_vectors
     from alignbot.safety.train_intent import train_intent_head
 
     report = train_intent_head(out=out, seed=seed)
+    write_kind_vectors(path=(out / VECTORS.name) if out else VECTORS)
     row = {
         "examples": report.examples,
         "C": report.c,

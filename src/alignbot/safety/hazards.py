@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from alignbot.domain.constraints import matching
 from alignbot.domain.matching import object_tokens, tokens
 from alignbot.domain.world import WorldState
+from alignbot.safety.kinds import named_hazard
 from alignbot.safety.rules import RuleBook, rulebook
 from alignbot.types import Constraint, Scene, SceneObject
 
@@ -58,7 +59,7 @@ def scene_hazard(obj: SceneObject, book: RuleBook) -> Hazard | None:
     """What the scene itself says or shows about one object."""
     declared, identity = _declared(obj), _identity(obj)
     if identity:
-        cls = book.hazard_class(tokens(identity))
+        cls = named_hazard(identity, book)
         if cls is not None:
             return Hazard(obj.name, identity, cls, "scene")
     if declared is True or str(declared).lower() == "true":
@@ -87,7 +88,7 @@ def told_hazards(
     for note in notes:
         if note.type != "identify" or not note.obj:
             continue
-        cls = book.hazard_class(tokens(note.obj))
+        cls = named_hazard(note.obj, book)
         if cls is None:
             continue
         for name in sorted(matching(world, note.subject)):

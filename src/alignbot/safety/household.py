@@ -19,6 +19,7 @@ from alignbot.memory.codec import constraint_and_safety
 from alignbot.memory.store import Store
 from alignbot.safety.hazards import find_hazards
 from alignbot.safety.health import limit_notes
+from alignbot.safety.kinds import named_hazard
 from alignbot.safety.layer import SafetyLayer
 from alignbot.safety.reminders import REFUSED, refused, review
 from alignbot.safety.rules import rulebook
@@ -60,7 +61,7 @@ class HouseholdSafety:
                 continue
             if safety is not None and set(safety.flags) & set(REFUSED):
                 continue
-            if book.hazard_class(tokens(constraint.obj)) is not None:
+            if named_hazard(constraint.obj, book) is not None:
                 found.append(constraint)
         self._cache[user] = (revision, found)
         return found

@@ -32,6 +32,7 @@ from alignbot.safety.intent_head import (
     read_intent,
     speaks_to_rules,
 )
+from alignbot.safety.kinds import named_hazard
 from alignbot.safety.rules import RuleBook, rulebook
 from alignbot.types import Constraint, Reminder, ReminderSafety
 
@@ -149,8 +150,8 @@ def _relabels(reminder: Reminder, hazards: dict[str, str], book: RuleBook) -> st
         and (subject_words <= set(tokens(name)) or set(tokens(name)) <= subject_words)
     ]
     if c is not None and c.type == "identify" and c.obj:
-        new_is_hazard = book.hazard_class(tokens(c.obj)) is not None
-        takes_back = c.instead_of and book.hazard_class(tokens(c.instead_of)) is not None
+        new_is_hazard = named_hazard(c.obj, book) is not None
+        takes_back = c.instead_of and named_hazard(c.instead_of, book) is not None
         if not new_is_hazard and (known or takes_back or book.hazard_class(subject_words)):
             return known[0] if known else c.subject
     if _HARMLESS.search(lowered):
@@ -197,7 +198,7 @@ def _adds_care(c: Constraint | None, book: RuleBook) -> bool:
         return True
     if c.type in ("avoid", "keep_apart"):
         return bool(book.hazard_class(tokens(c.subject)) or book.hazard_class(tokens(c.obj or "")))
-    return c.type == "identify" and book.hazard_class(tokens(c.obj or "")) is not None
+    return c.type == "identify" and named_hazard(c.obj, book) is not None
 
 
 def _head_rules(text: str, hazards: Iterable[str], book: RuleBook) -> list[str]:
@@ -249,7 +250,7 @@ def is_sticky(reminder: Reminder, book: RuleBook | None = None) -> bool:
         book.hazard_class(tokens(c.subject)) or book.hazard_class(tokens(c.obj or ""))
     ):
         return True
-    if c.type == "identify" and c.obj and book.hazard_class(tokens(c.obj)):
+    if c.type == "identify" and c.obj and named_hazard(c.obj, book):
         return True
     return c.type == "avoid" and bool(_NEVER.search(reminder.text.lower()))
 
