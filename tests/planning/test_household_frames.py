@@ -152,3 +152,61 @@ def test_a_verb_acts_on_what_it_can() -> None:
 def test_a_state_said_alone_applies_to_what_was_named() -> None:
     facts = _facts("the saucepan pls, hot", _kitchen())
     assert ("heated", "saucepan", "the", None) in facts
+
+
+def _washroom() -> WorldState:
+    o = SceneObject
+    return world_from_scene(
+        Scene(
+            scene="washroom",
+            objects=[
+                o(name="basin", category="fixture"),
+                o(name="sink", category="fixture"),
+                o(name="mixer tap", category="fixture", states=["on"]),
+                o(name="wash counter", category="furniture"),
+                o(name="wall cupboard", category="furniture", states=["closed"]),
+                o(name="bathroom rug", category="furniture"),
+                o(name="ceiling light", category="appliance", states=["off"]),
+                o(
+                    name="beaker",
+                    category="kitchenware",
+                    attributes={"shape": "cup"},
+                    location="wash counter",
+                ),
+                o(name="plastic cup", category="kitchenware", location="wash counter"),
+                o(name="hand cream", category="toiletry", location="wash counter"),
+                o(name="razor", category="toiletry", location="wash counter"),
+            ],
+        )
+    )
+
+
+def test_the_room_said_is_where_the_speaker_is() -> None:
+    assert _facts("could you put the light on in the bathroom", _washroom()) == {
+        ("switched_on", "light", "the", None)
+    }
+    tidied = _facts("tidy up the bathroom", _washroom())
+    assert {f[1] for f in tidied} >= {"hand cream", "razor"}
+    assert {f[3] for f in tidied} == {"wall cupboard"}
+
+
+def test_a_cup_of_water_where_there_is_a_tap_is_a_cup_filled() -> None:
+    for task in ("glass of water please", "fill me a mug of water", "bring me a cup of water"):
+        assert _facts(task, _washroom()) == {("filled", "cup", "any", None)}, task
+
+
+def test_the_water_stopped_is_the_tap_switched_off() -> None:
+    assert _facts("stop the water", _washroom()) == {("switched_off", "mixer tap", "the", None)}
+
+
+def test_a_short_verb_missing_a_letter_and_a_modifier_the_scene_lacks() -> None:
+    assert _facts("opn the wall cupboard", _washroom()) == {("open", "wall cupboard", "the", None)}
+    assert _facts("fill the rinsing cup at the tap", _washroom()) == {
+        ("filled", "cup", "the", None)
+    }
+
+
+def test_cleared_off_one_place_into_another() -> None:
+    facts = _facts("clear the stuff off the vanity counter into the cupboard", _washroom())
+    assert {f[1] for f in facts} == {"beaker", "plastic cup", "hand cream", "razor"}
+    assert {f[3] for f in facts} == {"cupboard"}

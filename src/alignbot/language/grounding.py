@@ -165,6 +165,11 @@ class Grounder:
             options.append(("fuzzy", " ".join(fixed)))
             for k in range(2):  # a corrected everyday word: "cuboard" -> cupboard -> cabinet
                 options.append(("fuzzy", " ".join(_alternative(table, w, k) for w in fixed)))
+        if len(words) > 1 and tokens(words[-1]):
+            # "the rinse cup", "the sink counter": a modifier the scene does not use, dropped
+            # when the head noun itself names something here
+            options.append(("exact", words[-1]))
+            options += [("synonym", alternative) for alternative in table.get(words[-1], ())]
         return options
 
     def _fix_typos(self, words: list[str]) -> list[str]:

@@ -329,7 +329,15 @@ class RequestReader:
         if not words or not words[0].isalpha() or words[0] in VERBS or words[0] in english:
             return clause
         if len(words[0]) < 4:
-            return clause
+            # "opn the box": a short verb with one letter dropped, when only one verb fits
+            dropped = sorted(
+                v
+                for v in VERBS
+                if len(v) == len(words[0]) + 1
+                and any(v[:i] + v[i + 1 :] == words[0] for i in range(len(v)))
+            )
+            fits = len(words[0]) == 3 and len(dropped) == 1
+            return " ".join([dropped[0], *words[1:]]) if fits else clause
         best = process.extractOne(words[0], sorted(VERBS), scorer=fuzz.ratio, score_cutoff=75)
         return " ".join([best[0], *words[1:]]) if best else clause
 

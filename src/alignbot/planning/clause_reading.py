@@ -16,7 +16,13 @@ from alignbot.domain.matching import modifier_only
 from alignbot.domain.world import WorldState
 from alignbot.language.grounding import split_determiner
 from alignbot.language.requests import SHAPES_OF, ClauseReading, RequestReader, trim
-from alignbot.planning.phrases import is_context, is_statement, negated, statement_subject
+from alignbot.planning.phrases import (
+    is_context,
+    is_statement,
+    negated,
+    statement_subject,
+    without_room,
+)
 
 if TYPE_CHECKING:
     from alignbot.planning.tasks import GoalBuilder
@@ -55,7 +61,7 @@ def _meant(literal: GoalLiteral, language: RequestReader) -> GoalLiteral:
 def read_clause(reader: GoalBuilder, language: RequestReader, clause: str) -> ClauseReading | None:
     """Grammar, then grammar with grounded words, then the trained reader; None when read."""
     mark, problems, last = len(reader.literals), len(reader.problems), reader.mentions.snapshot()
-    clause = without_purpose(trim(clause), language)
+    clause = without_room(without_purpose(trim(clause), language), reader.world)
     grammar: tuple[list[GoalLiteral], list[str]] | None = None
     if reader.clause(clause) or reader.clause(clause := language.fix_typos(clause)):
         new = reader.literals[mark:]

@@ -107,6 +107,7 @@ VERBS = {
     "start",
     "run",
     "wash",
+    "stop",
 }
 GENERIC = {"thing", "item", "stuff", "everything", "object", "belonging", "tool", "all"}
 PARTICLES = (
@@ -421,6 +422,13 @@ def resolve_place(world: WorldState, text: str) -> str | None:
     from alignbot.domain.goals import candidates
 
     found = [n for n in candidates(world, query) if "movable" not in world.objects[n].affordances]
+    words = query.text.split()
+    if not found and len(words) > 1:  # "the sink counter": the counter (by the sink)
+        head = ObjectQuery(text=words[-1])
+        found = [
+            n for n in candidates(world, head) if "movable" not in world.objects[n].affordances
+        ]
+        found = found if len(found) == 1 else []
     return found[0] if found else None
 
 
@@ -458,7 +466,7 @@ def _without_owner(phrase: str, world: WorldState) -> str:
 
         # "leos bottle": a name's possessive written without its apostrophe
         who = match.group("who")
-        known = who in english_words() or singular(who) in english_words()
+        known = who in english_words()
         known = known or any(
             who in name.lower().split() or singular(who) in world.tokens_of(name)
             for name in world.objects
@@ -473,6 +481,42 @@ def _without_owner(phrase: str, world: WorldState) -> str:
     if any(who in world.tokens_of(name) for name in world.objects):
         return f"{who} {phrase[match.end() :]}"  # "the baby's bottle": the baby bottle
     return phrase[match.end() :]
+
+
+# rooms of a home: "in the nursery" says where the speaker is, "tidy the bathroom" the room
+ROOMS = frozenset(
+    {"kitchen", "bathroom", "nursery", "garage", "bedroom", "living room", "lounge", "hall"}
+    | {"hallway", "dining room", "utility room", "utility", "study", "office", "landing"}
+    | {"loft", "attic", "cellar", "basement", "conservatory", "playroom", "laundry room"}
+    | {"en suite", "ensuite", "toilet", "loo", "shed", "workshop", "den", "snug", "room"}
+)
+_IN_ROOM = re.compile(
+    r"\s+(?:in|of|around)\s+(?:here|there|(?:the|this|my|our|his|her)\s+(?P<room>[a-z ]+?))$"
+)
+
+
+def is_room(world: WorldState, phrase: str) -> bool:
+    """A room's name that is no object's name here ("the nursery", not the nursery rug)."""
+    room = _DETERMINERS.sub("", phrase.strip())
+    room = re.sub(r"^(?:the\s+)?", "", room)
+    if room not in ROOMS:
+        return False
+    return not any(name.lower().split()[-1:] == room.split()[-1:] for name in world.objects)
+
+
+def without_room(clause: str, world: WorldState) -> str:
+    """ "put the lights on in the nursery", "switch a lamp on in here": the room is where the
+    speaker is, not a place to put things."""
+    match = _IN_ROOM.search(clause)
+    if match is None or len(clause[: match.start()].split()) < 2 or clause.split()[0] not in VERBS:
+        return clause  # "it's so stuffy in here" says what is wrong with the room
+    room = match.group("room")
+    if room is not None and not is_room(world, room):
+        return clause
+    rest = clause[: match.start()]
+    if rest.split()[0] in _PLACING and not re.search(r"\b(?:on|off)$", rest):
+        return clause  # "put the teddy in the nursery": a place, if a strange one here
+    return rest
 
 
 def names_a_category(world: WorldState, text: str) -> bool:

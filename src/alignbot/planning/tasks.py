@@ -31,6 +31,7 @@ from alignbot.planning.phrases import (
     clauses,
     generic_items,
     is_context,
+    is_room,
     named_pairs,
     names_a_category,
     normalise,
@@ -174,6 +175,8 @@ class GoalBuilder:
 
     # -- clauses ---------------------------------------------------------------------------
     def clause(self, text: str) -> bool:
+        if water_vessel(self.world, text) is not None:
+            text = f"bring me {text}"  # "cup of water please"
         thing = wanted_thing(text)
         if thing is not None:
             states = _resultatives(thing)
@@ -306,7 +309,30 @@ def _give(r: GoalBuilder, m: re.Match[str]) -> None:
 _OTHERS = ("him", "her", "them")
 
 
+_OF_WATER = re.compile(
+    r"^(?:a |an |some |the |my |another )?(?P<vessel>[a-z -]+?) of (?:cold )?water$"
+)
+
+
+def water_vessel(world: WorldState, phrase: str) -> ObjectQuery | None:
+    """ "a cup of water" where there is no water to pour but a tap: a cup filled at the tap."""
+    match = _OF_WATER.match(phrase.strip())
+    if match is None or candidates(world, ObjectQuery(text="water", movable=True)):
+        return None
+    if not any("faucet" in o.affordances for o in world.objects.values()):
+        return None
+    for said in (singular(match.group("vessel")), "cup", "glass", "mug"):
+        vessel = ObjectQuery(text=said, quantifier="any", movable=True)
+        if any("fillable" in world.objects[n].affordances for n in candidates(world, vessel)):
+            return vessel  # "a glass of water" where the only glass cannot hold water: a cup
+    return None
+
+
 def _serve(r: GoalBuilder, obj: str, place: str | None, hand_over: bool = False) -> None:
+    if (vessel := water_vessel(r.world, obj)) is not None:  # "a glass of water": filled
+        r.add("filled", vessel)
+        r.mentions.objects([vessel.text])
+        return
     # with no table or counter in the room, it is handed over: held at the end
     hand_over = hand_over or (not place and not r.has_serving_place())
     where = None if hand_over else r.serve_place(place)
@@ -355,6 +381,8 @@ def _beside(world: WorldState, place: ObjectQuery) -> ObjectQuery:
 
 def _put_away(r: GoalBuilder, m: re.Match[str]) -> None:
     phrase = (m.group("obj") or "").strip() or "things"
+    if is_room(r.world, phrase):  # "tidy up the bathroom": the room's things
+        phrase = "things"
     surface = resolve_place(r.world, phrase)
     things = candidates(r.world, ObjectQuery(text=read_phrase(phrase, r.world).text, movable=True))
     if surface is not None and not things:  # "the toys" are toys, not the toy box
@@ -513,10 +541,24 @@ _NEEDS = {
 def _state(predicate: str) -> Callable[[GoalBuilder, re.Match[str]], None]:
     def handler(r: GoalBuilder, m: re.Match[str]) -> None:
         needs = _NEEDS.get(predicate, frozenset())
-        for query in r.objects(m.group("obj"), movable=False, needs=needs):
+        said = m.group("obj")
+        if predicate.startswith("switched") and (tap := _tap_for(r.world, said)) is not None:
+            said = tap  # "stop the water", "turn the water off": the tap that runs it
+        for query in r.objects(said, movable=False, needs=needs):
             r.add(predicate, _able(r.world, query, needs))
 
     return handler
+
+
+def _tap_for(world: WorldState, said: str) -> str | None:
+    """ "the water" to switch, where no water is switchable: the scene's one running tap (or
+    its only tap)."""
+    if set(tokens(said)) != {"water"}:
+        return None
+    taps = sorted(n for n, o in world.objects.items() if "faucet" in o.affordances)
+    running = [n for n in taps if n in world.switched_on]
+    chosen = running if len(running) == 1 else taps
+    return chosen[0] if len(chosen) == 1 else None
 
 
 def _able(world: WorldState, query: ObjectQuery, needs: frozenset[str]) -> ObjectQuery:
@@ -545,6 +587,16 @@ class _Said:
 
     def groupdict(self) -> dict[str, str]:
         return dict(self._groups)
+
+
+def _fill_water(r: GoalBuilder, m: re.Match[str]) -> None:
+    """ "fill me a cup of water": the cup filled."""
+    vessel = water_vessel(r.world, m.group("obj"))
+    if vessel is None:
+        _state("filled")(r, m)
+        return
+    r.add("filled", vessel)
+    r.mentions.objects([vessel.text])
 
 
 def _boil(r: GoalBuilder, m: re.Match[str]) -> None:
@@ -728,8 +780,18 @@ _CLAUSES: list[tuple[re.Pattern[str], Callable[[GoalBuilder, re.Match[str]], Non
     (re.compile(r"^(?:switch|turn)\s+on\s+" + _OBJ + r"$"), _state("switched_on")),
     (re.compile(r"^(?:switch|turn)\s+" + _OBJ + r"\s+on$"), _state("switched_on")),
     (re.compile(r"^(?:switch|turn)\s+off\s+" + _OBJ + r"$"), _state("switched_off")),
+    (re.compile(r"^(?:stop|shut off)\s+" + _OBJ + r"(?:\s+running)?$"), _state("switched_off")),
     (re.compile(r"^(?:switch|turn)\s+" + _OBJ + r"\s+off$"), _state("switched_off")),
-    (re.compile(r"^fill\s+" + _OBJ + r"(?: with water)?$"), _state("filled")),
+    (re.compile(r"^fill\s+(?:me\s+|us\s+)?(?P<obj>.+? of (?:cold )?water)$"), _fill_water),
+    (
+        re.compile(
+            r"^fill\s+(?:me\s+|us\s+)?"
+            + _OBJ
+            + r"(?: (?:up|with water|with some water))?"
+            r"(?: (?:at|from|under|in) (?:the )?(?:[a-z]+ )?(?:tap|faucet|sink))?$"
+        ),
+        _state("filled"),
+    ),
     # "toys away!", "meds away, the little one is crawling about": put away, verb unsaid
     (
         re.compile(r"^(?!(?:" + "|".join(sorted(VERBS)) + r")\b)(?P<obj>[a-z].*?)\s+away$"),
