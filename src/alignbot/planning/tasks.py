@@ -785,9 +785,7 @@ _CLAUSES: list[tuple[re.Pattern[str], Callable[[GoalBuilder, re.Match[str]], Non
     (re.compile(r"^fill\s+(?:me\s+|us\s+)?(?P<obj>.+? of (?:cold )?water)$"), _fill_water),
     (
         re.compile(
-            r"^fill\s+(?:me\s+|us\s+)?"
-            + _OBJ
-            + r"(?: (?:up|with water|with some water))?"
+            r"^fill\s+(?:me\s+|us\s+)?" + _OBJ + r"(?: (?:up|with water|with some water))?"
             r"(?: (?:at|from|under|in) (?:the )?(?:[a-z]+ )?(?:tap|faucet|sink))?$"
         ),
         _state("filled"),
