@@ -210,3 +210,24 @@ def test_cleared_off_one_place_into_another() -> None:
     facts = _facts("clear the stuff off the vanity counter into the cupboard", _washroom())
     assert {f[1] for f in facts} == {"beaker", "plastic cup", "hand cream", "razor"}
     assert {f[3] for f in facts} == {"cupboard"}
+
+
+def test_a_placement_after_a_tidy_is_its_own_step() -> None:
+    facts = _facts("tidy the worktop, tools in the cupboard", _utility_room())
+    assert ("at", "tools", "all", "cupboard") in facts
+
+
+def test_things_named_by_an_everyday_word_off_a_place_are_all_of_them() -> None:
+    o = SceneObject
+    world = world_from_scene(
+        Scene(
+            objects=[
+                o(name="shelf", category="furniture"),
+                o(name="drawer", category="furniture", states=["closed"]),
+                o(name="pill bottle", category="medicine", location="shelf"),
+                o(name="pill box", category="medicine", location="shelf"),
+            ]
+        )
+    )
+    facts = _facts("get the meds off the shelf and into the drawer", world)
+    assert {f[2] for f in facts} == {"all"} and {f[3] for f in facts} == {"drawer"}

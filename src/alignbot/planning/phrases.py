@@ -318,7 +318,10 @@ def _rejoin_lists(parts: list[str]) -> list[str]:
             and not _SAID_BY.match(part)  # "I've cut my finger" is no list item
             and not _MODAL.search(part)  # "can you ...", not "the empty can"
         )
-        if joined and noun_phrase and joined[-1].split()[0] in VERBS:
+        verb = joined[-1].split()[0] if joined else ""
+        if noun_phrase and verb in VERBS and verb not in _PLACING and _PLACED.match(part):
+            joined.append(f"put {part}")  # "tidy the workbench, tools in a cabinet"
+        elif joined and noun_phrase and verb in VERBS:
             joined[-1] = f"{joined[-1]}, {part}"
         else:
             joined.append(part)

@@ -116,12 +116,13 @@ class GoalBuilder:
             ):
                 phrase.quantifier = "all"
             query = to_query(phrase, movable)
+            there = [
+                n for n in candidates(self.world, query) if self.world.place_of(n) == phrase.source
+            ]
             if phrase.source is not None and query.quantifier == "all":
-                queries += [
-                    ObjectQuery(text=n)
-                    for n in candidates(self.world, query)
-                    if self.world.place_of(n) == phrase.source
-                ]
+                if not candidates(self.world, query):
+                    queries.append(query)  # "the pills off the counter": grounded later
+                queries += [ObjectQuery(text=n) for n in there]
             else:
                 queries.append(query)
         self.mentions.objects([q.text for q in queries])
