@@ -182,7 +182,9 @@ class Assistant:
             cases,
             previous=self._attempts(dialogue.id),
         )
-        self._record_plan(dialogue.id, result)
+        with self.store.transaction():
+            self._open_dialogue(dialogue.id)
+            self._record_plan(dialogue.id, result)
         return Turnout(dialogue=self.store.dialogue(dialogue.id) or dialogue, result=result)
 
     def _supersede(self, reminder: Reminder, existing: Sequence[Reminder]) -> None:
@@ -263,10 +265,16 @@ class Assistant:
         return self._plan(user, task, scene, image, self.retrieve(user, task), previous=[])
 
     def feedback(self, dialogue_id: str, text: str) -> Turnout:
-        """The member corrects the last plan: store the reminder, lower the cases, re-plan."""
-        dialogue = self._open_dialogue(dialogue_id)
+        """The member corrects the last plan: store the reminder, lower the cases, re-plan.
+
+        The dialogue's state is checked inside each write transaction, so feedback racing an
+        approval (another process, another web worker) gets "already approved", never a
+        second plan in a closed dialogue.
+        """
+        self._open_dialogue(dialogue_id)  # a cheap early answer; checked again below
         text = _required(text, "feedback", LIMITS.max_reminder_chars)
         with self.store.transaction():  # the turn, its reminder and the case statistics
+            dialogue = self._open_dialogue(dialogue_id)
             turn = self.store.add_turn(dialogue.id, TurnRole.USER, text=text, approved=False)
             reminder = self.remind(
                 dialogue.user, text, task=dialogue.task, scene=dialogue.scene, turn_id=turn.id
@@ -282,8 +290,10 @@ class Assistant:
             cases,
             previous=self._attempts(dialogue.id),
         )
-        self.store.set_dialogue_cases(dialogue.id, [c.case.id for c in cases])
-        self._record_plan(dialogue.id, result)
+        with self.store.transaction():  # closed meanwhile (abandoned): the plan is not kept
+            self._open_dialogue(dialogue.id)
+            self.store.set_dialogue_cases(dialogue.id, [c.case.id for c in cases])
+            self._record_plan(dialogue.id, result)
         return Turnout(
             dialogue=self.store.dialogue(dialogue.id) or dialogue, result=result, reminder=reminder
         )
@@ -300,9 +310,15 @@ class Assistant:
         if done is not None and done.status == "approved":
             return self.store.case(_case_id(done.id))
         dialogue = self._open_dialogue(dialogue_id)
+        turns = self.store.turns(dialogue.id)
         plan = self._last_plan(dialogue.id)
         if not plan:
             raise InputError(f"dialogue {dialogue_id} has no plan to approve; plan again first")
+        if turns[-1].role != TurnRole.ROBOT:
+            raise InputError(
+                f"dialogue {dialogue_id} is being planned again after feedback: "
+                "look at the new plan, then approve it"
+            )
         broken = self._approval_check(dialogue, plan)
         if broken.safety:
             raise SafetyError(f"cannot approve this plan: {broken.safety[0]}")
@@ -311,13 +327,6 @@ class Assistant:
                 f"this plan breaks your rule ({broken.member[0]}): give feedback, or approve "
                 "--anyway to accept it (it will not be kept as a case)"
             )
-        if broken.member:  # accepted against the member's own rule: nothing to learn from
-            with self.store.transaction():
-                self.store.add_turn(
-                    dialogue.id, TurnRole.USER, text="approved anyway", approved=True
-                )
-                self.store.close_dialogue(dialogue.id, "approved", plan)
-            return None
         case = self.retriever.new_case(
             _case_id(dialogue.id),
             dialogue.user,
@@ -326,19 +335,37 @@ class Assistant:
             scene=dialogue.scene.scene if dialogue.scene else None,
         )
         with self.store.transaction():  # a kill midway leaves all of it or none of it
+            # the state again, under the write lock: another writer may have got here first
+            current = self.store.dialogue(dialogue.id)
+            if current is not None and current.status == "approved":
+                return self.store.case(case.id)
+            self._open_dialogue(dialogue.id)
+            if self.store.turns(dialogue.id)[-1].id != turns[-1].id:
+                raise InputError(
+                    f"dialogue {dialogue_id} changed while approving (new feedback): "
+                    "look at the new plan, then approve it"
+                )
+            if broken.member:  # accepted against the member's own rule: nothing to learn
+                self.store.add_turn(
+                    dialogue.id, TurnRole.USER, text="approved anyway", approved=True
+                )
+                self.store.close_dialogue(dialogue.id, "approved", plan)
+                return None
             self.store.add_turn(dialogue.id, TurnRole.USER, text="approved", approved=True)
             self._update_cases(dialogue, success=True)
+            revision = self.store.case_revision()
             self.store.add_case(case)
             self.store.close_dialogue(dialogue.id, "approved", plan)
-        if self._index is not None:  # keep the live index in step instead of rebuilding it
-            self._index.add(case)
+        if self._index is not None and self._index_revision == revision:
+            self._index.add(case)  # keep the live index in step instead of rebuilding it
             self._index_revision = self.store.case_revision()
         self._warm_index(dialogue.task)
         return case
 
     def abandon(self, dialogue_id: str) -> None:
-        dialogue = self._open_dialogue(dialogue_id)
-        self.store.close_dialogue(dialogue.id, "abandoned", self._last_plan(dialogue.id))
+        with self.store.transaction():
+            dialogue = self._open_dialogue(dialogue_id)
+            self.store.close_dialogue(dialogue.id, "abandoned", self._last_plan(dialogue.id))
 
     # --- internals -------------------------------------------------------------------------
     def cues_for(
@@ -411,10 +438,15 @@ class Assistant:
         used = [case for cid in dialogue.case_ids if (case := self.store.case(cid)) is not None]
         if used:
             updates = self.retriever.updates_for(used, success)
+            before = self.store.case_revision()
             self.store.update_case_stats(updates)
-            if self._index is not None:
+            # another writer (process, web worker) changed cases since this index was built:
+            # rebuild it on next use instead of patching a copy that lacks their cases
+            if self._index is not None and self._index_revision == before:
                 self._index.apply_updates(updates)
                 self._index_revision = self.store.case_revision()
+            else:
+                self._index = None
 
     def _record_plan(self, dialogue_id: str, result: PlanResult) -> None:
         text = result.error or ("" if result.valid else "; ".join(map(str, result.violations)))
