@@ -42,6 +42,13 @@ _DETERMINER = re.compile(
 )
 
 
+# words that show a phrase is more than a noun with modifiers ("it on the board")
+_NOT_IN_A_NOUN = frozenset(
+    {"it", "them", "on", "in", "at", "of", "for", "with", "from", "to", "off", "by", "into"}
+    | {"onto", "and", "or", "out", "up", "me", "us", "him", "her", "this", "that", "not"}
+)
+
+
 @dataclass
 class Grounding:
     """What a phrase names here: the rewritten phrase, the objects, and how sure."""
@@ -165,7 +172,8 @@ class Grounder:
             options.append(("fuzzy", " ".join(fixed)))
             for k in range(2):  # a corrected everyday word: "cuboard" -> cupboard -> cabinet
                 options.append(("fuzzy", " ".join(_alternative(table, w, k) for w in fixed)))
-        if len(words) > 1 and tokens(words[-1]):
+        plain_noun = len(words) in (2, 3) and not set(words) & _NOT_IN_A_NOUN
+        if plain_noun and all(w.isalpha() and tokens(w) for w in words):
             # "the rinse cup", "the sink counter": a modifier the scene does not use, dropped
             # when the head noun itself names something here
             options.append(("exact", words[-1]))
