@@ -235,3 +235,43 @@ def test_sign_in_page_after_a_session_ended_does_not_loop(home: Path, client: Te
     answer = client.get("/login", follow_redirects=False)
     assert answer.status_code == 200 and 'name="password"' in answer.text
     assert client.get("/login?next=/history", follow_redirects=False).status_code == 200
+
+
+def test_the_pause_comes_after_exactly_the_documented_count(client: TestClient) -> None:
+    codes = [
+        client.post("/api/login", json={"name": "carol", "password": "guess-guess"}).status_code
+        for _ in range(6)
+    ]
+    assert codes == [401] * 5 + [429]  # five failures answered, then the address waits
+
+
+def test_a_forwarded_address_is_not_believed_by_default(client: TestClient) -> None:
+    for i in range(5):
+        headers = {"X-Forwarded-For": f"10.9.0.{i}"}
+        client.post("/api/login", json={"name": "x", "password": "guess"}, headers=headers)
+    answer = client.post(
+        "/api/login",
+        json={"name": "bob", "password": PASSWORDS["bob"]},
+        headers={"X-Forwarded-For": "10.9.9.9"},
+    )
+    assert answer.status_code == 429  # rotating the header does not escape the pause
+
+
+def test_serve_trusts_forwarded_headers_only_when_told(monkeypatch: pytest.MonkeyPatch) -> None:
+    import uvicorn
+    from typer.testing import CliRunner
+
+    from alignbot.cli.main import app
+
+    seen: list[dict[str, object]] = []
+    monkeypatch.setattr(uvicorn, "run", lambda *_, **kw: seen.append(kw))
+    runner, home = CliRunner(), "--home"
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        assert runner.invoke(app, [home, folder, "serve"]).exit_code == 0
+        assert (
+            runner.invoke(app, [home, folder, "serve", "--trust-proxy", "127.0.0.1"]).exit_code == 0
+        )
+    assert seen[0]["proxy_headers"] is False
+    assert seen[1]["proxy_headers"] is True and seen[1]["forwarded_allow_ips"] == ["127.0.0.1"]

@@ -177,6 +177,14 @@ def serve(
             help="Force the cookie's Secure flag (default: when the request is https).",
         ),
     ] = None,
+    trust_proxy: Annotated[
+        str | None,
+        typer.Option(
+            "--trust-proxy",
+            help="Addresses of a reverse proxy whose X-Forwarded-For/-Proto are believed "
+            "(comma-separated, e.g. 127.0.0.1). Default: none, the peer address counts.",
+        ),
+    ] = None,
 ) -> None:
     """Serve the household web app (sign in, plan, correct, approve, review, export)."""
     try:
@@ -204,8 +212,15 @@ def serve(
             host,
         )
     typer.echo(f"alignbot: serving on http://{host}:{port} (Ctrl-C stops)", err=True)
+    proxies = [p.strip() for p in (trust_proxy or "").split(",") if p.strip()]
     uvicorn.run(
-        app, host=host, port=port, proxy_headers=True, server_header=False, log_level="info"
+        app,
+        host=host,
+        port=port,
+        proxy_headers=bool(proxies),  # a client could otherwise pick its own address
+        forwarded_allow_ips=proxies or None,
+        server_header=False,
+        log_level="info",
     )
 
 

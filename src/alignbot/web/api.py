@@ -97,9 +97,11 @@ async def login(body: LoginBody, request: Request) -> Response:
         raise HTTPException(415, "send the credentials as application/json")
     state = web_state(request)
     address = client_address(request)
+    # paused only once the documented count of failures is reached (the next try is refused)
+    paused = state.throttle.blocked(address)
     member = await check_credentials(state, body.name, body.password, address)
     if member is None:
-        if state.throttle.blocked(address):
+        if paused:
             raise HTTPException(429, "too many failed sign-ins: wait a few minutes")
         raise HTTPException(401, "wrong name or password")
     session = signed_in_session(read_session(request), member)
@@ -141,8 +143,8 @@ async def plan(body: PlanBody, auth: Signed, request: Request) -> dict[str, Any]
         await run_in_threadpool(check_image_bytes, image, state.config)
     scene = scene_from_data(body.scene, "scene") if body.scene is not None else None
     observed = build_scene(scene, body.description)
-    turnout = await state.services.call(
-        lambda b: actions.start_plan(b, auth.member, body.task, observed, image)
+    turnout = await state.services.plan(
+        auth.member.name, lambda b: actions.start_plan(b, auth.member, body.task, observed, image)
     )
     return {**turnout.result.as_json(), "dialogue": turnout.dialogue.id}
 
@@ -150,8 +152,8 @@ async def plan(body: PlanBody, auth: Signed, request: Request) -> dict[str, Any]
 @router.post("/feedback")
 async def feedback(body: FeedbackBody, auth: Signed, request: Request) -> dict[str, Any]:
     """Correct the last plan: the feedback becomes a reminder and the task is re-planned."""
-    turnout = await web_state(request).services.call(
-        lambda b: actions.give_feedback(b, auth.member, body.dialogue, body.text)
+    turnout = await web_state(request).services.plan(
+        auth.member.name, lambda b: actions.give_feedback(b, auth.member, body.dialogue, body.text)
     )
     reminder = turnout.reminder.model_dump(mode="json") if turnout.reminder else None
     return {**turnout.result.as_json(), "dialogue": turnout.dialogue.id, "reminder": reminder}
@@ -162,8 +164,9 @@ async def approve(body: ApproveBody, auth: Signed, request: Request) -> dict[str
     """Accept the last plan: it is stored as a case for later retrieval. A plan that breaks
     a household safety rule is refused; one that breaks the member's rule needs
     ``anyway: true`` and is then not stored (``case`` is null)."""
-    case = await web_state(request).services.call(
-        lambda b: actions.approve(b, auth.member, body.dialogue, anyway=body.anyway)
+    case = await web_state(request).services.plan(
+        auth.member.name,
+        lambda b: actions.approve(b, auth.member, body.dialogue, anyway=body.anyway),
     )
     return {"dialogue": body.dialogue, "case": case_json(case) if case else None}
 
@@ -261,8 +264,9 @@ async def export(dataset: str, auth: Signed, request: Request) -> Response:
 
 async def export_response(request: Request, auth: Auth, dataset: str) -> Response:
     if dataset == TRAINING and training_available():
-        data = await web_state(request).services.call(
-            lambda b: training_zip(b.store, export_members(b.store, b.roles, auth.member))
+        data = await web_state(request).services.plan(
+            auth.member.name,
+            lambda b: training_zip(b.store, export_members(b.store, b.roles, auth.member)),
         )
         return Response(
             data,

@@ -28,7 +28,7 @@ from alignbot.web.auth import LoginThrottle, SignInRequired
 from alignbot.web.config import WebConfig
 from alignbot.web.middleware import BodyLimit, SameOriginAndHeaders
 from alignbot.web.secret import load_or_create_secret
-from alignbot.web.services import Services
+from alignbot.web.services import Busy, Services
 from alignbot.web.sessions import SessionCodec
 from alignbot.web.uploads import TooLarge
 
@@ -52,6 +52,8 @@ def _status(error: Exception) -> int:
         return 403
     if isinstance(error, TooLarge):
         return 413
+    if isinstance(error, Busy):
+        return 429
     if isinstance(error, BackendError):
         return 502
     return 400
@@ -83,7 +85,10 @@ def _install_handlers(app: FastAPI) -> None:
         status = _status(error)
         if status >= 500:
             log.warning("backend failure: %s", error)
-        return _error_response(request, status, str(error))
+        response = _error_response(request, status, str(error))
+        if isinstance(error, Busy):
+            response.headers["Retry-After"] = str(error.retry_after_s)
+        return response
 
     @app.exception_handler(StarletteHTTPException)
     async def http_error(request: Request, error: StarletteHTTPException) -> Response:
@@ -98,7 +103,13 @@ def create_app(home: str | Path | None = None, config: WebConfig | None = None) 
     config = config or WebConfig()
     home_path = resolve_home(home)
     codec = SessionCodec(load_or_create_secret(home_path), config.session_max_age_s)
-    services = Services(home_path, config.assistant, config.workers)
+    services = Services(
+        home_path,
+        config.assistant,
+        config.workers,
+        plan_workers=config.plan_workers,
+        per_member=config.plans_per_member,
+    )
 
     @asynccontextmanager
     async def lifespan(_: FastAPI) -> AsyncIterator[None]:

@@ -19,7 +19,9 @@ class WebConfig:
     image_formats: tuple[str, ...] = ("PNG", "JPEG", "WEBP", "GIF")
     max_image_pixels: int = 40_000_000  # refuse decompression bombs before decoding
     max_scene_bytes: int = 1 * MIB
-    workers: int = 3  # threads doing store and planning work, each with its own connection
+    workers: int = 3  # threads doing light store work (pages, history), each with a connection
+    plan_workers: int = 3  # threads planning (plan, feedback, approve), apart from the light ones
+    plans_per_member: int = 1  # planning requests in flight per member; more: 429 Retry-After
     session_max_age_s: int = 14 * 24 * 3600
     # None: Secure exactly when the request came over https (behind a proxy: X-Forwarded-Proto)
     secure_cookies: bool | None = None

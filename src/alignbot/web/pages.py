@@ -144,12 +144,14 @@ async def login(request: Request) -> Response:
     name, password = text_field(form, "name"), form.get("password")
     state = web_state(request)
     address = client_address(request)
+    # paused only once the documented count of failures is reached (the next try is refused)
+    paused = state.throttle.blocked(address)
     member = await check_credentials(
         state, name, password if isinstance(password, str) else "", address
     )
     target = safe_next(text_field(form, "next"))
     if member is None:
-        blocked = state.throttle.blocked(address)
+        blocked = paused
         error = (
             "Too many failed attempts: wait a few minutes."
             if blocked
@@ -221,8 +223,8 @@ async def plan(request: Request, auth: Signed) -> Response:
         if not task:
             raise InputError("say what the robot should do")
         scene, image = await _observation(request, form)
-        turnout = await web_state(request).services.call(
-            lambda b: actions.start_plan(b, auth.member, task, scene, image)
+        turnout = await web_state(request).services.plan(
+            auth.member.name, lambda b: actions.start_plan(b, auth.member, task, scene, image)
         )
     except InputError as error:
         status = 413 if isinstance(error, TooLarge) else 400
@@ -265,7 +267,7 @@ async def _dialogue_action(request: Request, auth: Auth, dialogue_id: str, what:
 
     services = web_state(request).services
     try:
-        await services.call(work)
+        await services.plan(auth.member.name, work)
     except InputError as error:
         view = await services.call(
             lambda b: dialogue_view(b.store, own_dialogue(b.store, auth.member, dialogue_id))
