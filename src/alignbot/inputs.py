@@ -10,7 +10,9 @@ lists them).
 from __future__ import annotations
 
 import json
+import math
 import re
+import stat
 import unicodedata
 import warnings
 from collections.abc import Iterator
@@ -35,10 +37,23 @@ class Limits:
     max_task_chars: int = 500
     max_reminder_chars: int = 2_000
     max_suite_bytes: int = 5 * MIB  # a simulated-household suite file
+    max_import_bytes: int = 5 * MIB  # one record file for `alignbot import`
+    max_import_records: int = 2_000  # records in one file
+    max_remind_per_line: int = 20  # `remind` entries of one requests line
+    max_history: int = 10_000  # `history --limit`
 
 
 LIMITS = Limits()
-_ANSI = re.compile(r"\x1b\[[0-?]*[ -/]*[@-~]|\x1b[@-Z\\-_]")
+# the image formats both the CLI and the web app take (Pillow's names)
+IMAGE_FORMATS = ("PNG", "JPEG", "WEBP", "GIF")
+# terminal escape sequences, whole: OSC (ESC ] ... BEL/ST, or C1 0x9d), CSI (ESC [ or C1 0x9b),
+# DCS/PM/APC strings, and two-character escapes
+_ANSI = re.compile(
+    r"(?:\x1b\]|\x9d)[^\x07\x1b\x9c]*(?:\x07|\x1b\\|\x9c)?"
+    r"|(?:\x1b[P^_]|[\x90\x9e\x9f])[^\x1b\x9c]*(?:\x1b\\|\x9c)?"
+    r"|(?:\x1b\[|\x9b)[0-?]*[ -/]*[@-~]?"
+    r"|\x1b[ -/]*[0-~]?"
+)
 
 
 def _number(kind: str, limit: int) -> Any:
@@ -47,13 +62,61 @@ def _number(kind: str, limit: int) -> Any:
     def parse(text: str) -> Any:
         if len(text) > limit:
             raise InputError(f"a number of {len(text)} characters (at most {limit})")
-        return convert(text)
+        value = convert(text)
+        if isinstance(value, float) and not math.isfinite(value):
+            raise InputError(f"{text} is too large a number (not finite)")
+        return value
 
     return parse
 
 
 def _refuse_constant(text: str) -> Any:
     raise InputError(f"{text} is not a JSON number")
+
+
+def check_json_value(data: Any, source: str, limits: Limits = LIMITS) -> None:
+    """Data parsed elsewhere (a web request body) within the same limits as ``parse_json``:
+    nesting depth, finite numbers of bounded length."""
+    stack: list[tuple[Any, int]] = [(data, 1)]
+    while stack:
+        value, depth = stack.pop()
+        if isinstance(value, dict | list):
+            if depth > limits.max_depth:
+                raise InputError(f"{source}: nested more than {limits.max_depth} levels deep")
+            children = value.values() if isinstance(value, dict) else value
+            stack.extend((child, depth + 1) for child in children)
+        elif isinstance(value, float) and not math.isfinite(value):
+            raise InputError(f"{source}: {value} is not a JSON number")
+        elif (
+            isinstance(value, int)
+            and not isinstance(value, bool)
+            and value.bit_length() > limits.max_number_chars * 4
+        ):
+            raise InputError(f"{source}: a number of more than {limits.max_number_chars} digits")
+
+
+def regular_file(path: Path, what: str) -> Path:
+    """``path`` if it is a regular file; else one line saying what it is instead."""
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        raise InputError(f"{what} {path} does not exist") from None
+    except OSError as error:
+        raise InputError(f"{what} {path} cannot be read ({error.strerror})") from None
+    if stat.S_ISDIR(mode):
+        raise InputError(f"{what} {path} is a folder: give a file")
+    if not stat.S_ISREG(mode):
+        kind = (
+            "a named pipe"
+            if stat.S_ISFIFO(mode)
+            else "a device"
+            if stat.S_ISCHR(mode) or stat.S_ISBLK(mode)
+            else "a socket"
+            if stat.S_ISSOCK(mode)
+            else "not a regular file"
+        )
+        raise InputError(f"{what} {path} is {kind}: give a regular file")
+    return path
 
 
 def check_depth(data: Any, limit: int, source: str) -> None:
@@ -103,8 +166,7 @@ def parse_json(text: str, source: str, limits: Limits = LIMITS) -> Any:
 
 def read_text_file(path: Path, what: str, limits: Limits = LIMITS) -> str:
     """A UTF-8 text file's content, refusing what is missing, too big or not text."""
-    if not path.is_file():
-        raise InputError(f"{what} {path} does not exist")
+    regular_file(path, what)
     size = path.stat().st_size
     if size > limits.max_json_bytes:
         limit = limits.max_json_bytes // 1024
@@ -123,8 +185,7 @@ def jsonl_lines(path: Path, limits: Limits = LIMITS) -> Iterator[tuple[int, Any]
     A bad line does not end the file: each line is decoded and parsed on its own, so one
     undecodable or malformed line costs only itself.
     """
-    if not path.is_file():
-        raise InputError(f"requests file {path} does not exist")
+    regular_file(path, "requests file")
     with path.open("rb") as lines:
         for number, raw in enumerate(lines, start=1):
             try:
@@ -155,13 +216,24 @@ def clean_text(value: object, what: str, max_chars: int) -> str:
     return text
 
 
-def text_list(value: object, what: str, max_chars: int) -> list[str]:
-    """A JSON list of texts (a bare string is refused: it is not a list of one)."""
+def clean_name(value: object, what: str, max_chars: int = LIMITS.max_name_chars) -> str:
+    """A name (member, object): ``clean_text`` on one line, inner spaces collapsed."""
+    if isinstance(value, str) and any(ch in value for ch in "\n\r\t\v\f\x85\u2028\u2029"):
+        raise InputError(f"{what} must be one line: {value.splitlines()[0][:40]!r}...")
+    return " ".join(clean_text(value, what, max_chars).split())
+
+
+def text_list(value: object, what: str, max_chars: int, max_items: int | None = None) -> list[str]:
+    """A JSON list of texts (a bare string is refused: it is not a list of one); repeated
+    texts are kept once, and at most ``max_items`` are taken."""
     if value is None:
         return []
     if not isinstance(value, list):
         raise InputError(f"{what} must be a list of texts, not {type(value).__name__}")
-    return [clean_text(item, what, max_chars) for item in value]
+    if max_items is not None and len(value) > max_items:
+        raise InputError(f"{what} has {len(value)} entries; at most {max_items} a line")
+    texts = [clean_text(item, what, max_chars) for item in value]
+    return list(dict.fromkeys(texts))
 
 
 def check_image_data(
@@ -195,13 +267,13 @@ def check_image_data(
 
 
 def check_image_file(path: Path, limits: Limits = LIMITS) -> Path:
-    """The image path, after checking it exists, is not too big, and decodes."""
-    if not path.is_file():
-        raise InputError(f"image {path} does not exist")
+    """The image path, after checking it exists, is not too big, is of a format the web app
+    takes too (``IMAGE_FORMATS``), and decodes."""
+    regular_file(path, "image")
     size = path.stat().st_size
     if size > limits.max_image_bytes:
         raise InputError(
             f"image {path} is {size // MIB} MB; the limit is {limits.max_image_bytes // MIB} MB"
         )
-    check_image_data(path, f"image {path}", limits)
+    check_image_data(path, f"image {path}", limits, IMAGE_FORMATS)
     return path

@@ -12,8 +12,36 @@ from typing import Any
 from pydantic import ValidationError
 
 from alignbot.errors import InputError
-from alignbot.inputs import LIMITS, check_image_file, parse_json, read_text_file
+from alignbot.inputs import (
+    LIMITS,
+    check_image_file,
+    check_json_value,
+    clean_name,
+    parse_json,
+    read_text_file,
+)
 from alignbot.types import Scene
+
+# the states the world model reads (domain/world.py); anything else would be ignored silently
+KNOWN_STATES = (
+    "open",
+    "closed",
+    "on",
+    "off",
+    "switched on",
+    "switched off",
+    "heated",
+    "boiled",
+    "cut",
+    "brewed",
+    "filled",
+    "held",
+)
+_SPELLINGS = {"switched_on": "switched on", "switched_off": "switched off"}
+_CONTRADICTIONS = (
+    ({"open"}, {"closed"}),
+    ({"on", "switched on"}, {"off", "switched off"}),
+)
 
 
 def _first_error(error: ValidationError) -> str:
@@ -38,9 +66,32 @@ def _check_affordances(value: Any, where: str) -> None:
         )
 
 
+def _states(value: Any, where: str) -> list[str] | None:
+    """The object's states in the world model's spelling; unknown or contradictory: refused."""
+    if value is None:
+        return None
+    if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+        raise InputError(f'{where}: "states" must be a list of names')
+    states = [
+        _SPELLINGS.get(" ".join(v.lower().split()), " ".join(v.lower().split())) for v in value
+    ]
+    unknown = [v for v in states if v not in KNOWN_STATES]
+    if unknown:
+        raise InputError(
+            f'{where}: unknown state "{unknown[0]}"; the known states are: '
+            + ", ".join(KNOWN_STATES)
+        )
+    for one, other in _CONTRADICTIONS:
+        if one & set(states) and other & set(states):
+            first, second = sorted(one & set(states))[0], sorted(other & set(states))[0]
+            raise InputError(f'{where}: states "{first}" and "{second}" contradict: keep one')
+    return list(dict.fromkeys(states))
+
+
 def scene_from_data(data: Any, source: str = "scene") -> Scene:
     if not isinstance(data, dict):
         raise InputError(f'{source}: a scene must be a JSON object with an "objects" list')
+    check_json_value(data, source)  # parsed elsewhere (a web body): the same limits
     objects = data.get("objects", [])
     if not isinstance(objects, list):
         raise InputError(f'{source}: "objects" must be a list')
@@ -48,19 +99,30 @@ def scene_from_data(data: Any, source: str = "scene") -> Scene:
         raise InputError(
             f"{source}: {len(objects)} objects; a scene holds at most {LIMITS.max_objects}"
         )
+    checked = list(objects)  # the caller's data is left as it was
     for index, obj in enumerate(objects):
         if not isinstance(obj, dict):
             raise InputError(f"{source}: object {index + 1} must be a JSON object")
         name = obj.get("name")
         if not isinstance(name, str) or not name.strip():
             raise InputError(f'{source}: object {index + 1} has no "name"')
-        _check_affordances(obj.get("affordances"), f"{source}: object {index + 1}")
+        where = f"{source}: object {index + 1}"
+        if clean_name(name, f"{where}'s name", 10 * LIMITS.max_name_chars) != " ".join(
+            name.split()
+        ):
+            raise InputError(
+                f"{where}'s name has control characters or terminal escapes: write it as plain text"
+            )
+        _check_affordances(obj.get("affordances"), where)
+        states = _states(obj.get("states"), f'{where} ("{name.strip()}")')
+        if states is not None:
+            checked[index] = {**obj, "states": states}
         if len(name) > LIMITS.max_name_chars:
             raise InputError(
                 f"{source}: object {index + 1}'s name is over {LIMITS.max_name_chars} characters"
             )
     try:
-        scene = Scene.model_validate(data)
+        scene = Scene.model_validate({**data, "objects": checked} if "objects" in data else data)
     except ValidationError as error:
         raise InputError(f"{source}: {_first_error(error)}") from None
     seen: dict[str, str] = {}

@@ -23,8 +23,9 @@ def test_env_then_default(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> No
     monkeypatch.setenv("HOME", str(tmp_path))
     monkeypatch.setenv("ALIGNBOT_HOME", "~/from-env")
     assert resolve_home(None) == (tmp_path / "from-env").resolve()
-    monkeypatch.setenv("ALIGNBOT_HOME", "  ")
-    assert resolve_home(None) == (tmp_path / ".alignbot").resolve()
+    monkeypatch.setenv("ALIGNBOT_HOME", "  ")  # set but empty: refused, like --home ''
+    with pytest.raises(InputError, match="ALIGNBOT_HOME is empty"):
+        resolve_home(None)
     monkeypatch.delenv("ALIGNBOT_HOME")
     assert resolve_home("") == (tmp_path / ".alignbot").resolve()
     assert resolve_home("~/explicit") == (tmp_path / "explicit").resolve()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -76,6 +77,9 @@ def backend_options(
     ``--base-url``/``--model`` go to the model backends in use; ``--cues-base-url`` and
     ``--cues-model`` send the cue adapter elsewhere (GPT-4o plans, a local LLaVA gives cues).
     """
+    for flag, url in (("--base-url", base_url), ("--cues-base-url", cues_base_url)):
+        if url and not re.match(r"^https?://[^\s/]+", url):
+            raise InputError(f"{flag} {url!r} is not a URL: give http://HOST:PORT/v1")
     options: dict[str, dict[str, object]] = {"cues": {}, "planner": {}, "interpreter": {}}
     if base_url:
         for part in ("cues", "planner", "interpreter"):

@@ -109,16 +109,21 @@ def _request_image(value: Any, base: Path) -> Path | None:
 
 
 def _batch_line(assistant: Any, request: Any, base: Path) -> dict[str, Any]:
-    from alignbot.inputs import LIMITS, clean_text, text_list
+    from alignbot.inputs import LIMITS, clean_name, clean_text, text_list
 
     if not isinstance(request, dict):
         raise InputError("a request must be a JSON object")
     for key in ("user", "task"):
         if request.get(key) is None:
             raise InputError(f'the request has no "{key}"')
-    user = clean_text(request["user"], '"user"', LIMITS.max_name_chars)
+    user = clean_name(request["user"], '"user"')
     task = clean_text(request["task"], '"task"', LIMITS.max_task_chars)
-    reminders = text_list(request.get("remind"), '"remind"', LIMITS.max_reminder_chars)
+    reminders = text_list(
+        request.get("remind"),
+        '"remind"',
+        LIMITS.max_reminder_chars,
+        max_items=LIMITS.max_remind_per_line,
+    )
     scene = _request_scene(request.get("scene"), base)
     image = _request_image(request.get("image"), base)
     for text in reminders:
@@ -167,6 +172,20 @@ def plan(
             store, cues, planner, base_url, model, adapter, seed, scope, cues_base_url, cues_model
         )
         if requests is not None:
+            mixed = [
+                flag
+                for flag, v in (
+                    ("--user", user),
+                    ("--task", task),
+                    ("--scene", scene),
+                    ("--image", image),
+                )
+                if v is not None
+            ]
+            if mixed:
+                raise InputError(
+                    f"--requests takes each line's own user, task and scene: drop {mixed[0]}"
+                )
             failures = _run_batch(assistant, requests)
             raise typer.Exit(1 if failures else 0)
         if not user or not task:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+import os
 import sys
 from typing import Annotated
 
@@ -45,6 +46,8 @@ def main(
     )
     if home is not None and not home.strip():
         raise InputError("--home is empty: name a folder, or leave it out for ~/.alignbot")
+    if home is None and os.environ.get("ALIGNBOT_HOME") is not None:  # set, but empty
+        raise InputError("ALIGNBOT_HOME is empty: set it to a folder, or unset it for ~/.alignbot")
     ctx.obj = Globals(home=home)
 
 

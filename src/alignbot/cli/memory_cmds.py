@@ -166,18 +166,34 @@ def _how_to_fix(user: str, readings: list[Reminder]) -> None:
 def confirm(
     ctx: typer.Context,
     ids: Annotated[list[str], typer.Argument(help="Reminder ids (alignbot reminders lists them).")],
+    user: Annotated[
+        str | None,
+        typer.Option("--user", "-u", help="The member whose reminders these are (checked)."),
+    ] = None,
     no: Annotated[bool, typer.Option("--no", help="Keep them stored but not enforced.")] = False,
     as_json: JsonOpt = False,
 ) -> None:
-    """Confirm readings of reminders (they become enforced), or with --no, withdraw them."""
+    """Confirm readings of reminders (they become enforced), or with --no, withdraw them.
+
+    With ``--user``, each id must be one of that member's own reminders; without it, the ids
+    must all belong to one member (confirming for yourself, as before)."""
     with open_store(ctx.obj.home) as store:
         assistant = make_assistant(store)
         found = []
         for rid in ids:
             reminder = store.reminder(rid)
-            if reminder is None:
-                raise InputError(f"no reminder {rid!r}: `alignbot reminders --user U` lists ids")
+            if reminder is None or (user is not None and reminder.user != user.strip()):
+                owner = f"{user.strip()} has" if user is not None else "there is"
+                raise InputError(
+                    f"{owner} no reminder {rid!r}: `alignbot reminders --user U` lists ids"
+                )
             found.append(reminder)
+        owners = {r.user for r in found}
+        if user is None and len(owners) > 1:
+            raise InputError(
+                "these reminders belong to several members: confirm each member's own with "
+                "--user NAME"
+            )
         updated = assistant.confirm(found, yes=not no)
     if as_json:
         print_json([r.model_dump(mode="json") for r in updated])
@@ -219,7 +235,9 @@ def reminders(
 def history(
     ctx: typer.Context,
     user: UserOpt,
-    limit: Annotated[int, typer.Option("--limit")] = 20,
+    limit: Annotated[
+        int, typer.Option("--limit", min=1, max=10_000, help="At most this many (1-10000).")
+    ] = 20,
     as_json: JsonOpt = False,
 ) -> None:
     """A member's dialogues, newest first."""
@@ -258,6 +276,8 @@ def import_records(
             typer.echo(_import_line(path, item))
             for problem in item["errors"]:
                 typer.echo(f"  {_problem_text(problem)}", err=True)
+            for problem in item.get("warnings", []):
+                typer.echo(f"  warning: {_problem_text(problem)}", err=True)
     if problems:  # a file that was not (wholly) a record file is a failure, not a success
         raise typer.Exit(1)
 

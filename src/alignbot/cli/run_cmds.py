@@ -26,14 +26,19 @@ def bench(
     base_url: Annotated[str | None, typer.Option("--base-url")] = None,
     model: Annotated[str | None, typer.Option("--model")] = None,
     seed: Annotated[int, typer.Option("--seed")] = 0,
-    repetitions: Annotated[int, typer.Option("--repetitions")] = 2,
+    repetitions: Annotated[int, typer.Option("--repetitions", min=1, max=1000)] = 2,
     train_per_task: Annotated[
         int,
         typer.Option(
-            "--train-per-task", help="Training scenarios per task (x tasks x members dialogues)."
+            "--train-per-task",
+            min=0,
+            max=10_000,
+            help="Training scenarios per task (x tasks x members dialogues).",
         ),
     ] = 25,
-    cue_budget: Annotated[int, typer.Option("--cue-budget", help="Cues a generator may give.")] = 6,
+    cue_budget: Annotated[
+        int, typer.Option("--cue-budget", min=0, max=100, help="Cues a generator may give.")
+    ] = 6,
 ) -> None:
     """Run the paper's comparison on the simulated household; write results.json and plots."""
     from rich.console import Console
@@ -52,6 +57,10 @@ def bench(
     from alignbot.cli.common import backend_options
 
     del ctx
+    from alignbot.errors import InputError
+
+    if out.exists() and not out.is_dir():
+        raise InputError(f"--out {out} is a file: name a folder for the results")
     chosen = [m.strip() for m in methods.split(",")] if methods else list(METHODS)
     config = BenchConfig(
         out=out,

@@ -14,7 +14,7 @@ from pathlib import Path
 
 from alignbot.cues.base import CUE_GENERATORS, CueGenerator, CueRequest
 from alignbot.errors import InputError, RuleOverrideNeeded, SafetyError
-from alignbot.inputs import LIMITS, clean_text
+from alignbot.inputs import LIMITS, clean_name, clean_text
 from alignbot.memory.store import Store, new_id
 from alignbot.planning.base import PLANNERS, Attempt, NoteSource, Planner, PlanRequest
 from alignbot.reminders.base import INTERPRETERS, ReminderInterpreter
@@ -112,8 +112,10 @@ class Assistant:
         A reading the interpreter is unsure of is stored unconfirmed (not enforced) until
         ``confirm``; a confirmed one supersedes the earlier reminders it contradicts.
         """
-        user = _required(user, "user", LIMITS.max_name_chars)
+        user = clean_name(user, "the user name")
         text = _required(text, "reminder text", LIMITS.max_reminder_chars)
+        if task is not None:
+            task = _required(task, "task", LIMITS.max_task_chars)
         interpretation = self.interpreter.interpret(text, user=user, task=task, scene=scene)
         threshold = float(getattr(self.interpreter, "threshold", 0.0))
         with self.store.transaction():  # every reading of the sentence, or none of them
@@ -248,10 +250,14 @@ class Assistant:
 
     # --- planning --------------------------------------------------------------------------
     def plan(self, user: str, task: str, scene: Scene | None, image: Path | None = None) -> Turnout:
-        user = _required(user, "user", LIMITS.max_name_chars)
+        user = clean_name(user, "the user name")
         task = _required(task, "task", LIMITS.max_task_chars)
         cases = self.retrieve(user, task)
         result = self._plan(user, task, scene, image, cases, previous=[])
+        if not result.plan and result.error and (scene is None or not scene.objects):
+            # nothing to plan from (no scene, or one without objects): an input error, and
+            # no dialogue is opened for it
+            raise InputError(result.error)
         with self.store.transaction():  # a dialogue never exists without its first plan
             dialogue = self.store.start_dialogue(user, task, scene, image)
             self.store.set_dialogue_cases(dialogue.id, [c.case.id for c in cases])

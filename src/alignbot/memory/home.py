@@ -15,7 +15,12 @@ def resolve_home(value: str | Path | None = None) -> Path:
     """``value``, else ``$ALIGNBOT_HOME``, else ``~/.alignbot``; created when missing."""
     raw = value if value is not None and str(value).strip() else None
     if raw is None:
-        raw = os.environ.get(HOME_ENV, "").strip() or DEFAULT_HOME
+        env = os.environ.get(HOME_ENV)
+        if env is not None and not env.strip():
+            raise InputError(
+                f"{HOME_ENV} is empty: set it to a folder, or unset it for {DEFAULT_HOME}"
+            )
+        raw = (env or "").strip() or DEFAULT_HOME
     home = Path(raw).expanduser()
     if home.exists() and not home.is_dir():
         raise InputError(

@@ -42,7 +42,9 @@ def image_suffix(data: bytes, label: str = "the data") -> str:
             image_format = image.format or ""
             image.verify()
     except Exception as exc:  # Pillow raises many types (OSError, SyntaxError, ValueError ...)
-        raise InputError(f"{label} is not a readable image ({exc}): give a PNG or JPEG") from exc
+        raise InputError(
+            f"{label} is not a readable image ({exc}): give a PNG, JPEG, WebP or GIF"
+        ) from exc
     return _SUFFIXES.get(image_format, "." + image_format.lower() if image_format else ".img")
 
 

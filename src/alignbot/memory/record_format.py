@@ -13,13 +13,14 @@ import hashlib
 import json
 import re
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
 from alignbot.domain.program import actions_from_json, parse_program
 from alignbot.errors import InputError
+from alignbot.inputs import LIMITS, Limits, parse_json, regular_file
 from alignbot.types import Action, Scene, SceneObject, utc_now
 
 ALIASES: dict[str, tuple[str, ...]] = {
@@ -67,41 +68,66 @@ def normalise_key(key: str) -> str:
     return re.sub(r"[\s_\-]+", "_", str(key).strip().lower()).strip("_")
 
 
+def _import_limits() -> Limits:
+    return replace(LIMITS, max_json_bytes=LIMITS.max_import_bytes)
+
+
 def _read_json(path: Path) -> tuple[list[Any], list[int] | None]:
-    """The records of one file and, for JSON lines, their line numbers."""
+    """The records of one file and, for JSON lines, their line numbers; within the import
+    limits of ``alignbot.inputs`` (size, nesting, numbers, record count)."""
+    regular_file(path, "record file")
+    size = path.stat().st_size
+    if size > LIMITS.max_import_bytes:
+        raise InputError(
+            f"record file {path} is {size // 1024} KB; the limit is "
+            f"{LIMITS.max_import_bytes // 1024} KB: split it into smaller files"
+        )
     try:
         text = path.read_text(encoding="utf-8-sig")
     except (OSError, UnicodeDecodeError) as exc:
         raise InputError(f"cannot read the record file {path} ({exc})") from exc
     if not text.strip():
-        return [], None
+        raise InputError(f"record file {path} is empty: give records (JSON objects)")
     try:
-        data = json.loads(text)
-    except json.JSONDecodeError as whole_error:
-        return _read_json_lines(path, text, whole_error)
+        data = parse_json(text, str(path), _import_limits())
+    except InputError as whole_error:
+        if "bad JSON" not in str(whole_error):
+            raise
+        records, lines = _read_json_lines(path, text, whole_error)
+        return _bounded(path, records), lines
     if isinstance(data, dict):
-        records = data.get("records")
-        return (records if isinstance(records, list) else [data]), None
+        inner = data.get("records")
+        return _bounded(path, inner if isinstance(inner, list) else [data]), None
     if isinstance(data, list):
-        return data, None
+        return _bounded(path, data), None
     raise InputError(f"{path} holds a JSON {type(data).__name__}: give records (objects) or a list")
 
 
-def _read_json_lines(
-    path: Path, text: str, whole_error: json.JSONDecodeError
-) -> tuple[list[Any], list[int]]:
+def _bounded(path: Path, records: list[Any]) -> list[Any]:
+    if not records:
+        raise InputError(f"record file {path} holds no records")
+    if len(records) > LIMITS.max_import_records:
+        raise InputError(
+            f"record file {path} holds {len(records)} records; the limit is "
+            f"{LIMITS.max_import_records} a file: split it"
+        )
+    return records
+
+
+def _read_json_lines(path: Path, text: str, whole_error: InputError) -> tuple[list[Any], list[int]]:
     """JSON lines; when not even the first line parses, the file was meant as one JSON text."""
     records, lines = [], []
     for number, line in enumerate(text.splitlines(), start=1):
         if not line.strip():
             continue
         try:
-            records.append(json.loads(line))
-        except json.JSONDecodeError as exc:
+            records.append(parse_json(line, "the line", _import_limits()))
+        except InputError as exc:
             if not records:
-                where = f"{whole_error.msg} at line {whole_error.lineno} col {whole_error.colno}"
-                raise InputError(f"{path} is not valid JSON ({where})") from exc
-            raise InputError(f"{path} line {number}: not valid JSON ({exc.msg})") from exc
+                detail = str(whole_error).split(": ", 1)[-1]
+                raise InputError(f"{path} is not valid JSON ({detail})") from exc
+            detail = str(exc).removeprefix("the line: ")
+            raise InputError(f"{path} line {number}: not valid JSON ({detail})") from exc
         lines.append(number)
     return records, lines
 

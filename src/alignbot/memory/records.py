@@ -27,6 +27,7 @@ from pathlib import Path
 from typing import Any
 
 from alignbot.errors import AlignbotError, InputError
+from alignbot.inputs import LIMITS, clean_name, clean_text
 from alignbot.memory import codec
 from alignbot.memory.record_format import (
     RawRecord,
@@ -145,16 +146,27 @@ def parse_record(raw: RawRecord) -> _Record:
     failure_text = known.get("failure", "")
     if isinstance(failure_text, list) and all(isinstance(line, str) for line in failure_text):
         failure_text = "\n".join(failure_text)
+    if not isinstance(known["user"], str):
+        raise ValueError(f"the user name must be text, not {type(known['user']).__name__}")
+    try:  # the same names and text limits as `remind` and `plan` (alignbot.inputs)
+        user = clean_name(known["user"], "the user name")
+        goal = clean_text(field_text(known["goal"], "goal"), "the goal", LIMITS.max_task_chars)
+        instructions = [
+            clean_text(text, "a user instruction", LIMITS.max_reminder_chars)
+            for text in field_texts(known.get("instructions", []))
+        ]
+    except InputError as error:
+        raise ValueError(str(error)) from None
     record = _Record(
         digest=record_hash(known, other),
-        user=field_text(known["user"], "user"),
-        goal=field_text(known["goal"], "goal"),
+        user=user,
+        goal=goal,
         time=parse_time(known.get("time"), warnings),
         scene=build_scene(known, image_text),
         image_file=image_file,
         failure_text=failure_text if isinstance(failure_text, str) else codec.dumps(failure_text),
         failure=failure,
-        instructions=field_texts(known.get("instructions", [])),
+        instructions=list(dict.fromkeys(instructions)),
         final=final,
         warnings=warnings,
     )
@@ -285,9 +297,15 @@ def _note(report: ImportReport, raw: RawRecord, reasons: list[str], *, error: bo
 def import_records(
     store: Store, path: str | Path, interpret: Interpret | None = None
 ) -> ImportReport:
-    """Import a record file (or a folder of them); bad records are reported, not fatal."""
+    """Import a record file (or a folder of them); bad records are reported, not fatal.
+
+    Every record is read and interpreted first; then all the good ones are written in one
+    transaction, so a kill during an import leaves none of the file (run it again), and a
+    second import of the same file adds nothing.
+    """
     path = Path(path).expanduser()
     report = ImportReport(source=str(path))
+    ready: list[tuple[RawRecord, _Record, list[tuple[str, Interpretation]]]] = []
     for raw in list(read_records(path)):
         report.records += 1
         try:
@@ -296,20 +314,24 @@ def import_records(
                 report.duplicates += 1
                 continue
             _check_image(store, record)
-            produced = _store_record(
-                store, record, _interpretations(record, interpret), str(raw.source)
-            )
+            ready.append((raw, record, _interpretations(record, interpret)))
         except (ValueError, InputError) as exc:
             _note(report, raw, [str(exc)], error=True)
-            continue
-        if produced is None:
-            report.duplicates += 1
-            continue
-        _note(report, raw, record.warnings, error=False)
-        report.dialogue_ids.append(produced["dialogue"])
-        report.reminder_ids += produced["reminders"]
-        report.case_ids += [produced["case"]] if produced["case"] else []
-        report.corrections += "correction" in record.kind
-        report.finals += "final" in record.kind
+    with store.transaction():  # all the good records of the file, or none of them
+        for raw, record, found in ready:
+            try:
+                produced = _store_record(store, record, found, str(raw.source))
+            except (ValueError, InputError) as exc:
+                _note(report, raw, [str(exc)], error=True)
+                continue
+            if produced is None:
+                report.duplicates += 1
+                continue
+            _note(report, raw, record.warnings, error=False)
+            report.dialogue_ids.append(produced["dialogue"])
+            report.reminder_ids += produced["reminders"]
+            report.case_ids += [produced["case"]] if produced["case"] else []
+            report.corrections += "correction" in record.kind
+            report.finals += "final" in record.kind
     log.info("imported %d of %d records from %s", report.imported, report.records, path)
     return report

@@ -23,6 +23,7 @@ from types import TracebackType
 from typing import Any, Self, cast
 
 from alignbot.errors import AlignbotError, InputError
+from alignbot.inputs import clean_name
 from alignbot.memory import codec
 from alignbot.memory.codec import Member, new_id
 from alignbot.memory.home import make_private, resolve_home
@@ -45,10 +46,10 @@ _HOUSEHOLD = (
 
 
 def _user_name(name: str) -> str:
-    cleaned = (name or "").strip()
-    if not cleaned:
+    """A member name through the one input path: one line, no escapes, within the limit."""
+    if not (name or "").strip():
         raise InputError("the user name is empty: pass --user NAME")
-    return cleaned
+    return clean_name(name, "the user name")
 
 
 @contextmanager

@@ -7,10 +7,11 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from pydantic import BaseModel, ConfigDict, ValidationError
+from pydantic import BaseModel, ConfigDict, StrictBool, ValidationError
 
 from alignbot.domain.vocabulary import ACTIONS
 from alignbot.errors import InputError
+from alignbot.inputs import LIMITS, clean_text
 from alignbot.memory.store import Member
 from alignbot.types import Case, Constraint, Reminder, ReminderKind, Scene
 from alignbot.web.access import Forbidden, editable_reminder, own_dialogue
@@ -32,8 +33,10 @@ REQUIRED_FIELDS: dict[str, tuple[str, ...]] = {
 }
 
 
-MAX_TASK = 500
-MAX_FEEDBACK = 2000
+MAX_TASK = LIMITS.max_task_chars  # the CLI's limits, exactly (alignbot.inputs)
+MAX_FEEDBACK = LIMITS.max_reminder_chars
+# the text limits of each editable reminder field
+EDIT_LIMITS = {"text": MAX_FEEDBACK, "cue": MAX_FEEDBACK, "task": MAX_TASK}
 
 
 def _limit(text: str, most: int, what: str) -> str:
@@ -94,9 +97,9 @@ class ReminderEdit(BaseModel):
     cue: str | None = None
     constraint: Constraint | None = None
     task: str | None = None
-    shared: bool | None = None
+    shared: StrictBool | None = None  # true or false: "yes" is not taken for true
     # an annotator confirms that a reminder calling a known hazard safe is right
-    confirm_relabel: bool | None = None
+    confirm_relabel: StrictBool | None = None
 
 
 def constraint_from_fields(fields: dict[str, str]) -> Constraint | None:
@@ -139,6 +142,8 @@ def edit_reminder(b: Backend, member: Member, reminder_id: str, edit: ReminderEd
             raise Forbidden(f"only {reminder.user} can share or unshare their reminder")
         if name in ("kind", "shared") and value is None:
             continue
+        if name in EDIT_LIMITS and isinstance(value, str) and value.strip():
+            value = clean_text(value, f"the reminder's {name}", EDIT_LIMITS[name])
         changes[name] = value.strip() if isinstance(value, str) else value
     if changes.get("task") == "":
         changes["task"] = None

@@ -5,6 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
+from alignbot.inputs import IMAGE_FORMATS, LIMITS
+
 if TYPE_CHECKING:
     from alignbot.dialogue.session import AssistantConfig
 
@@ -16,9 +18,9 @@ class WebConfig:
     # None: the CLI's defaults (memory cues, symbolic planner, offline interpreter)
     assistant: AssistantConfig | None = None
     max_upload_bytes: int = 5 * MIB
-    image_formats: tuple[str, ...] = ("PNG", "JPEG", "WEBP", "GIF")
-    max_image_pixels: int = 40_000_000  # refuse decompression bombs before decoding
-    max_scene_bytes: int = 1 * MIB
+    image_formats: tuple[str, ...] = IMAGE_FORMATS  # the CLI's (alignbot.inputs)
+    max_image_pixels: int = LIMITS.max_image_pixels  # the CLI's: refuse bombs before decoding
+    max_scene_bytes: int = LIMITS.max_json_bytes  # a scene file's limit
     workers: int = 3  # threads doing light store work (pages, history), each with a connection
     plan_workers: int = 3  # threads planning (plan, feedback, approve), apart from the light ones
     plans_per_member: int = 1  # planning requests in flight per member; more: 429 Retry-After
