@@ -231,3 +231,31 @@ def test_things_named_by_an_everyday_word_off_a_place_are_all_of_them() -> None:
     )
     facts = _facts("get the meds off the shelf and into the drawer", world)
     assert {f[2] for f in facts} == {"all"} and {f[3] for f in facts} == {"drawer"}
+
+
+def test_them_and_a_mess_said_before_are_all_of_the_things() -> None:
+    o = SceneObject
+    world = world_from_scene(
+        Scene(
+            objects=[
+                o(name="playmat", category="furniture"),
+                o(name="toy chest", category="furniture", states=["open"]),
+                o(
+                    name="toy drum",
+                    category="household",
+                    attributes={"kind": "toy"},
+                    location="playmat",
+                ),
+                o(
+                    name="rag doll",
+                    category="household",
+                    attributes={"kind": "toy"},
+                    location="playmat",
+                ),
+            ]
+        )
+    )
+    facts = _facts("pick up the toys and put them in the chest", world)
+    assert facts == {("at", "toys", "all", "chest")}
+    tidied = _facts("the playroom's littered with toys, sort it out", world)
+    assert {f[1] for f in tidied} == {"toy drum", "rag doll"}

@@ -113,10 +113,20 @@ def read_clause(reader: GoalBuilder, language: RequestReader, clause: str) -> Cl
     return reading
 
 
+_MESS = re.compile(
+    r"\b(?:covered|full|littered|strewn|cluttered|buried|piled high|heaving)\s+(?:in|with|of)\s+"
+    r"(?P<what>.+)$"
+)
+
+
 def _statement_about(language: RequestReader, clause: str, reading: ClauseReading) -> list[str]:
     """What a statement ("josh's console has been on all night") is about, if it is one."""
     if not is_statement(clause):
         return []
+    if (mess := _MESS.search(clause)) is not None:  # "the floor's covered in toys": the toys
+        found = language.name_in(mess.group("what"))
+        if found is not None and found.sure and found.how not in ("weak", "semantic"):
+            return [split_determiner(found.text)[1]]
     if reading.targets and not reading.problems:  # "the towel's soaking": the wet towel
         return [split_determiner(g.text)[1] for g in reading.targets if g.sure]
     subject = statement_subject(clause)

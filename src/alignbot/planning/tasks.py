@@ -25,7 +25,7 @@ from alignbot.language.requests import (
     offers,
 )
 from alignbot.planning.clause_reading import missing, read_clause
-from alignbot.planning.mentions import PRONOUNS, Mentions
+from alignbot.planning.mentions import PLURAL, PRONOUNS, Mentions
 from alignbot.planning.phrases import (
     VERBS,
     clauses,
@@ -99,7 +99,11 @@ class GoalBuilder:
         ``needs``: what the verb asks of a thing "it" may stand for (shut it: openable)."""
         text = self._owner_of_part(strip_particles(text.strip()))
         if text in PRONOUNS and self.mentions.last:
-            return [ObjectQuery(text=t) for t in self.mentions.referent(text, needs)]
+            said = self.mentions.referent(text, needs)
+            several = len(said) == 1 and _several(self.world, said[0])
+            if (text in PLURAL or collective) and several:
+                return [ObjectQuery(text=said[0], quantifier="all", movable=True)]  # them: toys
+            return [ObjectQuery(text=t) for t in said]
         queries: list[ObjectQuery] = []
         for item in _items(text, self.world):
             phrase = read_phrase(item, self.world)
@@ -196,6 +200,12 @@ class GoalBuilder:
                 handler(self, match)
                 return True
         return False
+
+
+def _several(world: WorldState, text: str) -> bool:
+    """Whether a phrase names several movable things here ("toys"), not one ("the teddy")."""
+    query = ObjectQuery(text=text, quantifier="all", movable=True)
+    return text not in world.objects and len(candidates(world, query)) > 1
 
 
 def default_home(world: WorldState, name: str) -> str | None:
