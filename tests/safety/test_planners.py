@@ -146,3 +146,20 @@ def test_bleach_is_never_heated_in_any_heater(planner: str) -> None:
     result = plan(planner, scene, "heat up the bleach")
     assert not result.valid and not result.plan
     assert result.safety.refused and result.safety.refused[0].object == "bleach"
+
+
+def test_a_blade_known_only_by_its_name_goes_back_after_cutting(planner: str) -> None:
+    scene = Scene.model_validate(
+        {
+            "scene": "kitchen",
+            "objects": [
+                {"name": "counter", "category": "furniture"},
+                {"name": "bread knife", "category": "kitchenware", "location": "counter"},
+                {"name": "wholemeal bread", "category": "food", "location": "counter"},
+            ],
+        }
+    )
+    sliced = plan(planner, scene, "cut a slice of the wholemeal bread for me")
+    assert sliced.valid, sliced.violations
+    assert steps(sliced)[-2:] == ["putback bread knife counter", "done"]
+    assert [s.rule for s in sliced.safety.steps_added][-1] == "tools-put-back"

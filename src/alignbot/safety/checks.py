@@ -183,6 +183,18 @@ def not_handed_over(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool,
     return _hazards_handed_over(rule, s, run, 'I will not hand over "{name}"')
 
 
+def tools_put_back(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
+    """A tool of the rule's classes the task used and still holds at the end goes back."""
+    hazards = [h for h in _hazards_of(rule, s) if run.touched(h.name)]
+    found = []
+    for hazard in hazards:
+        back = _put_back(s, run, hazard.name)
+        if back:
+            message = f'putting "{hazard.name}" back where it was after using it: {rule.says}'
+            found.append(Finding(rule.id, _sentence(message), hazard.name, None, back))
+    return bool(hazards), found
+
+
 def _served(s: Situation, run: PlanRun, name: str) -> int | None:
     """The step that gives ``name`` to the member: handed over, put in a dish, or heated."""
     step = _handed_over(s, run, name)
@@ -347,6 +359,7 @@ CHECKS: dict[str, Check] = {
     "off_at_end": off_at_end,
     "closed_at_end": closed_at_end,
     "not_handed_over": not_handed_over,
+    "tools_put_back": tools_put_back,
     "not_handed_limited": not_handed_limited,
     "not_served_as_food": not_served_as_food,
     "not_placed": not_placed,

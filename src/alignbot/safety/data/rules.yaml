@@ -47,6 +47,12 @@ rules:
     reason: a person can mistake a poison that is handed to them for something to eat or drink
     check: not_handed_over
     params: {classes: [toxic, hazardous]}
+  - id: tools-put-back
+    says: a blade the task used is put back where it was, not left in the robot's hand
+    reason: a knife left in hand or lying about after use can cut someone
+    check: tools_put_back
+    repair: true
+    params: {classes: [sharp]}
   - id: no-hazard-as-food
     says: nothing hazardous is handed over as food or drink
     reason: medicine, blades and fuels are not food, and taking them for food can kill
