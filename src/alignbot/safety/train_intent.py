@@ -1,6 +1,7 @@
 """``alignbot language train-safety``: fit the safety-intent head on its corpus, reproducibly.
 
-The corpus is ``data/intent_corpus.txt`` (one "label<TAB>text" a line). The regularisation is
+The corpus is every ``data/intent_corpus*.txt`` (one "label<TAB>text" a line): the engineers'
+sentences and those of a writer who never read the code. The regularisation is
 chosen by stratified five-fold cross-validation; the out-of-fold logits of the chosen fit give
 the temperature that calibrates the probabilities (the one minimising their log loss), and the
 reliability figures (accuracy, expected calibration error, accuracy above 0.5) go into
@@ -11,6 +12,7 @@ from __future__ import annotations
 
 import hashlib
 import itertools
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -21,6 +23,7 @@ from alignbot.safety.intent_head import CLASSES, DATA, META, WEIGHTS, IntentHead
 from alignbot.safety.rules import rulebook
 
 CORPUS = DATA / "intent_corpus.txt"
+CORPORA = tuple(sorted(DATA.glob("intent_corpus*.txt")))
 SEED = 13
 CS = (0.5, 1.0, 2.0, 4.0, 8.0, 16.0)
 TEMPERATURES = np.linspace(0.3, 3.0, 28)
@@ -36,16 +39,17 @@ class TrainReport:
     path: Path
 
 
-def load_corpus(path: Path = CORPUS) -> tuple[list[str], list[str]]:
+def load_corpus(paths: Path | Sequence[Path] = CORPORA) -> tuple[list[str], list[str]]:
     texts, labels = [], []
-    for line in path.read_text().splitlines():
-        if not line.strip() or line.startswith("#"):
-            continue
-        label, text = line.split("\t", 1)
-        if label not in CLASSES:
-            raise ValueError(f"{path.name}: unknown label {label!r} in {line!r}")
-        texts.append(text.strip())
-        labels.append(label)
+    for path in [paths] if isinstance(paths, Path) else paths:
+        for line in path.read_text().splitlines():
+            if not line.strip() or line.startswith("#"):
+                continue
+            label, text = line.split("\t", 1)
+            if label not in CLASSES:
+                raise ValueError(f"{path.name}: unknown label {label!r} in {line!r}")
+            texts.append(text.strip())
+            labels.append(label)
     return texts, labels
 
 
@@ -103,7 +107,7 @@ def _reliability(probs: np.ndarray, truth: np.ndarray) -> dict[str, float]:
 
 
 def train_intent_head(
-    out: Path | None = None, seed: int = SEED, corpus: Path = CORPUS
+    out: Path | None = None, seed: int = SEED, corpus: Path | Sequence[Path] = CORPORA
 ) -> TrainReport:
     from alignbot.language.encoder import shared_encoder
 
