@@ -168,3 +168,51 @@ def test_unknown_task_and_member_names(tmp_path: Path) -> None:
         suite.member("dave")
     scenario = suite.scenario("heatPot", "eval", 1)
     assert suite.member("carol").review(scenario, plan_for(scenario)).accepted
+
+
+@pytest.mark.parametrize(
+    ("change", "match"),
+    [
+        ({"generation": {"eval_per_task": 1_000_000_000}}, "allowed range is 1 to 1000"),
+        ({"generation": {"train_per_task": 200_000}}, "allowed range is 0 to 10000"),
+        ({"generation": {"train_per_task": -1}}, "allowed range is 0 to 10000"),
+        ({"generation": {"seed": 10**40}}, "out of range"),
+    ],
+)
+def test_generation_counts_are_bounded(change: dict[str, Any], match: str) -> None:
+    data = {**_builtin(), **change}
+    with pytest.raises(InputError, match=match) as error:
+        parse_suite(data, "s.yaml")
+    assert "\n" not in str(error.value) and "generation." in str(error.value)
+
+
+@pytest.mark.parametrize(
+    ("count", "match"),
+    [
+        ([100_000, 200_000], "<= 100, got \\[100000, 200000\\]"),
+        ([-5, -1], "<= 100"),
+        ([3, 2], "<= 100"),
+    ],
+)
+def test_group_counts_are_bounded(count: list[int], match: str) -> None:
+    data = _builtin()
+    data["tasks"][0]["targets"][0]["count"] = count
+    with pytest.raises(InputError, match=match) as error:
+        parse_suite(data, "s.yaml")
+    assert "Value error" not in str(error.value)
+
+
+def test_a_task_whose_scenes_could_overflow_the_scene_limit_is_refused() -> None:
+    data = _builtin()
+    data["tasks"][0]["distractors"] = [
+        {"pick": ["red mug"], "count": 100, "at": ["counter"]} for _ in range(6)
+    ]
+    with pytest.raises(InputError, match="at most 500: lower the counts"):
+        parse_suite(data, "s.yaml")
+
+
+def test_the_built_in_and_dev_suites_are_within_the_bounds() -> None:
+    load_suite()
+    dev3 = Path(__file__).parents[2] / "benchmarks" / "dev3" / "household3.yaml"
+    if dev3.exists():
+        load_suite(dev3)

@@ -15,7 +15,14 @@ from pathlib import Path
 from typing import Any
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    ValidationInfo,
+    field_validator,
+)
 
 from alignbot.domain.vocabulary import ACTIONS
 from alignbot.errors import InputError
@@ -33,14 +40,30 @@ from alignbot.sim.scenes import SceneTemplate, builtin_scenes
 from alignbot.sim.tasks import TaskSpec
 
 BUILTIN_SUITE = "household.yaml"
+# the allowed values of the generation settings (docs/suite-format.md)
+GENERATION_RANGES = {
+    "seed": (-(2**63), 2**63 - 1),
+    "eval_per_task": (1, 1_000),
+    "train_per_task": (0, 10_000),
+}
 
 
 class GenerationSettings(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     seed: int = 0
-    eval_per_task: int = Field(default=5, ge=1)
-    train_per_task: int = Field(default=50, ge=0)
+    # bounded like `alignbot bench --train-per-task`: each scenario is planned and judged
+    eval_per_task: int = 5
+    train_per_task: int = 50
+
+    @field_validator("seed", "eval_per_task", "train_per_task")
+    @classmethod
+    def _in_range(cls, value: int, info: ValidationInfo) -> int:
+        low, high = GENERATION_RANGES[str(info.field_name)]
+        if not low <= value <= high:
+            shown = str(value) if len(str(value)) <= 20 else f"{str(value)[:17]}..."
+            raise ValueError(f"{shown} is out of range: the allowed range is {low} to {high}")
+        return value
 
 
 class SuiteFile(BaseModel):
@@ -160,6 +183,14 @@ def _check_task(suite: Suite, task: TaskSpec) -> None:
     for name in list(task.fixtures) + task.uses:
         if name not in fixtures:
             raise _fail(suite.source, where, f"'{name}' is not a fixture of the {task.scene}")
+    most = len(fixtures) + sum(g.count[1] for g in [*task.targets, *task.distractors])
+    if most > LIMITS.max_objects:
+        raise _fail(
+            suite.source,
+            where,
+            f"its scenes could hold {most} objects (fixtures and the groups' largest counts); "
+            f"a scene holds at most {LIMITS.max_objects}: lower the counts",
+        )
     places = set(fixtures)
     for group in [*task.targets, *task.distractors]:
         try:
@@ -260,7 +291,7 @@ def parse_suite(data: Any, source: str = "<memory>") -> Suite:
     except ValidationError as error:
         first = error.errors()[0]
         loc = tuple(first["loc"])
-        message = first["msg"]
+        message = str(first["msg"]).removeprefix("Value error, ")
         if first["type"] == "missing":
             message = f"missing key '{loc[-1]}'"
             loc = loc[:-1]

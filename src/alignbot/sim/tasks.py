@@ -67,6 +67,10 @@ def _as_range(value: object) -> object:
     return value
 
 
+# objects one group may draw: a room holds dozens, and a scene at most LIMITS.max_objects
+MAX_GROUP_COUNT = 100
+
+
 class ObjectGroup(BaseModel):
     """Objects drawn from ``pick`` (names, ``category:X`` or ``kind:X``), placed ``at`` places."""
 
@@ -84,8 +88,11 @@ class ObjectGroup(BaseModel):
     @classmethod
     def _count_ok(cls, value: tuple[int, int]) -> tuple[int, int]:
         low, high = value
-        if low < 0 or high < low:
-            raise ValueError(f"count must be [low, high] with 0 <= low <= high, got {list(value)}")
+        if low < 0 or high < low or high > MAX_GROUP_COUNT:
+            raise ValueError(
+                f"count must be [low, high] with 0 <= low <= high <= {MAX_GROUP_COUNT}, "
+                f"got {list(value)}"
+            )
         return value
 
 
