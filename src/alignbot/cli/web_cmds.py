@@ -203,6 +203,7 @@ def serve(
         assistant=_assistant_config(cues, planner, interpreter, scope, options),
         max_upload_bytes=int(max_upload_mb * MIB),
         secure_cookies=secure_cookies,
+        warm_up=True,  # the models load before the first request, not during it
     )
     app = create_app(ctx.obj.home, config)
     if not _is_loopback(host) and secure_cookies is not True:

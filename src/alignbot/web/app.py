@@ -17,6 +17,7 @@ from fastapi import FastAPI, Request
 from fastapi.responses import JSONResponse, RedirectResponse, Response
 from fastapi.staticfiles import StaticFiles
 from fastapi.templating import Jinja2Templates
+from starlette.concurrency import run_in_threadpool
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from alignbot import __version__
@@ -113,6 +114,8 @@ def create_app(home: str | Path | None = None, config: WebConfig | None = None) 
 
     @asynccontextmanager
     async def lifespan(_: FastAPI) -> AsyncIterator[None]:
+        if config.warm_up:  # before the server takes requests: the first one pays nothing
+            await run_in_threadpool(services.warm_up)
         yield
         services.close()
 

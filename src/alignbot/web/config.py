@@ -30,6 +30,8 @@ class WebConfig:
     login_attempts: int = 5  # failures per member name within the window, then a pause
     login_window_s: float = 300.0
     history_limit: int = 50
+    # load the models at start-up, before taking requests (``alignbot serve`` does)
+    warm_up: bool = False
     extra: dict[str, object] = field(default_factory=dict)
 
     @property

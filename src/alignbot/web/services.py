@@ -128,6 +128,13 @@ class Services:
                 else:
                     self._in_flight.pop(member, None)
 
+    def warm_up(self) -> float:
+        """Load the models on a planning thread before the first request (``web/warmup.py``);
+        the seconds it took."""
+        from alignbot.web.warmup import warm_up
+
+        return self._planners.submit(self._run, warm_up).result()
+
     def call_sync(self, work: Callable[[Backend], T]) -> T:
         return self._executor.submit(self._run, work).result()
 
