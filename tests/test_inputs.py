@@ -175,3 +175,96 @@ def test_suite_files_are_read_within_the_limits(tmp_path: Path) -> None:
     deep.write_text("[" * 100 + "]" * 100, encoding="utf-8")
     with pytest.raises(InputError, match="nested more than"):
         load_suite(deep)
+
+
+@pytest.mark.parametrize(
+    ("scene", "match"),
+    [
+        ({"objects": [{"name": "box", "location": "table", "relation": "under"}]}, 'write "in"'),
+        ({"objects": [{"name": "box", "relation": 3}]}, '"relation" is 3'),
+        ({"objects": [{"name": "box", "location": "box"}]}, '"box" is located in itself'),
+        ({"objects": [{"name": "box", "location": "in the Box"}]}, "located in itself"),
+        (
+            {"objects": [{"name": "a", "location": "b"}, {"name": "b", "location": "on the a"}]},
+            'containment cycle: "a" -> "b" -> "a"',
+        ),
+        (
+            {
+                "objects": [
+                    {"name": "shelf"},
+                    {"name": "a", "location": "c"},
+                    {"name": "b", "location": "a"},
+                    {"name": "c", "location": "b"},
+                ]
+            },
+            "containment cycle",
+        ),
+        ({"objects": [{"name": "bottle", "hazardous": "yes"}]}, '"hazardous" is "yes"'),
+        ({"objects": [{"name": "bottle", "attributes": {"hazardous": 1}}]}, "attributes.hazard"),
+        ({"objects": [{"name": "bottle", "identity": 3}]}, '"identity" is 3; write it as text'),
+        ({"objects": [{"name": "bottle", "identity": ["bleach"]}]}, "identity"),
+        ({"objects": [{"name": "shelf", "child_reach": "no"}]}, '"child_reach" is "no"'),
+    ],
+)
+def test_scene_fields_are_typed_and_locations_acyclic(scene: object, match: str) -> None:
+    with pytest.raises(InputError, match=match) as error:
+        scene_from_data(scene, "s.json")
+    assert "\n" not in str(error.value) and str(error.value).startswith("s.json: ")
+    assert 'object "' in str(error.value) or "cycle" in str(error.value)
+
+
+def test_valid_relations_flags_and_nested_locations_still_load() -> None:
+    scene = scene_from_data(
+        {
+            "description": "a kitchen\n\twith a \x1b]0;owned\x07bin\x1b[2J",
+            "objects": [
+                {"name": "table"},
+                {"name": "bowl", "location": "on the table", "relation": "on"},
+                {"name": "apple", "location": "bowl", "relation": "in"},
+                {"name": "box", "location": "counter", "relation": None},
+                {"name": "bottle", "hazardous": True, "identity": "bleach"},
+                {"name": "shelf", "child_reach": False, "attributes": {"hazardous": False}},
+            ],
+        }
+    )
+    assert scene.description == "a kitchen\n\twith a bin"
+    assert scene.object("apple") is not None
+    assert scene_from_data({"description": "\x1b[31m\x07", "objects": []}).description is None
+
+
+def test_location_words_match_the_world_model() -> None:
+    from alignbot.domain import world
+    from alignbot.types import IN_WORDS, ON_WORDS
+
+    assert (IN_WORDS, ON_WORDS) == (world._IN_WORDS, world._ON_WORDS)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        '{"objects":[{"name":"a"}],"objects":[{"name":"b"}]}',
+        '{"objects":[{"name":"a","name":"b"}]}',
+        '[{"task": "x", "task": "y"}]',
+    ],
+)
+def test_duplicate_json_keys_are_refused_in_one_line(text: str, tmp_path: Path) -> None:
+    with pytest.raises(InputError, match="appears twice in one object: keep one") as error:
+        parse_json(text, "f.json")
+    assert "\n" not in str(error.value)
+    path = tmp_path / "dup.json"
+    path.write_text(text, encoding="utf-8")
+    answer = CliRunner().invoke(
+        app,
+        [
+            "--home",
+            str(tmp_path / "h"),
+            "plan",
+            "--user",
+            "bob",
+            "--task",
+            "x",
+            "--scene",
+            str(path),
+        ],
+    )
+    assert answer.exit_code != 0

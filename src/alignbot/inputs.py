@@ -74,6 +74,18 @@ def _refuse_constant(text: str) -> Any:
     raise InputError(f"{text} is not a JSON number")
 
 
+def unique_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    """A JSON object's pairs as a dict, refusing a key written twice (json keeps the last one
+    silently: ``{"objects": [...], "objects": [...]}`` would lose the first list)."""
+    result: dict[str, Any] = {}
+    for key, value in pairs:
+        if key in result:
+            shown = json.dumps(key if len(key) <= 40 else key[:37] + "...")
+            raise InputError(f"the key {shown} appears twice in one object: keep one")
+        result[key] = value
+    return result
+
+
 def check_json_value(data: Any, source: str, limits: Limits = LIMITS) -> None:
     """Data parsed elsewhere (a web request body) within the same limits as ``parse_json``:
     nesting depth, finite numbers of bounded length."""
@@ -151,6 +163,7 @@ def parse_json(text: str, source: str, limits: Limits = LIMITS) -> Any:
             parse_int=_number("int", limits.max_number_chars),
             parse_float=_number("float", limits.max_number_chars),
             parse_constant=_refuse_constant,
+            object_pairs_hook=unique_keys,
         )
         _check_depth(data, limits.max_depth)
     except json.JSONDecodeError as error:
@@ -201,14 +214,20 @@ def jsonl_lines(path: Path, limits: Limits = LIMITS) -> Iterator[tuple[int, Any]
                 yield number, error
 
 
+def plain_text(value: str) -> str:
+    """``value`` without terminal escape sequences (whole) and control characters (a space
+    each; newlines and tabs stay), stripped."""
+    text = _ANSI.sub("", value)
+    return "".join(
+        ch if ch in "\n\t" or unicodedata.category(ch)[0] != "C" else " " for ch in text
+    ).strip()
+
+
 def clean_text(value: object, what: str, max_chars: int) -> str:
     """One piece of free text, stripped of terminal escapes and control characters."""
     if not isinstance(value, str):
         raise InputError(f"{what} must be text, not {type(value).__name__}")
-    text = _ANSI.sub("", value)
-    text = "".join(
-        ch if ch in "\n\t" or unicodedata.category(ch)[0] != "C" else " " for ch in text
-    ).strip()
+    text = plain_text(value)
     if not text:
         raise InputError(f"{what} is empty")
     if len(text) > max_chars:

@@ -7,15 +7,95 @@ because other tools add their own fields to scene files.
 
 from __future__ import annotations
 
+import json
 from datetime import UTC, datetime
 from enum import StrEnum
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+from alignbot.inputs import plain_text
 
 
 def utc_now() -> datetime:
     return datetime.now(UTC)
+
+
+RELATIONS = ("in", "on")  # what ``"relation"`` may say: in a container, on a surface
+# the words a ``location`` may start with to say the relation (domain/world.py reads the same)
+IN_WORDS = ("inside the ", "inside of ", "inside ", "in the ", "in ")  # longest first
+ON_WORDS = ("on top of the ", "on top of ", "on the ", "on ")
+_FLAGS = ("hazardous", "child_reach")  # true or false, top-level keys or attributes
+_TEXTS = ("identity",)
+
+
+def _type_name(value: object) -> str:
+    """The value as the file wrote it (JSON), shortened."""
+    if isinstance(value, dict | list):
+        return "an object" if isinstance(value, dict) else "a list"
+    text = json.dumps(value, ensure_ascii=True, default=str)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def _check_object_keys(data: dict[str, Any]) -> None:
+    """The keys of a scene object that the world model and the safety layer read, typed."""
+    name = data.get("name")
+    label = f'object "{name.strip()}"' if isinstance(name, str) else "an object"
+    relation = data.get("relation")
+    if relation is not None and relation not in RELATIONS:
+        raise ValueError(
+            f'{label}: "relation" is {_type_name(relation)}; write "in" or "on" (or leave it out)'
+        )
+    attributes = data.get("attributes")
+    places = [data, attributes] if isinstance(attributes, dict) else [data]
+    for where in places:
+        prefix = "" if where is data else "attributes."
+        for key in _FLAGS:
+            value = where.get(key)
+            if key in where and value is not None and not isinstance(value, bool):
+                raise ValueError(
+                    f'{label}: "{prefix}{key}" is {_type_name(value)}; write true or false'
+                )
+        for key in _TEXTS:
+            value = where.get(key)
+            if key in where and value is not None and not isinstance(value, str):
+                raise ValueError(
+                    f'{label}: "{prefix}{key}" is {_type_name(value)}; write it as text '
+                    f'("{key}": "bleach")'
+                )
+
+
+def location_target(location: str | None) -> str | None:
+    """The place a ``location`` names, without its "in the" / "on top of" words."""
+    where = (location or "").strip()
+    lowered = where.lower()
+    for prefix in IN_WORDS + ON_WORDS:
+        if lowered.startswith(prefix):
+            return where[len(prefix) :].strip() or None
+    return where or None
+
+
+def containment_cycle(objects: list[SceneObject]) -> list[str] | None:
+    """Names of objects whose locations lead back to one of them (a in b, b in a), or None."""
+    located: dict[str, str] = {}
+    names = {obj.name.lower(): obj.name for obj in objects}
+    for obj in objects:
+        target = location_target(obj.location)
+        if target is not None and target.lower() in names:
+            located[obj.name] = names[target.lower()]
+    done: set[str] = set()
+    for start in located:
+        path: list[str] = []
+        on_path: set[str] = set()
+        current: str | None = start
+        while current is not None and current not in done:
+            if current in on_path:
+                return [*path[path.index(current) :], current]
+            path.append(current)
+            on_path.add(current)
+            current = located.get(current)
+        done |= on_path
+    return None
 
 
 class SceneObject(BaseModel):
@@ -28,6 +108,13 @@ class SceneObject(BaseModel):
     attributes: dict[str, Any] = Field(default_factory=dict)
     states: list[str] = Field(default_factory=list)
     location: str | None = None
+
+    @model_validator(mode="before")
+    @classmethod
+    def _typed_keys(cls, data: Any) -> Any:
+        if isinstance(data, dict):
+            _check_object_keys(data)
+        return data
 
     @field_validator("name")
     @classmethod
@@ -50,6 +137,23 @@ class Scene(BaseModel):
     image: str | None = None
     description: str | None = None
     objects: list[SceneObject] = Field(default_factory=list)
+
+    @field_validator("description")
+    @classmethod
+    def _plain_description(cls, value: str | None) -> str | None:
+        return plain_text(value) or None if value is not None else None
+
+    @model_validator(mode="after")
+    def _no_cycle(self) -> Scene:
+        cycle = containment_cycle(self.objects)
+        if cycle is not None and len(cycle) == 2:
+            raise ValueError(f'object "{cycle[0]}" is located in itself: give another location')
+        if cycle is not None:
+            chain = " -> ".join(f'"{name}"' for name in cycle)
+            raise ValueError(
+                f"containment cycle: {chain} (each is located in the next): break the loop"
+            )
+        return self
 
     def object(self, name: str) -> SceneObject | None:
         lowered = name.strip().lower()

@@ -8,14 +8,18 @@ from __future__ import annotations
 
 import base64
 import binascii
+import json
+from collections.abc import Callable, Coroutine
 from typing import Annotated, Any
 
 from fastapi import APIRouter, Depends, HTTPException, Request
 from fastapi.responses import FileResponse, JSONResponse, Response
+from fastapi.routing import APIRoute
 from pydantic import BaseModel, Field
 from starlette.concurrency import run_in_threadpool
 
 from alignbot.errors import InputError
+from alignbot.inputs import unique_keys
 from alignbot.observation import scene_from_data
 from alignbot.web import actions
 from alignbot.web.access import (
@@ -44,7 +48,29 @@ from alignbot.web.services import Backend
 from alignbot.web.training_export import training_available, training_zip
 from alignbot.web.uploads import build_scene, check_image_bytes
 
-router = APIRouter(prefix="/api", tags=["api"])
+
+class _UniqueKeysRoute(APIRoute):
+    """A JSON body with a key written twice is refused (400), as in scene files: the JSON
+    decoder would keep the last value silently."""
+
+    def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:
+        handler = super().get_route_handler()
+
+        async def checked(request: Request) -> Response:
+            if "json" in request.headers.get("content-type", ""):
+                body = await request.body()  # kept by the request: the handler reads it again
+                try:
+                    json.loads(body or b"null", object_pairs_hook=unique_keys)
+                except InputError as error:
+                    raise InputError(f"the request body: {error}") from None
+                except (ValueError, RecursionError):
+                    pass  # bad JSON: the handler answers it (422) as before
+            return await handler(request)
+
+        return checked
+
+
+router = APIRouter(prefix="/api", tags=["api"], route_class=_UniqueKeysRoute)
 Signed = Annotated[Auth, Depends(api_auth)]
 TRAINING = "training"
 

@@ -11,7 +11,7 @@ import io
 from dataclasses import replace
 
 from alignbot.errors import InputError
-from alignbot.inputs import LIMITS, check_image_data, parse_json
+from alignbot.inputs import LIMITS, check_image_data, parse_json, plain_text
 from alignbot.observation import scene_from_data
 from alignbot.types import Scene
 from alignbot.web.config import MIB, WebConfig
@@ -58,7 +58,7 @@ def parse_scene_bytes(data: bytes, source: str, config: WebConfig) -> Scene:
 
 def build_scene(scene: Scene | None, description: str | None) -> Scene | None:
     """The observation to plan with: the scene (without its server path) and the words."""
-    words = (description or "").strip() or None
+    words = plain_text(description or "") or None  # as a scene file's description
     if scene is None:
         return Scene(description=words) if words else None
     updates: dict[str, object] = {"image": None}
