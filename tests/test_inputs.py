@@ -268,3 +268,12 @@ def test_duplicate_json_keys_are_refused_in_one_line(text: str, tmp_path: Path) 
         ],
     )
     assert answer.exit_code != 0
+
+
+def test_every_state_of_the_simulated_scenes_is_a_known_one() -> None:
+    from alignbot.observation import KNOWN_STATES
+    from alignbot.sim import load_suite
+
+    suite = load_suite()
+    states = {s for sc in suite.scenarios("eval") for o in sc.scene.objects for s in o.states}
+    assert states and states <= set(KNOWN_STATES)  # a scene the simulator wrote reads back

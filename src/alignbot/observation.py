@@ -36,11 +36,14 @@ KNOWN_STATES = (
     "brewed",
     "filled",
     "held",
+    "clean",  # descriptive: the simulator's scenes carry them (and draw dirty spots)
+    "dirty",
 )
 _SPELLINGS = {"switched_on": "switched on", "switched_off": "switched off"}
 _CONTRADICTIONS = (
     ({"open"}, {"closed"}),
     ({"on", "switched on"}, {"off", "switched off"}),
+    ({"clean"}, {"dirty"}),
 )
 
 
