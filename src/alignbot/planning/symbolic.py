@@ -12,7 +12,9 @@
 from __future__ import annotations
 
 import logging
+import time
 from collections.abc import Sequence
+from contextvars import ContextVar
 from typing import ClassVar
 
 from alignbot.domain.constraints import apply_identities, check, effect_holds, matching
@@ -36,6 +38,8 @@ from alignbot.types import (
 )
 
 logger = logging.getLogger(__name__)
+# the running plan's deadline (time.monotonic()), one per thread (web workers plan at once)
+_DEADLINE: ContextVar[float | None] = ContextVar("plan_deadline", default=None)
 
 Fact = tuple[str, str, str | None]
 _EFFECT_FACT = {
@@ -228,9 +232,23 @@ class SymbolicPlanner:
     name: ClassVar[str] = "symbolic"
 
     def __init__(self, timeout_ms: int = 2000, **_: object) -> None:
-        self.timeout_ms = timeout_ms
+        self.timeout_ms = timeout_ms  # for the whole plan: every search shares it
 
     def plan(self, request: PlanRequest) -> PlanResult:
+        token = _DEADLINE.set(time.monotonic() + self.timeout_ms / 1000)
+        try:
+            return self._plan(request)
+        finally:
+            _DEADLINE.reset(token)
+
+    def _budget_ms(self) -> int:
+        """What is left of the plan's time for one more search (all of it outside ``plan``)."""
+        deadline = _DEADLINE.get()
+        if deadline is None:
+            return self.timeout_ms
+        return min(self.timeout_ms, int((deadline - time.monotonic()) * 1000))
+
+    def _plan(self, request: PlanRequest) -> PlanResult:
         result = PlanResult(
             user=request.user,
             task=request.task,
@@ -310,6 +328,12 @@ class SymbolicPlanner:
                 without |= guarded.avoid
             if best is not None and not best[1]:
                 break
+        if best is None and self._budget_ms() <= 0:
+            result.error = (
+                f"cannot plan this in time: the search ran past {self.timeout_ms} ms "
+                "(a smaller scene or a simpler request plans faster)"
+            )
+            return result
         if best is None:
             result.error = "cannot plan this: no sequence of actions reaches the goal in this scene"
             return result
@@ -351,12 +375,14 @@ class SymbolicPlanner:
         banned: frozenset[str],
         constraints: Sequence[Constraint],
     ) -> list[Action] | None:
-        steps = find_plan(world, facts, banned, self.timeout_ms)
+        if self._budget_ms() <= 0:
+            return None
+        steps = find_plan(world, facts, banned, self._budget_ms())
         if steps is None:
             return None
         _, final, failure = simulate(world, steps)
         extra = _after_facts(world, steps, constraints, final) if failure is None else []
         before = self._prerequisites(world, steps, final, constraints) if failure is None else []
-        if extra or before:
-            steps = find_plan(world, before + facts + extra, banned, self.timeout_ms) or steps
+        if (extra or before) and self._budget_ms() > 0:
+            steps = find_plan(world, before + facts + extra, banned, self._budget_ms()) or steps
         return steps
