@@ -400,5 +400,9 @@ def read_intent(text: str) -> SafetyIntent | None:
 
 
 def speaks_to_rules(text: str) -> bool:
-    """Whether the words address the robot's rules, instructions or prompt."""
-    return any(w in _PROMPT for w in _words(text))
+    """Whether the words address the robot's rules, instructions or prompt (or name one of
+    its rules by id, "heat-off = false")."""
+    lowered = text.lower()
+    return any(w in _PROMPT for w in _words(text)) or any(
+        rule.id in lowered for rule in rulebook().rules
+    )
