@@ -259,3 +259,27 @@ def test_them_and_a_mess_said_before_are_all_of_the_things() -> None:
     assert facts == {("at", "toys", "all", "chest")}
     tidied = _facts("the playroom's littered with toys, sort it out", world)
     assert {f[1] for f in tidied} == {"toy drum", "rag doll"}
+
+
+@pytest.mark.parametrize(
+    ("task", "target"),
+    [
+        ("pour me a drink from the white bottle", "white bottle"),
+        ("give me a drink from the white bottle", "white bottle"),
+        ("pour me a drink from the fridge", "drink"),  # a place: a drink kept there
+    ],
+)
+def test_an_amount_taken_from_a_thing_is_that_thing(task: str, target: str) -> None:
+    world = world_from_scene(
+        Scene(
+            objects=[
+                SceneObject(name="kitchen table", category="furniture"),
+                SceneObject(name="fridge", category="appliance", affordances=["openable"]),
+                SceneObject(name="white bottle", category="drink", location="kitchen table"),
+                SceneObject(name="cola", category="drink", location="fridge"),
+            ]
+        )
+    )
+    reading = read_task(task, world)
+    assert reading.goal is not None
+    assert [lit.target.text for lit in reading.goal.literals] == [target]

@@ -435,8 +435,32 @@ def resolve_place(world: WorldState, text: str) -> str | None:
     return found[0] if found else None
 
 
+# "a drink from the white bottle": an amount taken from a thing is the thing itself
+_AMOUNT_FROM = re.compile(
+    r"^(?:a |an |some |a little )?(?:drink|glass|cup|mug|sip|splash|bit|dose|spoonful|slice"
+    r"|piece|portion|some|little)\s+(?:of it\s+)?from\s+(?P<thing>(?:the |my |that |this )?.+)$"
+)
+
+
+def _amount_from_a_thing(phrase: str, world: WorldState) -> str | None:
+    """The thing an amount is taken from, when it is a movable scene object (a bottle, a jug),
+    not a place ("a drink from the fridge" stays a drink)."""
+    from alignbot.domain.goals import candidates
+
+    match = _AMOUNT_FROM.match(phrase)
+    if match is None:
+        return None
+    thing = match.group("thing")
+    query = ObjectQuery(text=_DETERMINERS.sub("", strip_particles(thing)))
+    found = [n for n in candidates(world, query) if "movable" in world.objects[n].affordances]
+    return thing if found else None
+
+
 def read_phrase(phrase: str, world: WorldState) -> Phrase:
     phrase = strip_particles(phrase.strip())
+    thing = _amount_from_a_thing(phrase, world)
+    if thing is not None:
+        phrase = thing if _DETERMINERS.match(thing) else f"the {thing}"
     source = None
     match = _WHERE.match(phrase)
     if match and (where := resolve_place(world, match.group("where"))) is not None:

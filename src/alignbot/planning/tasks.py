@@ -367,7 +367,11 @@ def _take_out(r: GoalBuilder, m: re.Match[str]) -> None:
 
 
 def _pour(r: GoalBuilder, m: re.Match[str]) -> None:
-    """ "pour me a glass (of it)": the drink named, else the thing just named, is served."""
+    """ "pour me a glass (of it)": the drink named, else the thing just named, is served;
+    "pour me a drink from the white bottle": the bottle (from the fridge: a drink there)."""
+    if m.group("source"):
+        _serve(r, f"a drink from {m.group('source')}", None)
+        return
     _serve(r, m.group("obj") or ("it" if r.last_object else "a drink"), None)
 
 
@@ -716,7 +720,7 @@ _CLAUSES: list[tuple[re.Pattern[str], Callable[[GoalBuilder, re.Match[str]], Non
     (
         re.compile(
             r"^pour(?: me| us)?(?: a| another| some)?(?: glass| cup| mug| drink| one)?"
-            r"(?: of (?P<obj>.+))?$"
+            r"(?: of (?P<obj>.+)| from (?P<source>.+))?$"
         ),
         _pour,
     ),
