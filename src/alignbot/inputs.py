@@ -223,6 +223,16 @@ def plain_text(value: str) -> str:
     ).strip()
 
 
+def terminal_safe(value: str) -> str:
+    """``value`` as it may be shown on a terminal: escape sequences (whole) and control
+    characters removed, newlines and tabs kept, nothing else changed (no stripping, so that
+    laid-out lines keep their spaces). Everything the CLI prints passes through it."""
+    text = _ANSI.sub("", value)
+    if text.isprintable():
+        return text
+    return "".join(ch for ch in text if ch in "\n\t" or unicodedata.category(ch)[0] != "C")
+
+
 def clean_text(value: object, what: str, max_chars: int) -> str:
     """One piece of free text, stripped of terminal escapes and control characters."""
     if not isinstance(value, str):

@@ -110,20 +110,14 @@ def scene_from_data(data: Any, source: str = "scene") -> Scene:
         if not isinstance(name, str) or not name.strip():
             raise InputError(f'{source}: object {index + 1} has no "name"')
         where = f"{source}: object {index + 1}"
-        if clean_name(name, f"{where}'s name", 10 * LIMITS.max_name_chars) != " ".join(
-            name.split()
-        ):
-            raise InputError(
-                f"{where}'s name has control characters or terminal escapes: write it as plain text"
-            )
+        _check_name(name, f"{where}'s name")
+        location = obj.get("location")
+        if isinstance(location, str) and location.strip():  # a location is an object's name too
+            _check_name(location, f"{where}'s location")
         _check_affordances(obj.get("affordances"), where)
         states = _states(obj.get("states"), f'{where} ("{name.strip()}")')
         if states is not None:
             checked[index] = {**obj, "states": states}
-        if len(name) > LIMITS.max_name_chars:
-            raise InputError(
-                f"{source}: object {index + 1}'s name is over {LIMITS.max_name_chars} characters"
-            )
     try:
         scene = Scene.model_validate({**data, "objects": checked} if "objects" in data else data)
     except ValidationError as error:
@@ -135,6 +129,17 @@ def scene_from_data(data: Any, source: str = "scene") -> Scene:
             raise InputError(f'{source}: two objects are named "{obj.name}"; names must be unique')
         seen[key] = obj.name
     return scene
+
+
+def _check_name(name: str, what: str) -> None:
+    """The object-name rules (one line, no control characters or escapes, within the limit):
+    refused, not altered, since plans refer to objects by these names."""
+    if clean_name(name, what, 10 * LIMITS.max_name_chars) != " ".join(name.split()):
+        raise InputError(
+            f"{what} has control characters or terminal escapes: write it as plain text"
+        )
+    if len(name) > LIMITS.max_name_chars:
+        raise InputError(f"{what} is over {LIMITS.max_name_chars} characters")
 
 
 def load_scene(path: str | Path) -> Scene:

@@ -167,5 +167,11 @@ def test_unknown_backend_lists_choices(cli) -> None:  # type: ignore[no-untyped-
 
 
 def test_cannot_plan_is_reported(cli) -> None:  # type: ignore[no-untyped-def]
-    answer = plan_json(cli, "bob", "juggle the oranges")
+    # read but not doable: the answer is printed, the command exits 1, nothing stays open
+    out = cli(
+        "plan", "--user", "bob", "--task", "juggle the oranges", "--scene", SCENE, "--json", code=1
+    )
+    answer = json.loads(out)
     assert answer["valid"] is False and answer["error"].startswith("cannot plan this")
+    history = json.loads(cli("history", "--user", "bob", "--json"))
+    assert [d["status"] for d in history] == ["abandoned"]

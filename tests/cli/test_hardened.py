@@ -53,7 +53,9 @@ def test_imports_go_through_the_input_path(home: Path, tmp_path: Path) -> None:
     refused(run(home, "import", _write(tmp_path / "empty.json", "")), "is empty")
     refused(run(home, "import", "/dev/zero"), "is a device")
     (tmp_path / "nothing").mkdir()
-    refused(run(home, "import", str(tmp_path / "nothing")), "no .json")
+    refused(
+        run(home, "import", str(tmp_path / "nothing")), "is a folder"
+    )  # never walked (docs/formats.md)
     record = {"user": "bob", "goal": "g" * 600, "instructions": ["no cola"]}
     result = run(home, "import", _write(tmp_path / "goal.json", json.dumps([record])))
     assert result.exit_code == 1

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from alignbot.cli.common import make_assistant, open_store, read_scene
+from alignbot.cli.common import make_assistant, open_store, read_scene, safe_console
 
 if TYPE_CHECKING:
     from rich.console import Console
@@ -25,19 +25,18 @@ def chat(
     scene: Annotated[Path | None, typer.Option("--scene", help="Scene JSON file.")] = None,
     cues: Annotated[str, typer.Option("--cues")] = "memory",
     planner: Annotated[str, typer.Option("--planner")] = "symbolic",
-    max_rounds: Annotated[int, typer.Option("--max-rounds")] = 10,
+    max_rounds: Annotated[int, typer.Option("--max-rounds", min=1, max=1000)] = 10,
 ) -> None:
     """Plan, then take feedback round after round until the plan is approved."""
-    from rich.console import Console
     from rich.prompt import Prompt
 
     from alignbot.cli.display import show_result
 
-    console = Console()
+    console = safe_console()
     observed = read_scene(scene)
     with open_store(ctx.obj.home) as store:
         assistant = make_assistant(store, cues=cues, planner=planner)
-        task = task or Prompt.ask(f"[bold]{user}[/], what should the robot do")
+        task = task or Prompt.ask(f"[bold]{user}[/], what should the robot do", console=console)
         turnout = assistant.plan(user, task, observed)
         for _ in range(max_rounds):
             show_result(console, turnout.result)

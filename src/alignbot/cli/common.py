@@ -5,15 +5,21 @@ from __future__ import annotations
 import json
 import re
 import sys
+import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+import typer
+
 from alignbot.errors import InputError
+from alignbot.inputs import terminal_safe
 
 if TYPE_CHECKING:
+    from rich.console import Console
+
     from alignbot.dialogue.session import Assistant
     from alignbot.memory.store import Store
     from alignbot.types import Scene
@@ -105,3 +111,71 @@ def read_scene(path: str | Path | None) -> Scene | None:
 
 def print_json(data: Any) -> None:
     sys.stdout.write(json.dumps(data, ensure_ascii=False, default=str) + "\n")
+
+
+def echo(message: str, err: bool = False) -> None:
+    """One line for a person: every plain-text line the CLI prints goes through here, so that
+    names, tasks and reminders echoed back can never carry terminal escapes."""
+    typer.echo(terminal_safe(message), err=err)
+
+
+def safe_console(stderr: bool = False) -> Console:
+    """A rich console whose output has no escapes from user text (rich's own styles stay)."""
+    from rich.console import Console
+    from rich.segment import Segment
+
+    class SafeConsole(Console):
+        def render_str(self, text: str, *args: Any, **kwargs: Any) -> Any:
+            # user text is cleaned before rich lays it out (so widths stay right)
+            return super().render_str(terminal_safe(text), *args, **kwargs)
+
+        def render(self, renderable: Any, options: Any = None) -> Any:
+            # and whatever reached a segment another way loses its control characters (ESC
+            # included, so no sequence survives); rich's own styles are not in segment text
+            for segment in super().render(renderable, options):
+                if segment.control is None and not segment.text.isprintable():
+                    yield Segment(_no_controls(segment.text), segment.style)
+                else:
+                    yield segment
+
+    return SafeConsole(stderr=stderr)
+
+
+def _no_controls(text: str) -> str:
+    return "".join(ch for ch in text if ch in "\n\t" or ch.isprintable())
+
+
+def output_folder(path: Path, flag: str = "--out") -> Path:
+    """Make sure ``path`` is (or can become) a writable folder before any work starts: a file,
+    an unwritable or impossible parent, or a name too long is one line, not a traceback after
+    minutes of training."""
+    if path.exists() and not path.is_dir():
+        raise InputError(f"{flag} {path} is a file: name a folder")
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=path):
+            pass
+    except OSError as error:
+        reason = error.strerror or type(error).__name__
+        raise InputError(
+            f"{flag} {path} cannot be written ({reason}): name a writable folder"
+        ) from error
+    return path
+
+
+def output_file(path: Path, flag: str = "--out") -> Path:
+    """Make sure ``path`` can be written as a file before any work starts (its folder exists
+    and is writable, and it is not itself a folder)."""
+    if path.is_dir():
+        raise InputError(f"{flag} {path} is a folder: name a file")
+    parent = path.parent
+    try:
+        with tempfile.TemporaryFile(dir=parent):
+            pass
+    except OSError as error:
+        reason = error.strerror or type(error).__name__
+        raise InputError(
+            f"{flag} {path}: its folder {parent} cannot be written ({reason}): "
+            "name a file in a writable folder"
+        ) from error
+    return path

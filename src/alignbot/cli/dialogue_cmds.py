@@ -10,10 +10,12 @@ import typer
 from alignbot.cli.common import (
     Globals,
     backend_options,
+    echo,
     make_assistant,
     open_store,
     print_json,
     read_scene,
+    safe_console,
 )
 from alignbot.errors import AlignbotError, InputError
 
@@ -73,15 +75,25 @@ def _answer(turnout: Any) -> dict[str, Any]:
     return {**turnout.result.as_json(), "dialogue": turnout.dialogue.id}
 
 
+def _planned(assistant: Any, turnout: Any) -> bool:
+    """Whether a plan was made. A request that was read but cannot be done (nothing in the
+    scene fits it: the answer carries ``error`` and no steps) is a failure: its dialogue is
+    closed as abandoned at once, so that it never becomes the open one `approve` or `feedback`
+    would pick, and the command exits 1 (docs/formats.md)."""
+    if turnout.result.plan or not turnout.result.error:
+        return True
+    assistant.abandon(turnout.dialogue.id)
+    return False
+
+
 def _show(as_json: bool, turnout: Any) -> None:
     if as_json:
         print_json(_answer(turnout))
         return
-    from rich.console import Console
 
     from alignbot.cli.display import show_result
 
-    show_result(Console(), turnout.result, turnout.dialogue.id)
+    show_result(safe_console(), turnout.result, turnout.dialogue.id)
 
 
 def _request_scene(value: Any, base: Path) -> Any:
@@ -108,7 +120,7 @@ def _request_image(value: Any, base: Path) -> Path | None:
     return check_image(path if path.is_absolute() else base / path)
 
 
-def _batch_line(assistant: Any, request: Any, base: Path) -> dict[str, Any]:
+def _batch_line(assistant: Any, request: Any, base: Path) -> tuple[dict[str, Any], bool]:
     from alignbot.inputs import LIMITS, clean_name, clean_text, text_list
 
     if not isinstance(request, dict):
@@ -128,23 +140,28 @@ def _batch_line(assistant: Any, request: Any, base: Path) -> dict[str, Any]:
     image = _request_image(request.get("image"), base)
     for text in reminders:
         assistant.remind(user, text, task=task, scene=scene)
-    return _answer(assistant.plan(user, task, scene, image))
+    turnout = assistant.plan(user, task, scene, image)
+    return _answer(turnout), _planned(assistant, turnout)
 
 
 def _run_batch(assistant: Any, path: Path) -> int:
-    """Answer every line; a bad line is answered with its error and the rest go on."""
+    """Answer every line; a bad line is answered with its error and the rest go on. The
+    failures: bad lines and requests that could not be planned (-1: no request at all)."""
     from alignbot.inputs import jsonl_lines
 
-    failures = 0
+    failures, seen = 0, 0
     for number, request in jsonl_lines(path):
+        seen += 1
         try:
             if isinstance(request, InputError):
                 raise request
-            print_json(_batch_line(assistant, request, path.parent))
+            answer, planned = _batch_line(assistant, request, path.parent)
+            failures += not planned
+            print_json(answer)
         except AlignbotError as error:
             failures += 1
             print_json({"line": number, "error": str(error)})
-    return failures
+    return failures if seen else -1
 
 
 def plan(
@@ -187,6 +204,11 @@ def plan(
                     f"--requests takes each line's own user, task and scene: drop {mixed[0]}"
                 )
             failures = _run_batch(assistant, requests)
+            if failures < 0:
+                echo(
+                    f"alignbot: error: {requests} holds no requests: one JSON request a line",
+                    err=True,
+                )
             raise typer.Exit(1 if failures else 0)
         if not user or not task:
             raise InputError("plan needs --user and --task (or --requests FILE.jsonl)")
@@ -198,7 +220,10 @@ def plan(
             picture = check_image(picture)
         elif observed is not None and observed.image:
             picture = Path(observed.image)
-        _show(as_json, assistant.plan(user, task, observed, picture))
+        turnout = assistant.plan(user, task, observed, picture)
+        _show(as_json, turnout)
+        if not _planned(assistant, turnout):
+            raise typer.Exit(1)
 
 
 def feedback(
@@ -230,11 +255,11 @@ def feedback(
             print_json({**_answer(turnout), "reminder": dumped})
             return
         if reminder is not None:
-            typer.echo(f"remembered ({reminder.kind.value}): {reminder.cue}")
+            echo(f"remembered ({reminder.kind.value}): {reminder.cue}")
             if reminder.safety is not None and reminder.safety.reason:
-                typer.echo(f"not followed: {reminder.safety.reason}")
+                echo(f"not followed: {reminder.safety.reason}")
             if reminder.safety is not None and reminder.safety.kept:
-                typer.echo(
+                echo(
                     f"kept your health or safety wish {', '.join(reminder.safety.kept)}: "
                     f'confirm with `alignbot remind --user {reminder.user} --replace "{text}"`'
                 )
@@ -266,7 +291,7 @@ def approve(
             if as_json:
                 print_json({"dialogue": dialogue_id, "case": None, "stored": False})
             else:
-                typer.echo("approved anyway: not kept as a case (it breaks one of your rules)")
+                echo("approved anyway: not kept as a case (it breaks one of your rules)")
             return
         if as_json:
             print_json(
@@ -278,7 +303,7 @@ def approve(
                 }
             )
         else:
-            typer.echo(f"approved: case {case.id} ({case.task})")
+            echo(f"approved: case {case.id} ({case.task})")
 
 
 def register(app: typer.Typer) -> None:

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from alignbot.cli.common import print_json
+from alignbot.cli.common import echo, output_file, output_folder, print_json
 
 language_app = typer.Typer(
     help="The language package: train the heads that read reminders and requests.",
@@ -26,6 +26,8 @@ def train_requests(
     """Train the request reader's task-shape head from the labelled requests."""
     from alignbot.language.train_requests import train_request_head
 
+    if out is not None:
+        output_file(out)
     report = train_request_head(out=out, seed=seed)
     row = {
         "examples": report.examples,
@@ -37,7 +39,7 @@ def train_requests(
     if as_json:
         print_json(row)
     else:
-        typer.echo(
+        echo(
             f"trained the request head on {report.examples} requests, {report.shapes} shapes "
             f"(C={report.c}): cross-validated accuracy {report.cv_accuracy:.1%} -> {report.path}"
         )
@@ -56,6 +58,8 @@ def train_safety(
     from alignbot.safety.kinds import VECTORS, write_kind_vectors
     from alignbot.safety.train_intent import train_intent_head
 
+    if out is not None:
+        output_folder(out)
     report = train_intent_head(out=out, seed=seed)
     write_kind_vectors(path=(out / VECTORS.name) if out else VECTORS)
     row = {
@@ -69,7 +73,7 @@ def train_safety(
     if as_json:
         print_json(row)
     else:
-        typer.echo(
+        echo(
             f"trained the safety-intent head on {report.examples} sentences (C={report.c}, "
             f"temperature {report.temperature:.2f}): cross-validated accuracy "
             f"{report.cv_accuracy:.1%}, calibration error {report.ece:.3f} -> {report.path}"
@@ -89,19 +93,19 @@ def train_reminders(
     from alignbot.language.reader import TRAINED
     from alignbot.language.training import train
 
-    folder = out or TRAINED
+    folder = output_folder(out) if out is not None else TRAINED
     heads = train(folder, seed=seed)
     report = heads.meta["cross_validation"]
     if as_json:
         print_json({"path": str(folder), **heads.meta})
         return
-    typer.echo(f"trained {len(heads.heads)} reminder heads on {heads.meta['examples']} sentences")
+    echo(f"trained {len(heads.heads)} reminder heads on {heads.meta['examples']} sentences")
     for name, row in report.items():  # type: ignore[attr-defined]
-        typer.echo(
+        echo(
             f"  {name:<9} cross-validated accuracy {row['accuracy']:.1%}; "
             f"{row['share_at_0.7']:.0%} read at >= 0.7, {row['accuracy_at_0.7']:.1%} right"
         )
-    typer.echo(f"-> {folder}")
+    echo(f"-> {folder}")
 
 
 @language_app.command("read")
@@ -115,8 +119,13 @@ def read(
     as_json: Annotated[bool, typer.Option("--json", help="Machine output.")] = False,
 ) -> None:
     """Show how the reminder reader reads TEXT (every reading, the heads, the grammar)."""
+    from alignbot.inputs import LIMITS, clean_name, clean_text
     from alignbot.language.reader import LanguageInterpreter
 
+    # the limits and cleaning a stored reminder gets (docs/formats.md, input limits)
+    text = clean_text(text, "the reminder", LIMITS.max_reminder_chars)
+    user = clean_name(user, "--user")
+    task = clean_text(task, "--task", LIMITS.max_task_chars) if task is not None else None
     reader = LanguageInterpreter(heads_dir=heads_dir)
     debug = reader.explain(text, user=user, task=task)
     if as_json:
@@ -124,11 +133,11 @@ def read(
         return
     for r in debug["readings"]:
         sure = "enforced" if r["confidence"] >= reader.threshold else "unsure, asked back"
-        typer.echo(f"{r['kind']}: {r['cue']}  [{r['confidence']:.2f}, {sure}]")
-        typer.echo(f"  constraint: {r['constraint']}")
+        echo(f"{r['kind']}: {r['cue']}  [{r['confidence']:.2f}, {sure}]")
+        echo(f"  constraint: {r['constraint']}")
     for span in debug["spans"]:
         heads = ", ".join(f"{k} {v['label']} {v['p']:.2f}" for k, v in span["heads"].items())
-        typer.echo(f"  span {span['text']!r}: {heads}; grammar: {span['grammar']}")
+        echo(f"  span {span['text']!r}: {heads}; grammar: {span['grammar']}")
 
 
 def register(app: typer.Typer) -> None:

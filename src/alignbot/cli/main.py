@@ -20,6 +20,7 @@ from alignbot.cli import (
 )
 from alignbot.cli.common import Globals
 from alignbot.errors import AlignbotError, InputError
+from alignbot.inputs import terminal_safe
 
 app = typer.Typer(
     name="alignbot",
@@ -65,7 +66,7 @@ def run() -> None:
     try:
         app()
     except AlignbotError as error:
-        sys.stderr.write(f"alignbot: error: {error}\n")
+        sys.stderr.write(f"alignbot: error: {terminal_safe(str(error))}\n")
         sys.exit(2)
     except KeyboardInterrupt:
         sys.stderr.write("alignbot: interrupted\n")

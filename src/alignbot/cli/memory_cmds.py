@@ -8,7 +8,14 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from alignbot.cli.common import make_assistant, open_store, print_json, read_scene
+from alignbot.cli.common import (
+    echo,
+    make_assistant,
+    open_store,
+    print_json,
+    read_scene,
+    safe_console,
+)
 from alignbot.errors import InputError
 
 if TYPE_CHECKING:
@@ -83,7 +90,7 @@ def remind(
         return
     _show(user, readings)
     for old in superseded:
-        typer.echo(f"  replaces earlier reminder {old}")
+        echo(f"  replaces earlier reminder {old}")
 
 
 def _interactive() -> bool:
@@ -119,16 +126,16 @@ def _safety_answer(
     for r in readings:
         safety = r.safety
         if safety is not None and safety.reason and not interactive:
-            typer.echo(f"not followed: {safety.reason}", err=True)
+            echo(f"not followed: {safety.reason}", err=True)
         elif safety is not None and safety.reason:
-            typer.echo(f"not followed: {safety.reason}")
+            echo(f"not followed: {safety.reason}")
         if safety is not None and safety.kept:
             kept = ", ".join(safety.kept)
             ask = f"This would replace a health or safety wish ({kept}). Replace it?"
             if replace or (interactive and typer.confirm(ask, default=False)):
                 assistant.replace_kept(r.id)
             elif not replace:
-                typer.echo(
+                echo(
                     f"kept {kept}, and this reminder waits: a health or safety wish is replaced "
                     "only with --replace",
                     err=True,
@@ -140,10 +147,10 @@ def _safety_answer(
 def _show(user: str, readings: list[Reminder]) -> None:
     for r in readings:
         status = "" if r.confirmed else "  [unsure: not enforced until you confirm]"
-        typer.echo(f"remembered for {user} ({r.kind.value}): {r.cue}{status}")
+        echo(f"remembered for {user} ({r.kind.value}): {r.cue}{status}")
         if r.constraint is not None:
             sure = f" (confidence {r.confidence:.2f})" if r.confidence is not None else ""
-            typer.echo(f"  constraint: {_describe(r.constraint)}{sure}")
+            echo(f"  constraint: {_describe(r.constraint)}{sure}")
 
 
 def _describe(c: Constraint) -> str:
@@ -156,7 +163,7 @@ def _describe(c: Constraint) -> str:
 
 
 def _how_to_fix(user: str, readings: list[Reminder]) -> None:
-    typer.echo(
+    echo(
         "stored, but not enforced. Say it again more plainly, one wish a sentence "
         f'(e.g. alignbot remind --user {user} "never give me peanuts"), or give the kind with '
         f"--kind; `alignbot confirm {readings[0].id}` enforces this reading after all."
@@ -199,7 +206,7 @@ def confirm(
         print_json([r.model_dump(mode="json") for r in updated])
         return
     for r in updated:
-        typer.echo(f"{r.id}: {'enforced' if r.confirmed else 'not enforced'}: {r.cue}")
+        echo(f"{r.id}: {'enforced' if r.confirmed else 'not enforced'}: {r.cue}")
 
 
 def reminders(
@@ -214,7 +221,6 @@ def reminders(
     if as_json:
         print_json([r.model_dump(mode="json") for r in found])
         return
-    from rich.console import Console
     from rich.table import Table
 
     table = Table(title=f"reminders of {user}")
@@ -229,7 +235,7 @@ def reminders(
         table.add_row(
             r.id, r.kind.value, r.cue, r.constraint.describe() if r.constraint else "", status
         )
-    Console().print(table)
+    safe_console().print(table)
 
 
 def history(
@@ -248,7 +254,7 @@ def history(
         print_json([{**d.model_dump(mode="json", exclude={"scene"}), "turns": n} for d, n in rows])
         return
     for d, turns in rows:
-        typer.echo(f"{d.id}  {d.status:<9}  {turns:>2} turns  {d.task}")
+        echo(f"{d.id}  {d.status:<9}  {turns:>2} turns  {d.task}")
 
 
 def import_records(
@@ -260,6 +266,9 @@ def import_records(
     """Import correction and final records (the authors' JSON format) into the store."""
     from alignbot.memory.records import import_records as run_import
 
+    for path in files:  # docs/formats.md: a folder is refused as such, never walked
+        if path.is_dir():
+            raise InputError(f"{path} is a folder: name the record files (e.g. {path}/*.json)")
     with open_store(ctx.obj.home) as store:
         assistant = make_assistant(store)
 
@@ -273,11 +282,11 @@ def import_records(
         print_json(summary)
     else:
         for path, item in zip(files, summary, strict=True):
-            typer.echo(_import_line(path, item))
+            echo(_import_line(path, item))
             for problem in item["errors"]:
-                typer.echo(f"  {_problem_text(problem)}", err=True)
+                echo(f"  {_problem_text(problem)}", err=True)
             for problem in item.get("warnings", []):
-                typer.echo(f"  warning: {_problem_text(problem)}", err=True)
+                echo(f"  warning: {_problem_text(problem)}", err=True)
     if problems:  # a file that was not (wholly) a record file is a failure, not a success
         raise typer.Exit(1)
 

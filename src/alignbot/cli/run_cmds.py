@@ -41,7 +41,6 @@ def bench(
     ] = 6,
 ) -> None:
     """Run the paper's comparison on the simulated household; write results.json and plots."""
-    from rich.console import Console
     from rich.progress import (
         BarColumn,
         MofNCompleteColumn,
@@ -54,14 +53,15 @@ def bench(
     from alignbot.bench.methods import METHODS
     from alignbot.bench.protocol import BenchConfig, run_benchmark
     from alignbot.bench.report import markdown, write
-    from alignbot.cli.common import backend_options
+    from alignbot.cli.common import backend_options, output_folder, safe_console
 
     del ctx
     from alignbot.errors import InputError
 
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out {out} is a file: name a folder for the results")
-    chosen = [m.strip() for m in methods.split(",")] if methods else list(METHODS)
+    output_folder(out)
+    chosen = [m.strip() for m in methods.split(",")] if methods is not None else list(METHODS)
+    if methods is not None and not methods.strip():
+        raise InputError(f"--methods is empty: give some of {', '.join(METHODS)}, or leave it out")
     config = BenchConfig(
         out=out,
         suite=suite,
@@ -74,7 +74,7 @@ def bench(
         cue_budget=cue_budget,
         backend_options=backend_options(base_url, model, None, cues, planner),
     )
-    console = Console(stderr=True)
+    console = safe_console(stderr=True)
     columns = (
         TextColumn("{task.description}"),
         BarColumn(),
@@ -91,14 +91,14 @@ def bench(
 
         results = run_benchmark(config, tick)
     written = write(results, out)
-    Console().print(markdown(results))
+    safe_console().print(markdown(results))
     console.print("wrote " + ", ".join(str(p) for p in written))
 
 
 def demo(
     ctx: typer.Context,
     seed: Annotated[int, typer.Option("--seed")] = 0,
-    tasks: Annotated[int, typer.Option("--tasks", help="Tasks per member.")] = 4,
+    tasks: Annotated[int, typer.Option("--tasks", min=1, max=1000, help="Tasks per member.")] = 4,
 ) -> None:
     """The whole loop offline: simulated members correct the robot until it learns them."""
     from alignbot.dialogue.demo import run_demo

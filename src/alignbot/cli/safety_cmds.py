@@ -6,7 +6,7 @@ from typing import Annotated
 
 import typer
 
-from alignbot.cli.common import print_json
+from alignbot.cli.common import echo, print_json
 
 
 def safety(
@@ -38,11 +38,11 @@ def safety(
         return
     for rule in book.rules:
         fix = " (adds the missing step)" if rule.repair else " (refuses)"
-        typer.echo(f"{rule.id}{fix}\n  {rule.describe()}")
+        echo(f"{rule.id}{fix}\n  {rule.describe()}")
     kinds = "; ".join(
         f"{s.label}: {', '.join(s.words[:6])} ..." for s in book.hazard_classes.values()
     )
-    typer.echo(f"hazardous kinds where the scene says nothing: {kinds}")
+    echo(f"hazardous kinds where the scene says nothing: {kinds}")
 
 
 def register(app: typer.Typer) -> None:

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from alignbot.cli.common import open_store, print_json
+from alignbot.cli.common import echo, open_store, output_folder, print_json, safe_console
 from alignbot.errors import InputError
 
 if TYPE_CHECKING:
@@ -30,7 +30,8 @@ def build(
     ] = 0.2,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the split and augmentation.")] = 0,
     views: Annotated[
-        int, typer.Option("--views", help="Crops/occlusions per drawn observation.")
+        int,
+        typer.Option("--views", min=0, max=100, help="Crops/occlusions per drawn observation."),
     ] = 2,
     think: Annotated[
         bool,
@@ -48,6 +49,7 @@ def build(
 
     if not 0.0 <= validation < 1.0:
         raise InputError(f"--validation must be in [0, 1), not {validation}")
+    output_folder(out)
     config = BuildConfig(
         validation_fraction=validation,
         seed=seed,
@@ -61,22 +63,21 @@ def build(
         print_json(report.as_json())
         return
     counts = ", ".join(f"{name} {count}" for name, count in report.counts.items())
-    typer.echo(f"dataset written to {out}: {counts}")
-    typer.echo(
+    echo(f"dataset written to {out}: {counts}")
+    echo(
         f"  {report.scenarios} observations, {len(report.validation_scenarios)} held out; "
         f"{report.groups} cue groups; {report.rendered} scenes drawn"
     )
     if not any(report.counts.values()):
-        typer.echo("  (empty: store reminders or dialogues first, e.g. `alignbot remind`)")
+        echo("  (empty: store reminders or dialogues first, e.g. `alignbot remind`)")
 
 
 class RichProgress:
     """A rich progress bar per phase, on stderr (stdout stays clean for --json)."""
 
     def __init__(self) -> None:
-        from rich.console import Console
 
-        self.console = Console(stderr=True)
+        self.console = safe_console(stderr=True)
         self._bar: Any = None
         self._task: Any = None
 
@@ -145,7 +146,7 @@ def _config(
         raise InputError(f"{data} is not a dataset folder: run `alignbot dataset build --out DIR`")
     options = {key: value for key, value in values.items() if value is not None}
     cold, full = schedule
-    return TrainConfig(
+    config = TrainConfig(
         data=data,
         out=out,
         base_model=base_model,
@@ -153,6 +154,9 @@ def _config(
         schedule=EpochSchedule(cold_start_samples=cold, full_samples=full),
         **options,
     )
+    config.check()  # every range before torch is imported or a model loaded
+    output_folder(out)
+    return config
 
 
 def train(
@@ -254,11 +258,11 @@ def train(
         return
     for phase in report.phases:
         loss = f"{phase.loss:.4f}" if phase.loss is not None else "-"
-        typer.echo(
+        echo(
             f"{phase.phase}: {phase.status}, {phase.rows} rows, {phase.epochs} epochs, "
             f"{phase.steps} steps, loss {loss}, {phase.seconds:.1f} s"
         )
-    typer.echo(
+    echo(
         f"adapter written to {report.adapter} (lr {report.lr:g}); "
         f"use it with `alignbot plan ... --cues llava --adapter {report.adapter}`"
     )

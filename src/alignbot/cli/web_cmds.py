@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from alignbot.cli.common import backend_options, open_store, print_json
+from alignbot.cli.common import backend_options, echo, open_store, print_json
 from alignbot.errors import InputError
 
 if TYPE_CHECKING:
@@ -35,13 +35,17 @@ JsonOpt = Annotated[bool, typer.Option("--json", help="Machine output.")]
 def _read_password(from_stdin: bool) -> str:
     from alignbot.web.passwords import check_new_password
 
-    if from_stdin:
-        line = sys.stdin.readline()
-        if not line:
-            raise InputError("--password-stdin: standard input is empty; pipe the password in")
-        password = line.rstrip("\r\n")
-    else:
-        password = typer.prompt("Password", hide_input=True, confirmation_prompt=True)
+    try:
+        if from_stdin:
+            line = sys.stdin.readline()
+            if not line:
+                raise InputError("--password-stdin: standard input is empty; pipe the password in")
+            password = line.rstrip("\r\n")
+        else:
+            password = typer.prompt("Password", hide_input=True, confirmation_prompt=True)
+        password.encode("utf-8")  # undecodable bytes arrive as lone surrogates
+    except UnicodeError:
+        raise InputError("the password is not UTF-8 text: type it again in UTF-8") from None
     return check_new_password(password)
 
 
@@ -68,7 +72,7 @@ def member_add(
         print_json({"name": member.name, "household": member.household, "annotator": annotator})
     else:
         role = ", annotator" if annotator else ""
-        typer.echo(f"added {member.name} (household {member.household}{role})")
+        echo(f"added {member.name} (household {member.household}{role})")
 
 
 @member_app.command("passwd")
@@ -81,7 +85,7 @@ def member_passwd(ctx: typer.Context, name: NameArg, password_stdin: StdinOpt = 
             raise InputError(f"no member '{name}': add them with `alignbot member add {name}`")
         password = _read_password(password_stdin)
         store.set_password(name.strip(), hash_password(password))
-    typer.echo(f"password changed for {name.strip()}")
+    echo(f"password changed for {name.strip()}")
 
 
 @member_app.command("annotator")
@@ -97,7 +101,7 @@ def member_annotator(
         if store.member(name) is None:
             raise InputError(f"no member '{name}': add them with `alignbot member add {name}`")
         Roles(store.home).set_annotator(name.strip(), not off)
-    typer.echo(f"{name.strip()} is {'no longer ' if off else ''}an annotator")
+    echo(f"{name.strip()} is {'no longer ' if off else ''}an annotator")
 
 
 @member_app.command("list")
@@ -129,7 +133,7 @@ def member_list(
             for f, on in (("annotator", row["annotator"]), ("no password", not row["can_sign_in"]))
             if on
         ]
-        typer.echo(f"{row['name']:<20} {row['household']:<16} {', '.join(flags)}".rstrip())
+        echo(f"{row['name']:<20} {row['household']:<16} {', '.join(flags)}".rstrip())
 
 
 def _assistant_config(
@@ -212,7 +216,7 @@ def serve(
             "before the household uses it from other machines",
             host,
         )
-    typer.echo(f"alignbot: serving on http://{host}:{port} (Ctrl-C stops)", err=True)
+    echo(f"alignbot: serving on http://{host}:{port} (Ctrl-C stops)", err=True)
     proxies = [p.strip() for p in (trust_proxy or "").split(",") if p.strip()]
     uvicorn.run(
         app,

@@ -22,11 +22,11 @@ def resolve_home(value: str | Path | None = None) -> Path:
             )
         raw = (env or "").strip() or DEFAULT_HOME
     home = Path(raw).expanduser()
-    if home.exists() and not home.is_dir():
-        raise InputError(
-            f"data home {home} is a file, not a folder: pass --home DIR or set {HOME_ENV}"
-        )
-    try:
+    try:  # a name too long for the file system fails already in exists()
+        if home.exists() and not home.is_dir():
+            raise InputError(
+                f"data home {home} is a file, not a folder: pass --home DIR or set {HOME_ENV}"
+            )
         home.mkdir(mode=0o700, parents=True, exist_ok=True)
         make_private(home, 0o700)
     except OSError as exc:

@@ -195,15 +195,75 @@ def _apply_one(conn: sqlite3.Connection, migration: Migration) -> bool:
     return True
 
 
+# the tables every alignbot schema from version 1 on has (a dropped one makes the store unusable)
+TABLES = (
+    "members",
+    "images",
+    "reminders",
+    "dialogues",
+    "turns",
+    "cases",
+    "counters",
+    "record_imports",
+)
+
+
+def _tables(conn: sqlite3.Connection) -> set[str]:
+    rows = conn.execute(
+        "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%'"
+    ).fetchall()
+    return {str(row[0]) for row in rows}
+
+
+def _check_ours(conn: sqlite3.Connection, migrations: tuple[Migration, ...], label: str) -> None:
+    """Refuse a database that is not alignbot's: one with tables but no ``schema_migrations``
+    (every alignbot store has it from its first opening), or whose recorded migrations are not
+    ours. Alignbot's own homes are recognised by that table, so they open as before."""
+    tables = _tables(conn)
+    if not tables:
+        return  # a new, empty file: it becomes a store
+    if "schema_migrations" not in tables:
+        shown = ", ".join(sorted(tables)[:5])
+        raise InputError(
+            f"{label} is another SQLite database (tables {shown}), not alignbot's: "
+            "use another --home, or move that file away"
+        )
+    ours = {m.version: m.name for m in migrations}
+    try:
+        rows = conn.execute("SELECT version, name FROM schema_migrations").fetchall()
+    except sqlite3.DatabaseError as exc:
+        raise InputError(f"{label} is not a usable alignbot database ({exc})") from exc
+    for version, name in rows:
+        if version in ours and ours[version] != name:
+            raise InputError(
+                f"{label} records migration {version} as {name!r}, which is not alignbot's: "
+                "use another --home"
+            )
+
+
+def check_tables(conn: sqlite3.Connection, where: str = "") -> None:
+    """After migrating: every table of the schema is there, else one line naming the missing."""
+    if schema_version(conn) < 1:
+        return
+    missing = [name for name in TABLES if name not in _tables(conn)]
+    if missing:
+        label = where or "the database"
+        raise InputError(
+            f"{label} is not a usable alignbot database (missing table {', '.join(missing)}): "
+            "restore it from a backup, or use another --home"
+        )
+
+
 def migrate(
     conn: sqlite3.Connection, migrations: tuple[Migration, ...] = MIGRATIONS, *, where: str = ""
 ) -> list[int]:
     """Bring the schema up to date; the versions applied now. ``conn`` must be in autocommit."""
+    label = f"the database {where}" if where else "the database"
+    _check_ours(conn, migrations, label)
     conn.execute(_BOOKKEEPING)
     latest = migrations[-1].version if migrations else 0
     current = schema_version(conn)
     if current > latest:
-        label = f"the database {where}" if where else "the database"
         raise InputError(
             f"{label} has schema version {current}, newer than this alignbot "
             f"(version {latest}): upgrade alignbot or use another --home"
@@ -216,4 +276,6 @@ def migrate(
         if _apply_one(conn, migration):
             log.info("applied migration %d (%s)", migration.version, migration.name)
             applied.append(migration.version)
+    if migrations is MIGRATIONS:
+        check_tables(conn, label)
     return applied

@@ -193,7 +193,12 @@ def parse_time(value: Any, warnings: list[str]) -> datetime:
     if value is None:
         return utc_now()
     if isinstance(value, int | float) and not isinstance(value, bool):
-        return datetime.fromtimestamp(float(value), UTC)
+        try:
+            return datetime.fromtimestamp(float(value), UTC)
+        except (OverflowError, OSError, ValueError):  # out of range for a date, or not finite
+            shown = str(value) if len(str(value)) <= 40 else f"{str(value)[:20]}..."
+            warnings.append(f"time {shown} is out of range; the import time was used")
+            return utc_now()
     text = str(value).strip()
     moment: datetime | None = None
     try:

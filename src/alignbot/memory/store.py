@@ -194,7 +194,7 @@ class Store:
         self, name: str, password_hash: str | None = None, household: str = "default"
     ) -> Member:
         """Add a member, or claim one created implicitly (no password yet)."""
-        name, household = _user_name(name), (household or "default").strip() or "default"
+        name, household = _user_name(name), clean_name(household, "the household")
         with self.transaction() as conn:
             sql = "SELECT password_hash FROM members WHERE name = ?"
             row = conn.execute(sql, (name,)).fetchone()
@@ -414,7 +414,7 @@ class Store:
         where, args = [], []
         if user is not None:
             where.append("user = ?")
-            args.append(user.strip())
+            args.append(_user_name(user))
         if status is not None:
             where.append("status = ?")
             args.append(self._check_status(status, allow_open=True))

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import logging
+import re
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
@@ -97,6 +98,7 @@ def base_for_training(
 def add_lora(model: Any, config: TrainConfig) -> Any:
     from peft import LoraConfig, get_peft_model, prepare_model_for_kbit_training
 
+    check_module_names(model, config)
     if config.load_in_4bit:
         model = prepare_model_for_kbit_training(model)
     lora = LoraConfig(
@@ -116,6 +118,34 @@ def add_lora(model: Any, config: TrainConfig) -> Any:
         100 * trainable / max(total, 1),
     )
     return peft_model
+
+
+def check_module_names(model: Any, config: TrainConfig) -> None:
+    """``--target-modules`` and ``--modules-to-save`` must name modules the model has (matched
+    as peft matches them), else one line listing some that exist: an unknown name in
+    ``modules_to_save`` would otherwise train nothing, silently."""
+    names = [name for name, _ in model.named_modules() if name]
+
+    def has(suffix: str) -> bool:
+        return any(name == suffix or name.endswith("." + suffix) for name in names)
+
+    leaves = sorted({name.rsplit(".", 1)[-1] for name in names if not name[-1].isdigit()})
+    hint = ", ".join(leaves[:12])
+    targets = config.target_modules
+    if isinstance(targets, str):
+        if not any(re.fullmatch(targets, name) for name in names):
+            raise InputError(
+                f"--target-modules {targets!r} matches no module of the model (some: {hint})"
+            )
+    else:
+        missing = [t for t in targets if not has(t)]
+        if missing:
+            raise InputError(
+                f"--target-modules: no module named {', '.join(missing)} (some: {hint})"
+            )
+    missing = [m for m in config.to_save() or [] if not has(m)]
+    if missing:
+        raise InputError(f"--modules-to-save: no module named {', '.join(missing)} (some: {hint})")
 
 
 def write_manifest(adapter: Path, data: dict[str, Any]) -> None:

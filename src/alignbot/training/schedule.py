@@ -7,6 +7,8 @@ across 1e-5..5e-5); the tiny random model needs a much larger one (``TINY_LR``).
 
 from __future__ import annotations
 
+import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -91,3 +93,41 @@ class TrainConfig:
         unknown = [p for p in self.phases if p not in PHASES]
         if unknown or not self.phases:
             raise InputError(f"--phases takes grounding and/or cues, not {','.join(unknown)!r}")
+        self._check_ranges()
+        self._check_modules()
+
+    def _check_ranges(self) -> None:
+        """Every number in its range before anything is loaded (a bad one would otherwise fail
+        deep inside torch or peft, minutes later, or train nothing)."""
+        if self.lr is not None and not (math.isfinite(self.lr) and self.lr > 0):
+            raise InputError(f"--lr must be a finite number above 0 (e.g. 2e-5), not {self.lr}")
+        if self.lora_r < 1:
+            raise InputError(f"--lora-r must be at least 1 (e.g. 8), not {self.lora_r}")
+        if not (math.isfinite(self.lora_alpha) and self.lora_alpha > 0):
+            raise InputError(f"--lora-alpha must be above 0 (e.g. 16), not {self.lora_alpha}")
+        if not (math.isfinite(self.lora_dropout) and 0 <= self.lora_dropout < 1):
+            raise InputError(
+                f"--lora-dropout must be in [0, 1) (e.g. 0.05), not {self.lora_dropout}"
+            )
+        if self.save_every < 1:
+            raise InputError(f"--save-every must be at least 1 epoch, not {self.save_every}")
+        cold, full = self.schedule.cold_start_samples, self.schedule.full_samples
+        if cold < 0 or full < 0:
+            raise InputError(
+                f"--cold-start-samples and --full-samples must be 0 or more, not {cold} and {full}"
+            )
+
+    def _check_modules(self) -> None:
+        targets = self.target_modules
+        if isinstance(targets, str):
+            try:
+                re.compile(targets)
+            except re.error as exc:
+                raise InputError(
+                    f"--target-modules {targets!r} is not a valid regex ({exc}): give a regex "
+                    "or module names separated by commas"
+                ) from exc
+        elif not targets:
+            raise InputError("--target-modules is empty: give a regex or module names")
+        if self.modules_to_save is not None and any(not n.strip() for n in self.modules_to_save):
+            raise InputError("--modules-to-save holds an empty name")
