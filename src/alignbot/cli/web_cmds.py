@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import ipaddress
 import logging
+import math
+import re
 import sys
 from typing import TYPE_CHECKING, Annotated
 
@@ -153,6 +155,75 @@ def _assistant_config(
     )
 
 
+MAX_UPLOAD_MB = 100.0
+_HOST_LABEL = re.compile(r"^(?!-)[A-Za-z0-9-]{1,63}(?<!-)$")
+
+
+def _check_upload_mb(value: float) -> float:
+    if not math.isfinite(value) or not 0 < value <= MAX_UPLOAD_MB:
+        raise InputError(
+            f"--max-upload-mb must be a finite number above 0 and at most {MAX_UPLOAD_MB:g}"
+        )
+    return value
+
+
+def _check_port(port: int) -> int:
+    if not 0 <= port <= 65535:
+        raise InputError(f"--port must be 1 to 65535 (0 picks any free port), not {port}")
+    return port
+
+
+def _check_host(host: str) -> str:
+    """An IP address or a host name (RFC 1123 labels); nothing is looked up here."""
+    try:
+        ipaddress.ip_address(host)
+        return host
+    except ValueError:
+        pass
+    labels = host.rstrip(".").split(".")
+    numeric = all(label.isdigit() for label in labels)
+    if not host or len(host) > 253 or numeric or not all(map(_HOST_LABEL.match, labels)):
+        raise InputError(
+            f"--host {host!r} is not an IP address or host name: give e.g. 127.0.0.1 or 0.0.0.0"
+        )
+    return host
+
+
+def _check_proxies(trust_proxy: str | None) -> list[str]:
+    if trust_proxy is None:
+        return []
+    proxies = [p.strip() for p in trust_proxy.split(",") if p.strip()]
+    if not proxies:
+        raise InputError("--trust-proxy is empty: give the proxy's address, e.g. 127.0.0.1")
+    for proxy in proxies:
+        if proxy == "*":
+            continue
+        try:
+            ipaddress.ip_network(proxy, strict=False)
+        except ValueError:
+            raise InputError(
+                f"--trust-proxy {proxy!r} is not an IP address or network: "
+                "give e.g. 127.0.0.1 or 10.0.0.0/8"
+            ) from None
+    return proxies
+
+
+def _check_backends(cues: str, planner: str, interpreter: str) -> None:
+    """Unknown backend names are refused at start-up, not on every member's first plan."""
+    from alignbot.cues.base import CUE_GENERATORS
+    from alignbot.planning.base import PLANNERS
+    from alignbot.reminders.base import INTERPRETERS
+
+    for flag, registry, name in (
+        ("--cues", CUE_GENERATORS, cues),
+        ("--planner", PLANNERS, planner),
+        ("--interpreter", INTERPRETERS, interpreter),
+    ):
+        if name not in registry.names():
+            choices = ", ".join(registry.names())
+            raise InputError(f"{flag} {name!r}: unknown {registry.kind}; choose one of: {choices}")
+
+
 def _is_loopback(host: str) -> bool:
     if host == "localhost":
         return True
@@ -191,6 +262,11 @@ def serve(
     ] = None,
 ) -> None:
     """Serve the household web app (sign in, plan, correct, approve, review, export)."""
+    _check_upload_mb(max_upload_mb)
+    _check_port(port)
+    _check_host(host)
+    proxies = _check_proxies(trust_proxy)
+    _check_backends(cues, planner, interpreter)
     try:
         import uvicorn
 
@@ -200,8 +276,6 @@ def serve(
         raise InputError(
             f"the web app needs its extra ({error.name} is missing): pip install 'alignbot[web]'"
         ) from None
-    if max_upload_mb <= 0:
-        raise InputError("--max-upload-mb must be positive")
     options = backend_options(base_url, model, adapter, cues, planner)
     config = WebConfig(
         assistant=_assistant_config(cues, planner, interpreter, scope, options),
@@ -217,7 +291,6 @@ def serve(
             host,
         )
     echo(f"alignbot: serving on http://{host}:{port} (Ctrl-C stops)", err=True)
-    proxies = [p.strip() for p in (trust_proxy or "").split(",") if p.strip()]
     uvicorn.run(
         app,
         host=host,
