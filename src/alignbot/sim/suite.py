@@ -8,11 +8,11 @@ sections; the built-in catalogue and rooms are always available).
 from __future__ import annotations
 
 import json
-from collections.abc import Iterable
+from collections.abc import Hashable, Iterable
 from dataclasses import replace
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import yaml
 from pydantic import (
@@ -72,7 +72,7 @@ class SuiteFile(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     name: str = "custom"
-    version: int = 1
+    version: Literal[1] = 1
     generation: GenerationSettings = Field(default_factory=GenerationSettings)
     objects: list[CatalogObject] = Field(default_factory=list)
     scenes: list[SceneTemplate] = Field(default_factory=list)
@@ -226,7 +226,16 @@ def _check_rules(suite: Suite) -> None:
 
 def _check_references(suite: Suite) -> None:
     _unique(suite.source, "task id", (t.id for t in suite.spec.tasks))
-    _unique(suite.source, "member name", (m.name for m in suite.spec.members))
+    # members and objects are told apart the way people tell them apart: ignoring case
+    _unique(suite.source, "member name", (m.name.casefold() for m in suite.spec.members))
+    _unique(suite.source, "object name", (o.name.casefold() for o in suite.spec.objects))
+    for index, obj in enumerate(suite.spec.objects):
+        if obj.name != obj.name.lower():
+            raise _fail(
+                suite.source,
+                f"objects[{index}] ({obj.name})",
+                f"object names are lower case: write '{obj.name.lower()}'",
+            )
     for task in suite.spec.tasks:
         _check_task(suite, task)
     _check_rules(suite)
@@ -259,12 +268,32 @@ def _where(loc: tuple[int | str, ...], data: Any) -> str:
 
 class _SuiteLoader(yaml.SafeLoader):
     """YAML without aliases: ``*name`` references let a small file expand into billions of
-    nodes (a "billion laughs"), and a suite has no need for them."""
+    nodes (a "billion laughs"), and a suite has no need for them. A key given twice in one
+    mapping is refused (plain YAML keeps the last one silently), as in scene and web JSON,
+    and so are binary values (``!!binary``), which no field of a suite takes."""
 
     def compose_node(self, parent: Any, index: Any) -> Any:
         if self.check_event(yaml.AliasEvent):
             raise InputError("aliases (*name) are not allowed in a suite file: write it out")
         return super().compose_node(parent, index)
+
+    def construct_mapping(self, node: Any, deep: bool = False) -> dict[Any, Any]:
+        seen: set[Any] = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            if isinstance(key, Hashable) and key in seen:
+                line = key_node.start_mark.line + 1
+                raise InputError(f"line {line}: the key '{key}' is given twice: keep one")
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
+
+
+def _no_binary(loader: yaml.SafeLoader, node: Any) -> Any:
+    line = node.start_mark.line + 1
+    raise InputError(f"line {line}: binary values (!!binary) are not allowed in a suite file")
+
+
+_SuiteLoader.add_constructor("tag:yaml.org,2002:binary", _no_binary)
 
 
 def _read(path: Path) -> Any:

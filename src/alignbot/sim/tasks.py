@@ -8,13 +8,25 @@ group of distractors, and the state variations of fixtures. The built-in 20 are 
 
 from __future__ import annotations
 
-from typing import Literal
+import math
+from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, StrictInt, field_validator
 
 from alignbot.domain.goals import Goal, GoalLiteral, ObjectQuery, Predicate
 
-Weighted = dict[str, float]
+
+def _check_weights(weights: dict[str, float]) -> dict[str, float]:
+    """Weights are finite and >= 0, and at least one is above 0 (something can be drawn)."""
+    for name, weight in weights.items():
+        if not math.isfinite(weight) or weight < 0:
+            raise ValueError(f"the weight of '{name}' must be a finite number >= 0, not {weight}")
+    if sum(weights.values()) <= 0:
+        raise ValueError("weights must add up to more than 0: give at least one a positive weight")
+    return weights
+
+
+Weighted = Annotated[dict[str, float], AfterValidator(_check_weights)]
 
 
 class QuerySpec(BaseModel):
@@ -62,7 +74,7 @@ def _as_weights(value: object) -> object:
 
 
 def _as_range(value: object) -> object:
-    if isinstance(value, int):
+    if isinstance(value, int) and not isinstance(value, bool):
         return (value, value)
     return value
 
@@ -77,7 +89,7 @@ class ObjectGroup(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     pick: list[str]
-    count: tuple[int, int] = (1, 1)
+    count: tuple[StrictInt, StrictInt] = (1, 1)  # true/false are not counts
     at: Weighted
     condition: Weighted | None = None  # e.g. {dirty: 1, clean: 3}: an attribute and a state
 
