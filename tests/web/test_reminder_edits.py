@@ -146,3 +146,32 @@ def test_training_export_holds_only_the_members_data(home: Path, client: TestCli
         )
     assert "Give bob only cola." in text  # bob's cue reached D_c
     assert "cat" not in text and "alice" not in text
+
+
+def test_patch_cleans_and_limits_the_constraint_text(home: Path, client: TestClient) -> None:
+    """probe11c F4/F17: the constraint's text fields follow the rules of the other fields."""
+    reminder = stored_reminder(home, "bob")
+    headers = {"X-CSRF-Token": api_login(client, "bob")}
+    url = f"/api/reminders/{reminder.id}"
+    dirty = {"type": "avoid", "subject": "cola\x1b]0;PWNED\x07\x1b[2J", "obj": "\u202egnirts"}
+    answer = client.patch(url, headers=headers, json={"constraint": dirty})
+    assert answer.status_code == 200, answer.text
+    stored = answer.json()["constraint"]
+    assert stored["subject"] == "cola" and stored["obj"] == "gnirts"
+    for subject in ("", "  ", "\u202e", "\x1b[2J"):
+        empty = client.patch(
+            url, headers=headers, json={"constraint": {"type": "avoid", "subject": subject}}
+        )
+        assert empty.status_code == 400 and "subject is empty" in empty.json()["detail"]
+    long = client.patch(
+        url, headers=headers, json={"constraint": {"type": "avoid", "subject": "x" * 5000}}
+    )
+    assert long.status_code == 400 and "the limit is 200" in long.json()["detail"]
+    two_lines = {"type": "prefer", "subject": "cola", "obj": "diet\ncola"}
+    assert client.patch(url, headers=headers, json={"constraint": two_lines}).status_code == 400
+    nul = client.patch(
+        url, headers=headers, json={"constraint": {"type": "avoid", "subject": "co\x00la"}}
+    )
+    assert nul.status_code == 200 and "\x00" not in nul.json()["constraint"]["subject"]
+    page = client.get("/reminders")
+    assert "\x1b" not in page.text and "\u202e" not in page.text

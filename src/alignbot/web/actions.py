@@ -11,7 +11,7 @@ from pydantic import BaseModel, ConfigDict, StrictBool, ValidationError
 
 from alignbot.domain.vocabulary import ACTIONS
 from alignbot.errors import InputError
-from alignbot.inputs import LIMITS, clean_text
+from alignbot.inputs import LIMITS, clean_name, clean_text, plain_text
 from alignbot.memory.store import Member
 from alignbot.types import Case, Constraint, Reminder, ReminderKind, Scene
 from alignbot.web.access import Forbidden, editable_reminder, own_dialogue
@@ -115,6 +115,34 @@ def constraint_from_fields(fields: dict[str, str]) -> Constraint | None:
         raise InputError(f"constraint {where}: {item.get('msg', 'invalid')}") from None
 
 
+# the free-text fields of a constraint, and their limits: descriptions of objects are names (one
+# line, like an object name); a scope or condition may be as long as a task
+CONSTRAINT_TEXT_LIMITS = {
+    "subject": LIMITS.max_name_chars,
+    "obj": LIMITS.max_name_chars,
+    "trigger_subject": LIMITS.max_name_chars,
+    "instead_of": LIMITS.max_name_chars,
+    "scope": MAX_TASK,
+    "condition": MAX_TASK,
+}
+
+
+def clean_constraint(constraint: Constraint) -> Constraint:
+    """The constraint with its text fields cleaned and limited like every other edited field
+    (escapes and control or format characters removed, one line); an empty subject is
+    refused, an optional field empty once cleaned is dropped."""
+    changes: dict[str, str | None] = {}
+    for name, most in CONSTRAINT_TEXT_LIMITS.items():
+        value = getattr(constraint, name)
+        if value is None:
+            continue
+        if name != "subject" and not plain_text(value):
+            changes[name] = None
+            continue
+        changes[name] = clean_name(value, f"the constraint's {name}", most)
+    return constraint.model_copy(update=changes)
+
+
 def check_constraint(constraint: Constraint) -> None:
     for name in REQUIRED_FIELDS.get(constraint.type, ()):
         if not getattr(constraint, name):
@@ -148,6 +176,7 @@ def edit_reminder(b: Backend, member: Member, reminder_id: str, edit: ReminderEd
     if changes.get("task") == "":
         changes["task"] = None
     if changes.get("constraint") is not None:
+        changes["constraint"] = clean_constraint(changes["constraint"])
         check_constraint(changes["constraint"])
     saved = b.store.update_reminder(reminder.model_copy(update=changes))
     return b.assistant.confirm_relabel(saved.id) if confirm else saved
