@@ -252,6 +252,26 @@ def clean_name(value: object, what: str, max_chars: int = LIMITS.max_name_chars)
     return " ".join(clean_text(value, what, max_chars).split())
 
 
+def identifier(value: object, what: str, max_chars: int = LIMITS.max_name_chars) -> str:
+    """A member or household name, one rule everywhere: NFC, stripped, inner spaces collapsed;
+    a control or format character (escapes, zero-width, bidi, BOM, a lone surrogate) is refused
+    with its code point, never dropped silently (``b<ZWSP>ob`` is not ``bob``)."""
+    if not isinstance(value, str):
+        raise InputError(f"{what} must be text, not {type(value).__name__}")
+    for ch in value:
+        if unicodedata.category(ch)[0] == "C" and ch != " ":
+            raise InputError(
+                f"{what} contains the control or format character U+{ord(ch):04X}: "
+                "type the name without it"
+            )
+    text = " ".join(unicodedata.normalize("NFC", value).split())
+    if not text:
+        raise InputError(f"{what} is empty")
+    if len(text) > max_chars:
+        raise InputError(f"{what} is {len(text)} characters long; the limit is {max_chars}")
+    return text
+
+
 def text_list(value: object, what: str, max_chars: int, max_items: int | None = None) -> list[str]:
     """A JSON list of texts (a bare string is refused: it is not a list of one); repeated
     texts are kept once, and at most ``max_items`` are taken."""

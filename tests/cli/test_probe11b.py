@@ -191,8 +191,10 @@ def test_console_output_has_no_user_escapes() -> None:
 def test_headings_and_error_lines_are_cleaned(
     home: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
+    # since probe11c (F8) a name with an escape is refused, in one clean line, not cleaned
     result = run(home, "reminders", "--user", f"x{CSI}y")
-    assert result.exit_code == 0 and "\x1b" not in result.output
+    assert result.exit_code != 0 and "\x1b" not in result.output
+    assert "\x1b" not in str(result.exception)
     from alignbot.cli.main import run as entry
 
     monkeypatch.setattr(
@@ -202,7 +204,7 @@ def test_headings_and_error_lines_are_cleaned(
         entry()
     assert info.value.code == 2
     err = capsys.readouterr().err
-    assert "\x1b" not in err and err.count("\n") == 1 and "no reminder" in err
+    assert "\x1b" not in err and err.count("\n") == 1 and "control or format character" in err
 
 
 # -- S: silent garbage ---------------------------------------------------------------------

@@ -58,3 +58,21 @@ def test_serve_accepts_hosts_ports_and_proxies(host: str) -> None:
     assert _check_port(0) == 0 and _check_port(65535) == 65535
     assert _check_proxies("127.0.0.1, 10.0.0.0/8,::1") == ["127.0.0.1", "10.0.0.0/8", "::1"]
     assert _check_proxies(None) == []
+
+
+def test_member_names_one_rule_on_every_path(tmp_path: Path) -> None:
+    """F7, F8: BOB is bob; a zero-width space or an escape in a name is refused, not dropped."""
+    add = ("member", "add", "bob", "--household", "smith", "--password-stdin")
+    assert run(tmp_path, *add, stdin="pw12345678\n").exit_code == 0
+    for other in ("BOB", "Bob "):
+        again = run(tmp_path, "member", "add", other, "--password-stdin", stdin="pw12345678\n")
+        refused_with(again, "member 'bob' already exists")
+    for name in ("b\u200bob", "\ufeffbob", "bob\x1b[31mred", "\u2066bob\u2069"):
+        refused_with(run(tmp_path, "remind", "--user", name, "no cola"), "format character")
+    refused_with(
+        run(tmp_path, "member", "add", "zed", "--household", "sm\x1bith", "--password-stdin"),
+        "format character",
+    )
+    assert run(tmp_path, "remind", "--user", "BOB", "--yes", "no cola").exit_code == 0
+    listed = run(tmp_path, "reminders", "--user", "bob", "--json")
+    assert listed.exit_code == 0 and "no cola" in listed.output

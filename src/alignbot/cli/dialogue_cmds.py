@@ -121,14 +121,14 @@ def _request_image(value: Any, base: Path) -> Path | None:
 
 
 def _batch_line(assistant: Any, request: Any, base: Path) -> tuple[dict[str, Any], bool]:
-    from alignbot.inputs import LIMITS, clean_name, clean_text, text_list
+    from alignbot.inputs import LIMITS, clean_text, identifier, text_list
 
     if not isinstance(request, dict):
         raise InputError("a request must be a JSON object")
     for key in ("user", "task"):
         if request.get(key) is None:
             raise InputError(f'the request has no "{key}"')
-    user = clean_name(request["user"], '"user"')
+    user = identifier(request["user"], '"user"')
     task = clean_text(request["task"], '"task"', LIMITS.max_task_chars)
     reminders = text_list(
         request.get("remind"),
@@ -247,7 +247,7 @@ def feedback(
         assistant = _assistant(
             store, cues, planner, base_url, model, adapter, None, "user", cues_base_url, cues_model
         )
-        dialogue_id = members_dialogue(store, user, dialogue).id
+        dialogue_id = members_dialogue(store, store.user_name(user), dialogue).id
         turnout = assistant.feedback(dialogue_id, text)
         reminder = turnout.reminder
         if as_json:
@@ -285,7 +285,7 @@ def approve(
 
     with open_store(ctx.obj.home) as store:
         assistant = make_assistant(store)
-        dialogue_id = members_dialogue(store, user, dialogue).id
+        dialogue_id = members_dialogue(store, store.user_name(user), dialogue).id
         case = assistant.approve(dialogue_id, anyway=anyway)
         if case is None:
             if as_json:

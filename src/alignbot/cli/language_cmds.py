@@ -119,12 +119,12 @@ def read(
     as_json: Annotated[bool, typer.Option("--json", help="Machine output.")] = False,
 ) -> None:
     """Show how the reminder reader reads TEXT (every reading, the heads, the grammar)."""
-    from alignbot.inputs import LIMITS, clean_name, clean_text
+    from alignbot.inputs import LIMITS, clean_text, identifier
     from alignbot.language.reader import LanguageInterpreter
 
     # the limits and cleaning a stored reminder gets (docs/formats.md, input limits)
     text = clean_text(text, "the reminder", LIMITS.max_reminder_chars)
-    user = clean_name(user, "--user")
+    user = identifier(user, "--user")
     task = clean_text(task, "--task", LIMITS.max_task_chars) if task is not None else None
     reader = LanguageInterpreter(heads_dir=heads_dir)
     debug = reader.explain(text, user=user, task=task)

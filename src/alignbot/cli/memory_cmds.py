@@ -186,11 +186,12 @@ def confirm(
     must all belong to one member (confirming for yourself, as before)."""
     with open_store(ctx.obj.home) as store:
         assistant = make_assistant(store)
+        user = store.user_name(user) if user is not None else None
         found = []
         for rid in ids:
             reminder = store.reminder(rid)
-            if reminder is None or (user is not None and reminder.user != user.strip()):
-                owner = f"{user.strip()} has" if user is not None else "there is"
+            if reminder is None or (user is not None and reminder.user != user):
+                owner = f"{user} has" if user is not None else "there is"
                 raise InputError(
                     f"{owner} no reminder {rid!r}: `alignbot reminders --user U` lists ids"
                 )

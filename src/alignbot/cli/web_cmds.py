@@ -63,9 +63,12 @@ def member_add(
     as_json: JsonOpt = False,
 ) -> None:
     """Add a member with a password (prompted, or --password-stdin)."""
+    from alignbot.inputs import identifier
     from alignbot.web.passwords import hash_password
     from alignbot.web.roles import Roles
 
+    identifier(name, "the user name")  # a bad name is refused before the password is asked
+    identifier(household, "the household")
     password = _read_password(password_stdin)
     with open_store(ctx.obj.home) as store:
         member = store.add_member(name, hash_password(password), household)
@@ -83,11 +86,12 @@ def member_passwd(ctx: typer.Context, name: NameArg, password_stdin: StdinOpt = 
     from alignbot.web.passwords import hash_password
 
     with open_store(ctx.obj.home) as store:
-        if store.member(name) is None:
+        member = store.member(name)
+        if member is None:
             raise InputError(f"no member '{name}': add them with `alignbot member add {name}`")
         password = _read_password(password_stdin)
-        store.set_password(name.strip(), hash_password(password))
-    echo(f"password changed for {name.strip()}")
+        store.set_password(member.name, hash_password(password))
+    echo(f"password changed for {member.name}")
 
 
 @member_app.command("annotator")
@@ -100,10 +104,11 @@ def member_annotator(
     from alignbot.web.roles import Roles
 
     with open_store(ctx.obj.home) as store:
-        if store.member(name) is None:
+        member = store.member(name)
+        if member is None:
             raise InputError(f"no member '{name}': add them with `alignbot member add {name}`")
-        Roles(store.home).set_annotator(name.strip(), not off)
-    echo(f"{name.strip()} is {'no longer ' if off else ''}an annotator")
+        Roles(store.home).set_annotator(member.name, not off)
+    echo(f"{member.name} is {'no longer ' if off else ''}an annotator")
 
 
 @member_app.command("list")

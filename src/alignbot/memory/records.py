@@ -27,7 +27,7 @@ from pathlib import Path
 from typing import Any
 
 from alignbot.errors import AlignbotError, InputError
-from alignbot.inputs import LIMITS, clean_name, clean_text
+from alignbot.inputs import LIMITS, clean_text, identifier
 from alignbot.memory import codec
 from alignbot.memory.record_format import (
     RawRecord,
@@ -149,7 +149,7 @@ def parse_record(raw: RawRecord) -> _Record:
     if not isinstance(known["user"], str):
         raise ValueError(f"the user name must be text, not {type(known['user']).__name__}")
     try:  # the same names and text limits as `remind` and `plan` (alignbot.inputs)
-        user = clean_name(known["user"], "the user name")
+        user = identifier(known["user"], "the user name")
         goal = clean_text(field_text(known["goal"], "goal"), "the goal", LIMITS.max_task_chars)
         instructions = [
             clean_text(text, "a user instruction", LIMITS.max_reminder_chars)

@@ -23,7 +23,7 @@ from types import TracebackType
 from typing import Any, Self, cast
 
 from alignbot.errors import AlignbotError, InputError
-from alignbot.inputs import clean_name
+from alignbot.inputs import identifier
 from alignbot.memory import codec
 from alignbot.memory.codec import Member, new_id
 from alignbot.memory.home import make_private, resolve_home
@@ -45,11 +45,11 @@ _HOUSEHOLD = (
 )
 
 
-def _user_name(name: str) -> str:
-    """A member name through the one input path: one line, no escapes, within the limit."""
-    if not (name or "").strip():
+def _clean_user(name: str) -> str:
+    """A member name through the one input path (``inputs.identifier``)."""
+    if isinstance(name, str) and not name.strip():
         raise InputError("the user name is empty: pass --user NAME")
-    return clean_name(name, "the user name")
+    return identifier(name, "the user name")
 
 
 @contextmanager
@@ -180,8 +180,28 @@ class Store:
                 conn.execute("ROLLBACK")
             raise
 
+    def user_name(self, name: str) -> str:
+        """The stored name of the member ``name`` means (see ``_user_name``)."""
+        return self._user_name(name)
+
+    def _user_name(self, name: str) -> str:
+        """The stored name of the member ``name`` means: names differing only by case are one
+        member (``BOB`` is ``bob``); an exact match wins, so older homes that hold both keep
+        working. A new name is returned cleaned."""
+        name = _clean_user(name)
+        conn = self._conn
+        if conn.execute("SELECT 1 FROM members WHERE name = ?", (name,)).fetchone():
+            return name
+        folded = name.casefold()
+        rows = conn.execute("SELECT name FROM members WHERE lower(name) = lower(?)", (name,))
+        matches = [row["name"] for row in rows if row["name"].casefold() == folded]
+        if not matches and not name.isascii():  # lower() in SQLite folds ASCII only
+            rows = conn.execute("SELECT name FROM members")
+            matches = [row["name"] for row in rows if row["name"].casefold() == folded]
+        return min(matches) if matches else name
+
     def _ensure_member(self, conn: sqlite3.Connection, name: str) -> str:
-        name = _user_name(name)
+        name = self._user_name(name)
         conn.execute(
             "INSERT OR IGNORE INTO members (name, household, created_at) VALUES (?, 'default', ?)",
             (name, codec.ts(utc_now())),
@@ -194,7 +214,7 @@ class Store:
         self, name: str, password_hash: str | None = None, household: str = "default"
     ) -> Member:
         """Add a member, or claim one created implicitly (no password yet)."""
-        name, household = _user_name(name), clean_name(household, "the household")
+        name, household = self._user_name(name), identifier(household, "the household")
         with self.transaction() as conn:
             sql = "SELECT password_hash FROM members WHERE name = ?"
             row = conn.execute(sql, (name,)).fetchone()
@@ -216,6 +236,7 @@ class Store:
         return member
 
     def set_password(self, name: str, password_hash: str | None) -> None:
+        name = self._user_name(name)
         with self.transaction() as conn:
             cursor = conn.execute(
                 "UPDATE members SET password_hash = ? WHERE name = ?", (password_hash, name)
@@ -224,7 +245,13 @@ class Store:
                 raise InputError(f"no member '{name}'")
 
     def member(self, name: str) -> Member | None:
-        row = self._conn.execute("SELECT * FROM members WHERE name = ?", (name.strip(),)).fetchone()
+        """The member ``name`` means (case aside, see ``_user_name``); None for no such member
+        or a name no member can have."""
+        try:
+            name = self._user_name(name)
+        except InputError:
+            return None
+        row = self._conn.execute("SELECT * FROM members WHERE name = ?", (name,)).fetchone()
         return codec.member_from_row(row) if row else None
 
     def members(self, household: str | None = None) -> list[Member]:
@@ -257,7 +284,7 @@ class Store:
     def add_reminder(self, reminder: Reminder) -> Reminder:
         """Store a reminder (a new id is made when ``reminder.id`` is empty); the stored one."""
         stored = reminder.model_copy(
-            update={"id": reminder.id or new_id("r"), "user": _user_name(reminder.user)}
+            update={"id": reminder.id or new_id("r"), "user": self._user_name(reminder.user)}
         )
         with self.transaction() as conn:
             self._ensure_member(conn, stored.user)
@@ -284,7 +311,7 @@ class Store:
         ``task`` keeps only reminders given for that task (case and outer spaces ignored).
         Another user's reminder is returned only when it is marked shared.
         """
-        user = _user_name(user)
+        user = self._user_name(user)
         where, args = ["user = ?"], [user]
         if include_shared:
             where = [f"(user = ? OR (shared = 1 AND user IN ({_HOUSEHOLD})))"]
@@ -348,7 +375,7 @@ class Store:
         stored_image = self.images.put(image) if image is not None else None
         dialogue = Dialogue(
             id=new_id("d"),
-            user=_user_name(user),
+            user=self._user_name(user),
             task=task.strip(),
             scene=scene,
             image_hash=stored_image.hash if stored_image else None,
@@ -414,7 +441,7 @@ class Store:
         where, args = [], []
         if user is not None:
             where.append("user = ?")
-            args.append(_user_name(user))
+            args.append(self._user_name(user))
         if status is not None:
             where.append("status = ?")
             args.append(self._check_status(status, allow_open=True))
@@ -475,7 +502,7 @@ class Store:
         """Store many cases in one transaction (all or none)."""
         stored = []
         for case in cases:
-            user = _user_name(case.user)
+            user = self._user_name(case.user)
             if not case.id or user != case.user:
                 case = case.model_copy(update={"id": case.id or new_id("c"), "user": user})
             stored.append(case)
@@ -502,7 +529,7 @@ class Store:
         """
         sql, args = codec.CASE_SELECT, cast(tuple[str, ...], ())
         if user is not None:
-            user = _user_name(user)
+            user = self._user_name(user)
             sql, args = sql + " WHERE user = ?", (user,)
             if include_shared:
                 sql, args = sql + f" OR (shared = 1 AND user IN ({_HOUSEHOLD}))", (user, user)
