@@ -178,14 +178,16 @@ def parse_json(text: str, source: str, limits: Limits = LIMITS) -> Any:
 
 
 def read_text_file(path: Path, what: str, limits: Limits = LIMITS) -> str:
-    """A UTF-8 text file's content, refusing what is missing, too big or not text."""
+    """A UTF-8 text file's content, refusing what is missing, too big or not text. A UTF-8
+    byte-order mark at the start (Windows editors write one) is accepted and dropped, for
+    every kind of file alike."""
     regular_file(path, what)
     size = path.stat().st_size
     if size > limits.max_json_bytes:
         limit = limits.max_json_bytes // 1024
         raise InputError(f"{path}: {size // 1024} KB is over the {limit} KB limit")
     try:
-        return path.read_text(encoding="utf-8")
+        return path.read_text(encoding="utf-8-sig")
     except UnicodeDecodeError:
         raise InputError(f"{path}: not a UTF-8 text file") from None
     except OSError as error:
@@ -202,7 +204,8 @@ def jsonl_lines(path: Path, limits: Limits = LIMITS) -> Iterator[tuple[int, Any]
     with path.open("rb") as lines:
         for number, raw in enumerate(lines, start=1):
             try:
-                text = raw.decode("utf-8")
+                # a byte-order mark starts the file only (read_text_file's policy)
+                text = raw.decode("utf-8-sig" if number == 1 else "utf-8")
             except UnicodeDecodeError:
                 yield number, InputError("not UTF-8 text: save the file as UTF-8")
                 continue

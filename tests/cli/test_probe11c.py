@@ -76,3 +76,71 @@ def test_member_names_one_rule_on_every_path(tmp_path: Path) -> None:
     assert run(tmp_path, "remind", "--user", "BOB", "--yes", "no cola").exit_code == 0
     listed = run(tmp_path, "reminders", "--user", "bob", "--json")
     assert listed.exit_code == 0 and "no cola" in listed.output
+
+
+def test_epochs_have_an_upper_bound() -> None:
+    """F6: a run of 1e20 epochs is refused before any work (TrainConfig.check runs first)."""
+    from alignbot.training.schedule import MAX_EPOCHS, TrainConfig
+
+    for epochs in (0, MAX_EPOCHS + 1, 10**20):
+        with pytest.raises(InputError, match=f"--epochs must be 1 to {MAX_EPOCHS}"):
+            TrainConfig(data=Path("d"), out=Path("o"), epochs=epochs).check()
+    TrainConfig(data=Path("d"), out=Path("o"), epochs=MAX_EPOCHS).check()
+
+
+def test_a_nul_only_chat_line_is_asked_again(tmp_path: Path) -> None:
+    """F15: a line empty once cleaned does not end the chat with "feedback is empty"."""
+    scene = str(Path(__file__).resolve().parents[2] / "examples" / "kitchen.json")
+    result = run(
+        tmp_path, "chat", "--user", "bob", "--scene", scene, "--task", "give me something to drink",
+        stdin="\x00\nq\n",
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    assert "dialogue closed without approval" in result.output
+
+
+def test_requests_lines_with_unknown_keys_and_a_bom(tmp_path: Path) -> None:
+    """F13: a typo such as "usr" fails that line; F18: a BOM starts a requests file fine."""
+    import json
+
+    scene = str(Path(__file__).resolve().parents[2] / "examples" / "kitchen.json")
+    good = {"user": "bob", "task": "give me something to drink", "scene": scene}
+    path = tmp_path / "r.jsonl"
+    lines = [json.dumps(good), json.dumps({**good, "usr": "x", "planner": "openai"})]
+    path.write_text("\ufeff" + "\n".join(lines) + "\n", encoding="utf-8")
+    result = run(tmp_path / "h", "plan", "--requests", str(path), "--json")
+    answers = [json.loads(line) for line in result.output.splitlines() if line.startswith("{")]
+    assert "error" not in answers[0], answers[0]
+    assert answers[1]["line"] == 2 and "unknown key(s) 'planner', 'usr'" in answers[1]["error"]
+    assert result.exit_code == 1
+
+
+def test_a_bom_starts_a_scene_file_fine(tmp_path: Path) -> None:
+    """F18: one policy: a UTF-8 BOM at the start of any file is accepted and dropped."""
+    from alignbot.observation import load_scene
+
+    path = tmp_path / "scene.json"
+    path.write_text('\ufeff{"objects": [{"name": "cola"}]}', encoding="utf-8")
+    assert [o.name for o in load_scene(path).objects] == ["cola"]
+
+
+def test_import_messages_are_plain_and_numbered_from_one(tmp_path: Path) -> None:
+    """F10, F11: a non-UTF-8 file name imports; no Python repr; record 1 in both outputs."""
+    import json
+    import os
+
+    record = {
+        "user": "bob",
+        "goal": "t4",
+        "user instructions": "no sugary drinks",
+        "failure case": "gave cola",
+        "image": "/etc/hostname",
+    }
+    name = os.fsdecode(b"\xff\xfe.json")
+    (tmp_path / name).write_text(json.dumps(record), encoding="utf-8")
+    text = run(tmp_path / "h", "import", str(tmp_path / name), "--no-interpret")
+    assert "surrogates" not in text.output and "object at 0x" not in text.output
+    as_json = run(tmp_path / "h2", "import", str(tmp_path / name), "--no-interpret", "--json")
+    assert "record 0" not in as_json.output and "object at 0x" not in as_json.output
+    assert text.exit_code == 0 and as_json.exit_code == 0, text.output
+    assert "record 1" in text.output and "record 1" in as_json.output  # the image warning

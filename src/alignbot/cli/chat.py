@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from alignbot.cli.common import make_assistant, open_store, read_scene, safe_console
+from alignbot.inputs import plain_text
 
 if TYPE_CHECKING:
     from rich.console import Console
@@ -42,7 +43,11 @@ def chat(
             show_result(console, turnout.result)
             answer = Prompt.ask(
                 "Approve this plan? [y] or tell me what to change (q to stop)", default="y"
-            ).strip()
+            )
+            answer = plain_text(answer)  # a line of control characters only (NUL) is blank
+            if not answer:
+                console.print("[dim]say y to approve, q to stop, or what to change[/]")
+                continue
             if answer.lower() in _QUIT:
                 assistant.abandon(turnout.dialogue.id)
                 console.print("[dim]dialogue closed without approval[/]")

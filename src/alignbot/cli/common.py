@@ -110,7 +110,9 @@ def read_scene(path: str | Path | None) -> Scene | None:
 
 
 def print_json(data: Any) -> None:
-    sys.stdout.write(json.dumps(data, ensure_ascii=False, default=str) + "\n")
+    text = json.dumps(data, ensure_ascii=False, default=str)
+    # a lone surrogate (a non-UTF-8 file name) is written as its escape, not a crash
+    sys.stdout.write(text.encode("utf-8", "backslashreplace").decode("utf-8") + "\n")
 
 
 def echo(message: str, err: bool = False) -> None:

@@ -120,11 +120,21 @@ def _request_image(value: Any, base: Path) -> Path | None:
     return check_image(path if path.is_absolute() else base / path)
 
 
+# the fields of one requests line (docs/formats.md, requests JSONL)
+REQUEST_KEYS = frozenset({"user", "task", "scene", "image", "remind"})
+
+
 def _batch_line(assistant: Any, request: Any, base: Path) -> tuple[dict[str, Any], bool]:
     from alignbot.inputs import LIMITS, clean_text, identifier, text_list
 
     if not isinstance(request, dict):
         raise InputError("a request must be a JSON object")
+    unknown = sorted(set(request) - REQUEST_KEYS)
+    if unknown:  # a typo ("usr", "remnd") would otherwise drop what was meant silently
+        shown = ", ".join(repr(key[:40]) for key in unknown[:5])
+        raise InputError(
+            f"unknown key(s) {shown}: a request takes " + ", ".join(sorted(REQUEST_KEYS))
+        )
     for key in ("user", "task"):
         if request.get(key) is None:
             raise InputError(f'the request has no "{key}"')

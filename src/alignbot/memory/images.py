@@ -33,6 +33,9 @@ class StoredImage:
     path: Path
 
 
+_REPR = re.compile(r"\s*<[\w.]+ object at 0x[0-9a-fA-F]+>")
+
+
 def image_suffix(data: bytes, label: str = "the data") -> str:
     """The file suffix for ``data``; InputError when Pillow cannot read it as an image."""
     from PIL import Image  # Pillow is a dependency, but keep it off the import path of the CLI
@@ -42,8 +45,10 @@ def image_suffix(data: bytes, label: str = "the data") -> str:
             image_format = image.format or ""
             image.verify()
     except Exception as exc:  # Pillow raises many types (OSError, SyntaxError, ValueError ...)
+        # Pillow's messages may carry a Python repr ("<_io.BytesIO object at 0x...>"): cut it
+        reason = _REPR.sub("", str(exc)).strip(" :") or type(exc).__name__
         raise InputError(
-            f"{label} is not a readable image ({exc}): give a PNG, JPEG, WebP or GIF"
+            f"{label} is not a readable image ({reason}): give a PNG, JPEG, WebP or GIF"
         ) from exc
     return _SUFFIXES.get(image_format, "." + image_format.lower() if image_format else ".img")
 

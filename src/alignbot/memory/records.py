@@ -19,6 +19,7 @@ and skipped, and importing the same file again adds nothing.
 from __future__ import annotations
 
 import logging
+import os
 import sqlite3
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -52,13 +53,13 @@ Interpret = Callable[[str, str, str], Interpretation]
 
 @dataclass
 class RecordProblem:
-    index: int  # 0-based position of the record in its file
+    index: int  # 0-based position of the record in its file (shown 1-based, as "record 1")
     reason: str
     source: str = ""
     line: int | None = None  # for JSON lines files
 
     def __str__(self) -> str:
-        where = f"line {self.line}" if self.line is not None else f"record {self.index}"
+        where = f"line {self.line}" if self.line is not None else f"record {self.index + 1}"
         prefix = f"{self.source}: " if self.source else ""
         return f"{prefix}{where}: {self.reason}"
 
@@ -291,7 +292,12 @@ def _check_image(store: Store, record: _Record) -> None:
 def _note(report: ImportReport, raw: RawRecord, reasons: list[str], *, error: bool) -> None:
     target = report.errors if error else report.warnings
     for reason in reasons:
-        target.append(RecordProblem(raw.index, reason, str(raw.source), raw.line))
+        target.append(RecordProblem(raw.index, reason, _path_text(raw.source), raw.line))
+
+
+def _path_text(path: Path) -> str:
+    """The path as storable text: bytes of a non-UTF-8 file name kept as escapes (\\xff)."""
+    return os.fsencode(path).decode("utf-8", "backslashreplace")
 
 
 def import_records(
@@ -304,7 +310,7 @@ def import_records(
     second import of the same file adds nothing.
     """
     path = Path(path).expanduser()
-    report = ImportReport(source=str(path))
+    report = ImportReport(source=_path_text(path))
     ready: list[tuple[RawRecord, _Record, list[tuple[str, Interpretation]]]] = []
     for raw in list(read_records(path)):
         report.records += 1
@@ -320,7 +326,7 @@ def import_records(
     with store.transaction():  # all the good records of the file, or none of them
         for raw, record, found in ready:
             try:
-                produced = _store_record(store, record, found, str(raw.source))
+                produced = _store_record(store, record, found, _path_text(raw.source))
             except (ValueError, InputError) as exc:
                 _note(report, raw, [str(exc)], error=True)
                 continue

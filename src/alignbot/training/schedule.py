@@ -22,6 +22,10 @@ LM_TARGETS = r".*language_model.*\.(q_proj|k_proj|v_proj|o_proj|gate_proj|up_pro
 TINY_MODULES_TO_SAVE = ("lm_head", "multi_modal_projector")  # random weights must learn too
 
 
+# a phase with more epochs than this only overfits (and its warm-up never ends)
+MAX_EPOCHS = 1_000
+
+
 @dataclass(frozen=True)
 class EpochSchedule:
     cold_start_epochs: int = 60
@@ -84,8 +88,11 @@ class TrainConfig:
         return self.epochs if self.epochs is not None else self.schedule.for_samples(rows)
 
     def check(self) -> None:
-        if self.epochs is not None and self.epochs < 1:
-            raise InputError(f"--epochs must be at least 1, not {self.epochs}")
+        if self.epochs is not None and not 1 <= self.epochs <= MAX_EPOCHS:
+            shown = (
+                str(self.epochs) if len(str(self.epochs)) <= 20 else f"{str(self.epochs)[:17]}..."
+            )
+            raise InputError(f"--epochs must be 1 to {MAX_EPOCHS}, not {shown}")
         if self.batch_size < 1 or self.grad_accum < 1:
             raise InputError("--batch-size and --grad-accum must be at least 1")
         if self.mixed_precision not in ("auto", "no", "bf16", "fp16"):
