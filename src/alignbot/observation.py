@@ -11,6 +11,7 @@ from typing import Any
 
 from pydantic import ValidationError
 
+from alignbot.domain.world import READ_STATES
 from alignbot.errors import InputError
 from alignbot.inputs import (
     LIMITS,
@@ -22,23 +23,9 @@ from alignbot.inputs import (
 )
 from alignbot.types import Scene
 
-# the states the world model reads (domain/world.py); anything else would be ignored silently
-KNOWN_STATES = (
-    "open",
-    "closed",
-    "on",
-    "off",
-    "switched on",
-    "switched off",
-    "heated",
-    "boiled",
-    "cut",
-    "brewed",
-    "filled",
-    "held",
-    "clean",  # descriptive: the simulator's scenes carry them (and draw dirty spots)
-    "dirty",
-)
+# the states the world model reads, and descriptive ones the simulator's scenes carry (it
+# draws dirty spots); anything else would be ignored silently
+KNOWN_STATES = (*READ_STATES, "clean", "dirty")
 _SPELLINGS = {"switched_on": "switched on", "switched_off": "switched off"}
 _CONTRADICTIONS = (
     ({"open"}, {"closed"}),

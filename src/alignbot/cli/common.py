@@ -147,21 +147,27 @@ def _no_controls(text: str) -> str:
     return "".join(ch for ch in text if ch in "\n\t" or ch.isprintable())
 
 
+def _unwritable(folder: Path, make: bool = False) -> str | None:
+    """Why ``folder`` (made first when ``make``) cannot take a new file, or None."""
+    try:
+        if make:
+            folder.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=folder):
+            pass
+    except OSError as error:
+        return error.strerror or type(error).__name__
+    return None
+
+
 def output_folder(path: Path, flag: str = "--out") -> Path:
     """Make sure ``path`` is (or can become) a writable folder before any work starts: a file,
     an unwritable or impossible parent, or a name too long is one line, not a traceback after
     minutes of training."""
     if path.exists() and not path.is_dir():
         raise InputError(f"{flag} {path} is a file: name a folder")
-    try:
-        path.mkdir(parents=True, exist_ok=True)
-        with tempfile.TemporaryFile(dir=path):
-            pass
-    except OSError as error:
-        reason = error.strerror or type(error).__name__
-        raise InputError(
-            f"{flag} {path} cannot be written ({reason}): name a writable folder"
-        ) from error
+    reason = _unwritable(path, make=True)
+    if reason is not None:
+        raise InputError(f"{flag} {path} cannot be written ({reason}): name a writable folder")
     return path
 
 
@@ -170,14 +176,10 @@ def output_file(path: Path, flag: str = "--out") -> Path:
     and is writable, and it is not itself a folder)."""
     if path.is_dir():
         raise InputError(f"{flag} {path} is a folder: name a file")
-    parent = path.parent
-    try:
-        with tempfile.TemporaryFile(dir=parent):
-            pass
-    except OSError as error:
-        reason = error.strerror or type(error).__name__
+    reason = _unwritable(path.parent)
+    if reason is not None:
         raise InputError(
-            f"{flag} {path}: its folder {parent} cannot be written ({reason}): "
+            f"{flag} {path}: its folder {path.parent} cannot be written ({reason}): "
             "name a file in a writable folder"
-        ) from error
+        )
     return path

@@ -31,7 +31,6 @@ Predicate = Literal[
     "filled",
     "held",
 ]
-STATE_FACTS = ("heated", "boiled", "cut", "brewed", "filled")
 
 
 class ObjectQuery(BaseModel):

@@ -15,6 +15,9 @@ from alignbot.domain.matching import object_tokens
 from alignbot.domain.vocabulary import ACTIONS
 from alignbot.types import Action, Scene, SceneObject
 
+FACT_STATES = ("heated", "boiled", "cut", "brewed", "filled")  # a scene state kept as a fact
+# every state world_from_scene reads from a scene (any other word there would be ignored)
+READ_STATES = ("open", "closed", "on", "off", "switched on", "switched off", *FACT_STATES, "held")
 _IN_WORDS = ("inside the ", "inside of ", "inside ", "in the ", "in ")  # longest first
 _ON_WORDS = ("on top of the ", "on top of ", "on the ", "on ")
 
@@ -184,7 +187,7 @@ def world_from_scene(scene: Scene) -> WorldState:
             state.opened.add(obj.name)
         if "on" in obj.states or "switched on" in obj.states:
             state.switched_on.add(obj.name)
-        for fact in ("heated", "boiled", "cut", "brewed", "filled"):
+        for fact in FACT_STATES:
             if fact in obj.states:
                 state.facts.add((fact, obj.name))
         if "held" in obj.states:

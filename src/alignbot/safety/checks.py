@@ -167,10 +167,9 @@ def _hazards_handed_over(
     found = []
     for hazard in hazards:
         step = _handed_over(s, run, hazard.name)
-        back = _put_back(s, run, hazard.name) if step is not None else ()
-        if back:  # a tool still in hand after the task used it: put it away, not hand it over
-            message = f'putting "{hazard.name}" back where it was after using it: {rule.says}'
-            found.append(Finding(rule.id, _sentence(message), hazard.name, None, back))
+        back = _put_back_finding(rule, s, run, hazard.name) if step is not None else None
+        if back is not None:  # a tool still in hand after the task used it: put away
+            found.append(back)
         elif step is not None:
             message = (
                 f"{refusal.format(name=hazard.name)}: it is {hazard.label(s.book)}, and {rule.says}"
@@ -183,15 +182,19 @@ def not_handed_over(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool,
     return _hazards_handed_over(rule, s, run, 'I will not hand over "{name}"')
 
 
+def _put_back_finding(rule: SafetyRule, s: Situation, run: PlanRun, name: str) -> Finding | None:
+    """The repair that puts a used tool still in hand back (see ``_put_back``), if it needs one."""
+    back = _put_back(s, run, name)
+    if not back:
+        return None
+    message = f'putting "{name}" back where it was after using it: {rule.says}'
+    return Finding(rule.id, _sentence(message), name, None, back)
+
+
 def tools_put_back(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
     """A tool of the rule's classes the task used and still holds at the end goes back."""
     hazards = [h for h in _hazards_of(rule, s) if run.touched(h.name)]
-    found = []
-    for hazard in hazards:
-        back = _put_back(s, run, hazard.name)
-        if back:
-            message = f'putting "{hazard.name}" back where it was after using it: {rule.says}'
-            found.append(Finding(rule.id, _sentence(message), hazard.name, None, back))
+    found = [f for h in hazards if (f := _put_back_finding(rule, s, run, h.name)) is not None]
     return bool(hazards), found
 
 

@@ -84,4 +84,6 @@ def named_hazard(phrase: str | None, book: RuleBook | None = None) -> str | None
     classes, vectors = _vectors(book)
     similarity = vectors @ encoder.encode([str(phrase).strip().lower()])[0]
     best = int(similarity.argmax())
-    return classes[best] or None if similarity[best] >= SIMILAR else None
+    if similarity[best] < SIMILAR:
+        return None
+    return classes[best] or None  # "" is a harmless anchor
