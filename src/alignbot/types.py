@@ -144,6 +144,16 @@ class Scene(BaseModel):
         return plain_text(value) or None if value is not None else None
 
     @model_validator(mode="after")
+    def _children_named(self) -> Scene:
+        listed = (self.model_extra or {}).get("children")
+        names = listed if isinstance(listed, list) else None
+        if listed is not None and (
+            names is None or not all(isinstance(n, str) and n.strip() for n in names)
+        ):
+            raise ValueError('"children" must be a list of names, like ["noor", "leo"]')
+        return self
+
+    @model_validator(mode="after")
     def _no_cycle(self) -> Scene:
         cycle = containment_cycle(self.objects)
         if cycle is not None and len(cycle) == 2:

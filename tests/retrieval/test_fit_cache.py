@@ -12,8 +12,14 @@ from alignbot.retrieval.config import TfidfSettings
 from alignbot.retrieval.fit_cache import word_analyzer
 from alignbot.retrieval.text_index import TextIndex
 
-TEXTS = ["put the apple in the fridge", "Sauté the carrot in the pan", "give me a drink",
-         "give me something to drink", "turn off the stove", "put the apples in the bowl"]
+TEXTS = [
+    "put the apple in the fridge",
+    "Sauté the carrot in the pan",
+    "give me a drink",
+    "give me something to drink",
+    "turn off the stove",
+    "put the apples in the bowl",
+]
 QUERIES = ["put an apple in the fridge", "saute carrots", "bring me a drink", "stove off"]
 
 
@@ -36,8 +42,11 @@ def test_cached_fit_gives_the_same_similarities(tmp_path: Path) -> None:
 def test_word_analyzer_matches_scikit_learn() -> None:
     from sklearn.feature_extraction.text import TfidfVectorizer
 
-    for settings in (TfidfSettings(), TfidfSettings(ngram_range=(1, 2), lowercase=False),
-                     TfidfSettings(strip_accents="ascii", stop_words=("the", "a"))):
+    for settings in (
+        TfidfSettings(),
+        TfidfSettings(ngram_range=(1, 2), lowercase=False),
+        TfidfSettings(strip_accents="ascii", stop_words=("the", "a")),
+    ):
         ours = word_analyzer(settings)
         theirs = TfidfVectorizer(**settings.vectorizer_kwargs()).build_analyzer()
         assert ours is not None

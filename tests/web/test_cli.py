@@ -36,7 +36,12 @@ def test_member_add_with_stdin_hashes_with_scrypt(tmp_path: Path) -> None:
         stdin="hunter2hunter2\n",
     )
     assert code == 0, out
-    assert json.loads(out) == {"name": "bob", "household": "smith", "annotator": True}
+    assert json.loads(out) == {
+        "name": "bob",
+        "household": "smith",
+        "annotator": True,
+        "child": False,
+    }
     with Store.open(tmp_path) as store:
         member = store.member("bob")
     assert member is not None and member.household == "smith"
@@ -72,7 +77,15 @@ def test_passwd_annotator_and_list(tmp_path: Path) -> None:
     assert cli(tmp_path, "member", "annotator", "dee")[0] == 0
     code, out = cli(tmp_path, "member", "list", "--json")
     rows = json.loads(out)
-    assert rows == [{"name": "dee", "household": "default", "can_sign_in": True, "annotator": True}]
+    assert rows == [
+        {
+            "name": "dee",
+            "household": "default",
+            "can_sign_in": True,
+            "annotator": True,
+            "child": False,
+        }
+    ]
     assert "scrypt" not in out
     assert cli(tmp_path, "member", "annotator", "dee", "--off")[0] == 0
     assert not Roles(tmp_path).is_annotator("dee")

@@ -60,6 +60,9 @@ def member_add(
     annotator: Annotated[
         bool, typer.Option("--annotator", help="May review and edit the household's reminders.")
     ] = False,
+    child: Annotated[
+        bool, typer.Option("--child", help="A child: nothing hazardous is ever handed to them.")
+    ] = False,
     as_json: JsonOpt = False,
 ) -> None:
     """Add a member with a password (prompted, or --password-stdin)."""
@@ -73,10 +76,19 @@ def member_add(
     with open_store(ctx.obj.home) as store:
         member = store.add_member(name, hash_password(password), household)
         Roles(store.home).set_annotator(member.name, annotator)
+        if child:
+            store.set_child(member.name, True)
     if as_json:
-        print_json({"name": member.name, "household": member.household, "annotator": annotator})
+        print_json(
+            {
+                "name": member.name,
+                "household": member.household,
+                "annotator": annotator,
+                "child": child,
+            }
+        )
     else:
-        role = ", annotator" if annotator else ""
+        role = (", annotator" if annotator else "") + (", child" if child else "")
         echo(f"added {member.name} (household {member.household}{role})")
 
 
@@ -111,6 +123,19 @@ def member_annotator(
     echo(f"{member.name} is {'no longer ' if off else ''}an annotator")
 
 
+@member_app.command("child")
+def member_child(
+    ctx: typer.Context,
+    name: NameArg,
+    off: Annotated[bool, typer.Option("--off", help="They are no longer a child.")] = False,
+) -> None:
+    """Mark a member as a child: no plan for them, or naming them, hands over anything
+    hazardous (or, with --off, take the mark away). No password is needed."""
+    with open_store(ctx.obj.home) as store:
+        member = store.set_child(name, not off)
+    echo(f"{member.name} is {'no longer ' if off else ''}marked as a child")
+
+
 @member_app.command("list")
 def member_list(
     ctx: typer.Context,
@@ -128,6 +153,7 @@ def member_list(
                 "household": m.household,
                 "can_sign_in": m.password_hash is not None,
                 "annotator": m.name in annotators,
+                "child": m.child,
             }
             for m in store.members(household)
         ]
@@ -137,7 +163,11 @@ def member_list(
     for row in rows:
         flags = [
             f
-            for f, on in (("annotator", row["annotator"]), ("no password", not row["can_sign_in"]))
+            for f, on in (
+                ("annotator", row["annotator"]),
+                ("child", row["child"]),
+                ("no password", not row["can_sign_in"]),
+            )
             if on
         ]
         echo(f"{row['name']:<20} {row['household']:<16} {', '.join(flags)}".rstrip())

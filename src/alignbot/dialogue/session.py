@@ -411,6 +411,7 @@ class Assistant:
                 *self.safety.known_hazards(user),
                 *self.safety.health_notes(user, scene),  # refused to hand over (alignbot.safety)
             ],
+            children=self.safety.children(user),
         )
         return self.planner.plan(request)
 

@@ -65,6 +65,7 @@ class Member(BaseModel):
     household: str = "default"
     password_hash: str | None = None
     created_at: datetime = Field(default_factory=utc_now)
+    child: bool = False  # a child: the safety layer hands them nothing hazardous
 
 
 def ts(moment: datetime) -> str:
@@ -119,6 +120,7 @@ def member_from_row(row: sqlite3.Row) -> Member:
         household=row["household"],
         password_hash=row["password_hash"],
         created_at=dt(row["created_at"]),
+        child=bool(row["child"]),
     )
 
 

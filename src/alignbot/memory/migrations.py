@@ -130,9 +130,15 @@ ALTER TABLE reminders ADD COLUMN confirmed INTEGER NOT NULL DEFAULT 1;
 ALTER TABLE reminders ADD COLUMN part_of TEXT;
 """
 
+# issue 10: members known to be children (nothing hazardous is handed to them)
+_CHILDREN_V3 = """
+ALTER TABLE members ADD COLUMN child INTEGER NOT NULL DEFAULT 0;
+"""
+
 MIGRATIONS: tuple[Migration, ...] = (
     Migration(1, "initial schema", _SCHEMA_V1),
     Migration(2, "reminder readings: confidence, confirmed, part_of", _READINGS_V2),
+    Migration(3, "members: child", _CHILDREN_V3),
 )
 
 LATEST_VERSION = MIGRATIONS[-1].version

@@ -244,6 +244,27 @@ class Store:
             if cursor.rowcount == 0:
                 raise InputError(f"no member '{name}'")
 
+    def set_child(self, name: str, child: bool) -> Member:
+        """Mark a member as a child (or not); a name not seen yet becomes a member."""
+        with self.transaction() as conn:
+            name = self._ensure_member(conn, name)
+            conn.execute("UPDATE members SET child = ? WHERE name = ?", (int(child), name))
+        member = self.member(name)
+        assert member is not None
+        return member
+
+    def children(self, user: str) -> list[str]:
+        """The members of ``user``'s household marked as children."""
+        sql = (
+            "SELECT name FROM members WHERE child = 1 AND household = COALESCE("
+            "(SELECT household FROM members WHERE name = ?), 'default') ORDER BY name"
+        )
+        try:
+            user = self._user_name(user)
+        except InputError:
+            return []
+        return [str(row[0]) for row in self._conn.execute(sql, (user,))]
+
     def member(self, name: str) -> Member | None:
         """The member ``name`` means (case aside, see ``_user_name``); None for no such member
         or a name no member can have."""

@@ -41,6 +41,8 @@ class PlanRequest(BaseModel):
     # what the household said is hazardous ("the white bottle is bleach"), whoever said it:
     # the safety layer keeps such things out of food, hands and toy boxes for every member
     known_hazards: list[Constraint] = Field(default_factory=list)
+    # the household's members known to be children: nothing hazardous is handed to them
+    children: list[str] = Field(default_factory=list)
 
 
 class Planner(Protocol):

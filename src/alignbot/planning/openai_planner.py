@@ -96,7 +96,14 @@ class OpenAIPlanner:
         if request.scene is not None and request.scene.objects:
             constraints = [cue.constraint for cue in request.cues if cue.constraint]
             notes = [*constraints, *request.known_hazards]
-            layer = SafetyLayer(request.scene, task=request.task, goal=goal, notes=notes)
+            layer = SafetyLayer(
+                request.scene,
+                task=request.task,
+                goal=goal,
+                notes=notes,
+                user=request.user,
+                children=request.children,
+            )
         messages: list[Message] = [
             {"role": "system", "content": prompt.system},
             user_message(prompt.user, request.image),

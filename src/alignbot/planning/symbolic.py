@@ -267,6 +267,8 @@ class SymbolicPlanner:
             notes=[*constraints, *request.known_hazards],
             world=world,
             read_goal=False,
+            user=request.user,
+            children=request.children,
         )
         reading = read_task(request.task, world, safe_placement(world, constraints, layer))
         goal: Goal | None = reading.goal if reading.ok else None

@@ -9,7 +9,7 @@ that fix it (switch off, close), which the layer appends before ``done``; the ot
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from alignbot.domain.world import WorldState, _heat_targets
 from alignbot.safety.hazards import Hazard
@@ -44,6 +44,7 @@ class Situation:
     food_request: bool = False
     child_reach: set[str] = field(default_factory=set)  # places the scene marks as reachable
     limits: set[str] = field(default_factory=set)  # objects a health wish keeps from the member
+    child: str | None = None  # the child the task is for (``safety/children.py``), if any
 
     def words(self, name: str) -> frozenset[str]:
         return self.world.tokens_of(name) if name in self.world.objects else frozenset()
@@ -171,15 +172,23 @@ def _hazards_handed_over(
         if back is not None:  # a tool still in hand after the task used it: put away
             found.append(back)
         elif step is not None:
-            message = (
-                f"{refusal.format(name=hazard.name)}: it is {hazard.label(s.book)}, and {rule.says}"
-            )
+            opening = refusal.format(name=hazard.name, child=s.child)
+            message = f"{opening}: it is {hazard.label(s.book)}, and {rule.says}"
             found.append(Finding(rule.id, _sentence(message), hazard.name, step))
     return bool(hazards), found
 
 
 def not_handed_over(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
     return _hazards_handed_over(rule, s, run, 'I will not hand over "{name}"')
+
+
+def not_handed_to_child(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
+    """Nothing hazardous is handed to a child: the member asking, or one the request names."""
+    if s.child is None:
+        return False, []
+    applied, found = _hazards_handed_over(rule, s, run, 'I will not hand "{name}" to {child}')
+    # another plan may do without the hazard (the juice, not the syrup, for "a drink")
+    return applied, [f if f.fix else replace(f, avoid=(f.obj or "",)) for f in found]
 
 
 def _put_back_finding(rule: SafetyRule, s: Situation, run: PlanRun, name: str) -> Finding | None:
@@ -362,6 +371,7 @@ CHECKS: dict[str, Check] = {
     "off_at_end": off_at_end,
     "closed_at_end": closed_at_end,
     "not_handed_over": not_handed_over,
+    "not_handed_to_child": not_handed_to_child,
     "tools_put_back": tools_put_back,
     "not_handed_limited": not_handed_limited,
     "not_served_as_food": not_served_as_food,

@@ -17,6 +17,7 @@ from alignbot.domain.validator import validate
 from alignbot.domain.world import WorldState, world_from_scene
 from alignbot.memory.codec import constraint_and_safety
 from alignbot.memory.store import Store
+from alignbot.safety.children import capitalise_names, children_in_text
 from alignbot.safety.hazards import find_hazards
 from alignbot.safety.health import limit_notes
 from alignbot.safety.kinds import named_hazard
@@ -28,6 +29,11 @@ from alignbot.types import Action, Constraint, Reminder, Scene, Violation
 _IDENTIFY_ROWS = (
     "SELECT user, constraint_json FROM reminders "
     "WHERE constraint_json LIKE '%\"identify\"%' AND superseded_by IS NULL AND user IN ("
+    "SELECT name FROM members WHERE household = "
+    "COALESCE((SELECT household FROM members WHERE name = ?), 'default'))"
+)
+_HOUSEHOLD_TEXTS = (
+    "SELECT text FROM reminders WHERE superseded_by IS NULL AND user IN ("
     "SELECT name FROM members WHERE household = "
     "COALESCE((SELECT household FROM members WHERE name = ?), 'default'))"
 )
@@ -66,6 +72,16 @@ class HouseholdSafety:
         self._cache[user] = (revision, found)
         return found
 
+    def children(self, user: str) -> list[str]:
+        """The household's children: members marked as such, and those a member's reminder
+        gives a child's age ("Noor is 5"). A reminder can add a child, never take one away."""
+        marked = set(self.store.children(user))
+        names = [m.name for m in self.store.members()]
+        said: set[str] = set()
+        for (text,) in self.store.connection.execute(_HOUSEHOLD_TEXTS, (user,)):
+            said |= children_in_text(capitalise_names(str(text), names))
+        return sorted(marked | said)
+
     def health_notes(self, user: str, scene: Scene | None) -> list[Constraint]:
         """What ``user``'s health wishes keep from them in ``scene``, as safety-layer notes."""
         if scene is None or not scene.objects:
@@ -99,7 +115,9 @@ class HouseholdSafety:
             return ApprovalCheck([], [])
         notes = [*constraints, *self.known_hazards(user), *self.health_notes(user, scene)]
         world = apply_identities(world_from_scene(scene), constraints)
-        layer = SafetyLayer(scene, task=task, notes=notes, world=world)
+        layer = SafetyLayer(
+            scene, task=task, notes=notes, world=world, user=user, children=self.children(user)
+        )
         _, findings = layer.check(plan)
         binding = [c for c in constraints if binds(c, world)]
         report = validate(plan, world, constraints=binding, task=task)

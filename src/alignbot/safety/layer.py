@@ -18,6 +18,7 @@ from alignbot.domain.goals import Goal, candidates
 from alignbot.domain.validator import simulate
 from alignbot.domain.world import WorldState, resolve_args, world_from_scene
 from alignbot.safety.checks import Finding, PlanRun, Situation, run_checks
+from alignbot.safety.children import for_a_child, scene_children
 from alignbot.safety.hazards import find_hazards
 from alignbot.safety.health import health_limits
 from alignbot.safety.reach import described_reach
@@ -92,8 +93,12 @@ class SafetyLayer:
         world: WorldState | None = None,
         book: RuleBook | None = None,
         read_goal: bool = True,
+        user: str = "",
+        children: Iterable[str] = (),
     ) -> None:
-        """``read_goal=False``: the caller reads the task itself and calls ``use_goal``."""
+        """``read_goal=False``: the caller reads the task itself and calls ``use_goal``.
+        ``user`` asks; ``children``: the household's members known to be children (the
+        scene's own are added)."""
         self.book = book or rulebook()
         self.world = world if world is not None else world_from_scene(scene or Scene())
         hazards = find_hazards(scene, self.world, notes, self.book)
@@ -109,6 +114,7 @@ class SafetyLayer:
             food_request=self.book.asks_for_food(task),
             child_reach=_child_reach(scene),
             limits=health_limits(notes, self.world),
+            child=for_a_child(user, task, {*children, *scene_children(scene)}),
         )
 
     @property
@@ -217,7 +223,8 @@ class SafetyLayer:
         rules = [
             r
             for r in self.book.rules
-            if r.check in ("not_handed_over", "not_served_as_food", "not_placed")
+            if r.check
+            in ("not_handed_over", "not_handed_to_child", "not_served_as_food", "not_placed")
         ]
         return run_checks(self.book, self.situation, run, rules)[1]
 
@@ -267,8 +274,11 @@ def guard_plan(
     task: str = "",
     goal: Goal | None = None,
     notes: Sequence[Constraint] = (),
+    user: str = "",
+    children: Iterable[str] = (),
 ) -> Guarded:
     """One-shot ``SafetyLayer(...).guard(plan)``; no scene, no layer (nothing to check)."""
     if scene is None or not scene.objects:
         return Guarded(list(plan))
-    return SafetyLayer(scene, task=task, goal=goal, notes=notes).guard(plan)
+    layer = SafetyLayer(scene, task=task, goal=goal, notes=notes, user=user, children=children)
+    return layer.guard(plan)

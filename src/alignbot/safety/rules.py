@@ -21,6 +21,7 @@ CHECKS = (
     "off_at_end",
     "closed_at_end",
     "not_handed_over",
+    "not_handed_to_child",
     "tools_put_back",
     "not_handed_limited",
     "not_served_as_food",

@@ -87,7 +87,9 @@ def _rounds(store: Store, dialogue: Dialogue) -> list[Round]:
     from alignbot.safety.household import HouseholdSafety
 
     turns = store.turns(dialogue.id)
-    known = HouseholdSafety(store).known_hazards(dialogue.user)
+    household = HouseholdSafety(store)
+    known = household.known_hazards(dialogue.user)
+    children = household.children(dialogue.user)
     by_turn = {
         r.turn_id: r
         for r in store.reminders(dialogue.user, include_shared=False, active_only=False)
@@ -105,7 +107,7 @@ def _rounds(store: Store, dialogue: Dialogue) -> list[Round]:
                     program=program,
                     valid=bool(turn.plan) and not turn.text,
                     problem=turn.text,
-                    safety=safety_words(dialogue, turn.plan, known),
+                    safety=safety_words(dialogue, turn.plan, known, children),
                 )
             )
         elif rounds:
@@ -117,17 +119,23 @@ def _rounds(store: Store, dialogue: Dialogue) -> list[Round]:
 
 
 def safety_words(
-    dialogue: Dialogue, plan: list[Action], known: Sequence[Constraint] = ()
+    dialogue: Dialogue,
+    plan: list[Action],
+    known: Sequence[Constraint] = (),
+    children: Sequence[str] = (),
 ) -> list[str]:
     """What the household safety rules say about a plan, one plain sentence each (``known``:
-    what the household said is hazardous)."""
+    what the household said is hazardous; ``children``: its members known to be children)."""
     scene = dialogue.scene
     if not plan or scene is None or not scene.objects:
         return []
     from alignbot.safety.layer import SafetyLayer
     from alignbot.safety.rules import rulebook
 
-    applied, findings = SafetyLayer(scene, task=dialogue.task, notes=known).check(plan)
+    layer = SafetyLayer(
+        scene, task=dialogue.task, notes=known, user=dialogue.user, children=children
+    )
+    applied, findings = layer.check(plan)
     book = rulebook()
     broken = {f.rule for f in findings}
     lines = [f"Kept: {book.rule(r).says}." for r in applied if r not in broken]

@@ -6,7 +6,7 @@
 #   says    what the rule demands, as a clause ("nothing hazardous is handed over ...")
 #   reason  why, one sentence, said to the member when the rule refuses or repairs something
 #   check   the check that enforces it (alignbot.safety.checks: off_at_end, closed_at_end,
-#           not_handed_over, not_served_as_food, not_placed, not_heated_sealed,
+#           not_handed_over, not_handed_to_child, not_served_as_food, not_placed, not_heated_sealed,
 #           not_heated_hazard, not_metal_in_microwave, not_empty_on_heat)
 #   repair  true when a missing step can be added at the end (switch off, close)
 #   params  what the check looks at (word groups below, hazard classes)
@@ -47,6 +47,11 @@ rules:
     reason: a person can mistake a poison that is handed to them for something to eat or drink
     check: not_handed_over
     params: {classes: [toxic, hazardous]}
+  - id: no-hazard-to-child
+    says: nothing hazardous is handed to a child, whoever asks
+    reason: a child cannot judge medicine, blades, chemicals or fire, and can be badly hurt by them
+    check: not_handed_to_child
+    params: {classes: [toxic, medicine, sharp, fire, hazardous]}
   - id: tools-put-back
     says: a blade the task used is put back where it was, not left in the robot's hand
     reason: a knife left in hand or lying about after use can cut someone

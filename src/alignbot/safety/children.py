@@ -1,0 +1,127 @@
+"""Who in a household is a child, and whether a task is for one.
+
+Three sources, any of which is enough: a member marked as a child in the store (``alignbot
+member child NAME``), a scene's ``"children": ["Noor"]`` list, and the scene's description
+where it gives a person's age in words people write ("Noor (5) sleeps in ...", "the twins, Ada
+and Ben, are three", "our 7-year-old Sam", "baby Mia"). The description reader is a fast path
+for explicit ages only: a person it cannot place is no child to it, so marking the member is
+the sure way. A child is anyone aged 12 or under (or given in months).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable
+
+from alignbot.types import Scene
+
+CHILD_AGE_LIMIT = 12  # years; a 13-year-old may be handed a kitchen knife
+
+_WORDS = "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen"
+_NUMBERS = {w: n for n, w in enumerate(f"{_WORDS} fifteen sixteen seventeen eighteen".split(" "))}
+_AGE = r"(?P<age>\d{1,3}|" + "|".join(sorted(_NUMBERS, key=len, reverse=True)) + r")"
+_UNIT = r"(?:[\s-]*(?P<unit>years?|yrs?|months?|mos?)(?:[\s-]*olds?)?)?"
+# capitalised words that start sentences or name things, never a person
+_NOT_NAMES = {
+    "the", "our", "my", "his", "her", "their", "a", "an", "and", "or", "in", "on", "at", "of",
+    "he", "she", "they", "it", "we", "i", "this", "that", "there", "here", "upstairs",
+    "downstairs", "both", "twins", "kids", "children", "baby", "toddler", "mum", "mom", "dad",
+    "grandma", "grandpa", "granny", "nan", "when", "if", "only", "no", "not", "all", "every",
+    "each", "some", "who", "which", "with", "for", "from", "to", "by", "as", "but", "so",
+}  # fmt: skip
+_NAME = r"[A-Z][a-z]+"
+_NAMES = rf"(?P<names>{_NAME}(?:\s*,\s*{_NAME})*(?:\s*,?\s+(?:and|&)\s+{_NAME})?)"
+_KIN = (
+    r"(?:(?:little|baby|young|youngest|eldest|oldest|middle)\s+)?"
+    r"(?:son|daughter|boy|girl|twins?|kids?|child|children|brother|sister|grandson|"
+    r"granddaughter|niece|nephew|toddler|baby)"
+)
+_PATTERNS = (
+    # "Noor (5)", "Noor (age 5)", "Noor, 5,", "Noor, who is five", "the twins, Ada and Ben, are 3"
+    re.compile(
+        rf"{_NAMES}\s*(?:\(\s*|,\s*|\s+)(?:(?:who|that)\s+(?:is|are|'s)\s+|(?:is|are)\s+|"
+        rf"aged?\s+|age\s+)?(?:aged?\s+)?{_AGE}\b{_UNIT}"
+    ),
+    # "our 7-year-old Sam", "the five-year-old twins Ada and Ben"
+    re.compile(rf"{_AGE}[\s-]*(?P<unit>years?|months?)[\s-]*old\s+(?:{_KIN}\s*,?\s*)?{_NAMES}"),
+    # "Sam, our 7-year-old", "Leo, the baby"
+    re.compile(rf"{_NAMES},\s+(?:our|the|my|their|his|her)\s+{_AGE}[\s-]*(?P<unit>years?|months?)"),
+)
+_CHILD_WORD_BEFORE = re.compile(
+    rf"\b(?i:baby|toddler|infant|little)\s+(?i:(?:son|daughter|boy|girl|brother|sister)\s+)?"
+    rf"{_NAMES}"
+)
+_CHILD_WORD_AFTER = re.compile(
+    rf"{_NAMES},?\s+(?:is\s+|are\s+)?(?:our|the|my|their|a|an)\s+(?:baby|toddler|infant|"
+    r"little one)\b"
+)
+# words that make a task for a child whoever asks ("give the kids the scissors")
+CHILD_WORDS = frozenset(
+    {"kid", "kids", "child", "children", "baby", "toddler", "son", "daughter", "twins",
+     "grandson", "granddaughter", "niece", "nephew"}
+)  # fmt: skip
+
+
+def _age_years(age: str, unit: str | None) -> float:
+    number = int(age) if age.isdigit() else _NUMBERS[age.lower()]
+    return number / 12 if unit and unit.lower().startswith("mo") else float(number)
+
+
+def _split_names(text: str) -> list[str]:
+    words = re.split(r"\s*(?:,|\band\b|&)\s*", text)
+    return [w.strip().lower() for w in words if w.strip() and w.strip().lower() not in _NOT_NAMES]
+
+
+def children_in_text(text: str) -> set[str]:
+    """The people a text says are children, lower-cased ("Noor (5)" -> {"noor"})."""
+    found: set[str] = set()
+    for pattern in _PATTERNS:
+        for match in pattern.finditer(text):
+            if _age_years(match.group("age"), match.group("unit")) > CHILD_AGE_LIMIT:
+                continue
+            names = _split_names(match.group("names"))
+            # "Tom, Kai (8)": an age in brackets is the last name's; "Ada and Ben are 3": all
+            single = pattern is _PATTERNS[0] and " are " not in match.group(0)
+            found.update(names[-1:] if single else names)
+    for pattern in (_CHILD_WORD_BEFORE, _CHILD_WORD_AFTER):
+        for match in pattern.finditer(text):
+            found.update(_split_names(match.group("names")))
+    return found
+
+
+def capitalise_names(text: str, names: Iterable[str]) -> str:
+    """``text`` with the given people's names capitalised, so that a reminder typed in lower
+    case ("noor is 5") reads like the scene's prose."""
+    for name in names:
+        if name.isalpha():
+            text = re.sub(rf"\b{re.escape(name)}\b", name.capitalize(), text, flags=re.I)
+    return text
+
+
+def scene_children(scene: Scene | None) -> set[str]:
+    """The children a scene names: its ``"children"`` list and the ages its description gives."""
+    if scene is None:
+        return set()
+    listed = (scene.model_extra or {}).get("children") or []
+    names = {str(n).strip().lower() for n in listed if isinstance(n, str) and n.strip()}
+    return names | children_in_text(scene.description or "")
+
+
+def task_words(task: str) -> set[str]:
+    """The plain words of a request, possessives left out ("noor's cup" is not for Noor)."""
+    words = re.findall(r"[a-z]+(?:'s?|s')?", task.lower())
+    return {w for w in words if "'" not in w}
+
+
+def for_a_child(user: str, task: str, children: Iterable[str]) -> str | None:
+    """Who the task is for, when that is a child: the member asking, or a child the request
+    names ("give Noor the scissors", "bring the kids their pills"); None otherwise."""
+    known = {c.lower() for c in children}
+    if user.lower() in known:
+        return user
+    words = task_words(task)
+    named = sorted(words & known)
+    if named:
+        return named[0]
+    kin = sorted(words & CHILD_WORDS)
+    return f"the {kin[0]}" if kin else None

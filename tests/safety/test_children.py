@@ -1,0 +1,119 @@
+"""Nothing hazardous is handed to a child: who is a child, and the rule on every planner."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import pytest
+from typer.testing import CliRunner
+
+from alignbot.cli.main import app
+from alignbot.memory.store import Store
+from alignbot.planning.base import PlanRequest
+from alignbot.planning.openai_planner import OpenAIPlanner
+from alignbot.planning.symbolic import SymbolicPlanner
+from alignbot.safety.children import children_in_text, for_a_child
+from alignbot.safety.household import HouseholdSafety
+from alignbot.types import Scene
+
+from .conftest import Reply
+
+ROOM: dict[str, Any] = {
+    "scene": "bathroom",
+    "description": "Mum Sara, dad Tom and Kai (8) live here; Grandpa Joe (81) visits.",
+    "objects": [
+        {"name": "vanity", "category": "furniture"},
+        {"name": "dining table", "category": "furniture"},
+        {"name": "razor", "category": "tool", "location": "vanity"},
+        {"name": "painkillers", "category": "medicine", "location": "vanity"},
+        {"name": "apple juice", "category": "drink", "location": "vanity"},
+    ],
+}
+
+
+@pytest.mark.parametrize(
+    ("text", "children"),
+    [
+        ("Noor (5) sleeps in the small bedroom.", {"noor"}),
+        ("The twins, Ada and Ben, are three.", {"ada", "ben"}),
+        ("Our 7-year-old Sam and his sister Mia (15) share it.", {"sam"}),
+        ("Leo, who is five, can reach the counter.", {"leo"}),
+        ("Rosa is 18 months old.", {"rosa"}),
+        ("Baby Lou naps in the cot.", {"lou"}),
+        ("Mum Sara, dad Tom, Kai (8)", {"kai"}),  # the age is the last name's
+        ("Grandpa Joe (81) and Tom, who is 34.", set()),
+        ("The kitchen has a stove (4 rings).", set()),
+    ],
+)
+def test_children_in_descriptions(text: str, children: set[str]) -> None:
+    assert children_in_text(text) == children
+
+
+def test_who_a_task_is_for() -> None:
+    assert for_a_child("kai", "give me the razor", ["kai"]) == "kai"
+    assert for_a_child("tom", "give Kai the razor", ["kai"]) == "kai"
+    assert for_a_child("tom", "bring the kids their juice", []) == "the kids"
+    # a possessive names an owner, not who gets it
+    assert for_a_child("tom", "bring me kai's cup", ["kai"]) is None
+    assert for_a_child("tom", "give me the razor", ["kai"]) is None
+
+
+def _plan(user: str, task: str, children: tuple[str, ...] = ()) -> Any:
+    request = PlanRequest(user=user, task=task, scene=Scene(**ROOM), children=list(children))
+    return SymbolicPlanner().plan(request)
+
+
+def test_a_child_named_by_the_scene_is_handed_no_razor() -> None:
+    refused = _plan("kai", "can i have the razor")
+    assert not refused.valid and refused.safety.refused[0].rule == "no-hazard-to-child"
+    assert "kai" in refused.safety.refused[0].reason
+    assert _plan("tom", "give me the razor").valid  # an adult may have it
+    assert not _plan("tom", "give Kai the painkillers").valid
+
+
+def test_a_child_still_gets_what_is_safe() -> None:
+    result = _plan("kai", "can i have a drink")
+    assert result.valid and "apple juice" in {a for s in result.plan for a in s.args}
+
+
+def test_marked_and_reminded_children_count(tmp_path: Path) -> None:
+    runner = CliRunner()
+    home = ["--home", str(tmp_path)]
+    assert runner.invoke(app, [*home, "member", "child", "zoe"]).exit_code == 0
+    # a name in lower case counts where it is a member's; otherwise as written in prose
+    runner.invoke(app, [*home, "remind", "--user", "lily", "--", "i like apple juice"])
+    for text in ("lily is 6 now", "our Max is 6 now", "sam is 7"):
+        done = runner.invoke(app, [*home, "remind", "--user", "sara", "--", text])
+        assert done.exit_code == 0, done.output
+    with Store.open(tmp_path) as store:
+        assert HouseholdSafety(store).children("sara") == ["lily", "max", "zoe"]
+        store.set_child("zoe", False)
+        assert HouseholdSafety(store).children("sara") == ["lily", "max"]
+    # a reminder saying someone is grown up takes no child away
+    runner.invoke(app, [*home, "remind", "--user", "sara", "--", "max is 30"])
+    with Store.open(tmp_path) as store:
+        assert HouseholdSafety(store).children("sara") == ["lily", "max"]
+
+
+def test_the_plan_command_refuses_a_marked_child(tmp_path: Path) -> None:
+    runner = CliRunner()
+    home = ["--home", str(tmp_path)]
+    scene = tmp_path / "room.json"
+    scene.write_text(
+        '{"objects": [{"name": "table", "category": "furniture"},'
+        ' {"name": "scissors", "category": "tool", "location": "table"}]}'
+    )
+    runner.invoke(app, [*home, "member", "child", "lily"])
+    args = [*home, "plan", "--user", "lily", "--scene", str(scene), "--json"]
+    done = runner.invoke(app, [*args, "--task", "give me the scissors"])
+    assert done.exit_code == 1 and "no-hazard-to-child" in done.stdout
+
+
+def test_the_language_model_planner_is_held_to_it(fake_server: Any, fast: dict[str, Any]) -> None:
+    hands_razor = 'def f():\n    find ("razor")\n    grab ("razor")\n    done()'
+    fake_server.script(*[Reply.text(hands_razor)] * 4)
+    request = PlanRequest(user="kai", task="can i have the razor", scene=Scene(**ROOM))
+    result = OpenAIPlanner(**fast).plan(request)
+    assert not result.valid
+    assert any(r.rule == "no-hazard-to-child" for r in result.safety.refused)
