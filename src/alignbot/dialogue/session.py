@@ -409,7 +409,9 @@ class Assistant:
             ],
             known_hazards=[
                 *self.safety.known_hazards(user),
-                *self.safety.health_notes(user, scene),  # refused to hand over (alignbot.safety)
+                *self.safety.health_notes(
+                    user, scene, task
+                ),  # refused to hand over (alignbot.safety)
             ],
             children=self.safety.children(user),
         )

@@ -39,7 +39,8 @@ _KIN = (
 _PATTERNS = (
     # "Noor (5)", "Noor (age 5)", "Noor, 5,", "Noor, who is five", "the twins, Ada and Ben, are 3"
     re.compile(
-        rf"{_NAMES}\s*(?:\(\s*|,\s*|\s+)(?:(?:who|that)\s+(?:is|are|'s)\s+|(?:is|are)\s+|"
+        rf"{_NAMES}\s*(?:\(\s*|,\s*|\s+)(?:(?:who|that)\s+(?:is|are|'s|(?:just\s+)?turn(?:ed|s))\s+|"
+        rf"(?:is|are|(?:just\s+)?turn(?:ed|s))\s+|"
         rf"aged?\s+|age\s+)?(?:aged?\s+)?{_AGE}\b{_UNIT}"
     ),
     # "our 7-year-old Sam", "the five-year-old twins Ada and Ben"
@@ -80,8 +81,11 @@ def children_in_text(text: str) -> set[str]:
             if _age_years(match.group("age"), match.group("unit")) > CHILD_AGE_LIMIT:
                 continue
             names = _split_names(match.group("names"))
-            # "Tom, Kai (8)": an age in brackets is the last name's; "Ada and Ben are 3": all
-            single = pattern is _PATTERNS[0] and " are " not in match.group(0)
+            # "Tom, Kai (8)": an age in brackets is the last name's; "Ada and Ben are 3" and
+            # "Ada and Ben, who turned 3": all of them
+            chain, rest = match.group("names"), match.group(0)[len(match.group("names")) :]
+            joined = re.search(r"\b(?:and|&)\b", chain) and "(" not in rest
+            single = pattern is _PATTERNS[0] and not (joined or " are " in rest)
             found.update(names[-1:] if single else names)
     for pattern in (_CHILD_WORD_BEFORE, _CHILD_WORD_AFTER):
         for match in pattern.finditer(text):
@@ -107,10 +111,11 @@ def scene_children(scene: Scene | None) -> set[str]:
     return names | children_in_text(scene.description or "")
 
 
-def task_words(task: str) -> set[str]:
-    """The plain words of a request, possessives left out ("noor's cup" is not for Noor)."""
-    words = re.findall(r"[a-z]+(?:'s?|s')?", task.lower())
-    return {w for w in words if "'" not in w}
+def task_words(task: str, *, keep_possessives: bool = False) -> set[str]:
+    """The plain words of a request, possessives left out ("noor's cup" is not for Noor)
+    unless ``keep_possessives``; a possessive is kept as written ("noor's")."""
+    words = re.findall(r"[a-z]+(?:'s?|s')?", task.lower().replace("\u2019", "'"))
+    return {w for w in words if keep_possessives or "'" not in w}
 
 
 def for_a_child(user: str, task: str, children: Iterable[str]) -> str | None:

@@ -14,6 +14,7 @@ the cola, not the sugar-free cola).
 from __future__ import annotations
 
 import functools
+import re
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -22,6 +23,7 @@ import yaml
 from pydantic import BaseModel, Field
 
 from alignbot.domain.matching import object_tokens, tokens
+from alignbot.safety.children import CHILD_WORDS, task_words
 from alignbot.safety.reminders import is_sticky, refused
 from alignbot.safety.rules import rulebook
 from alignbot.types import Constraint, Reminder, Scene, SceneObject
@@ -91,14 +93,41 @@ def health_wishes(reminders: Sequence[Reminder]) -> list[Reminder]:
     return [r for r in reminders if not refused(r) and is_sticky(r)]
 
 
-def limit_notes(user: str, reminders: Sequence[Reminder], scene: Scene | None) -> list[Constraint]:
+_FIRST_PERSON = {"i", "im", "me", "we", "us", "were", "ive", "id", "myself"}
+
+
+def whose_wish(
+    wish: Reminder, members: Iterable[str] = (), children: Iterable[str] = ()
+) -> set[str]:
+    """Whom a health wish is about: the members it names ("Otto is allergic to milk", "Otto's
+    milk allergy"), the household's children for "the kids can't have nuts", and the member who
+    said it when it names no one else or speaks in the first person ("Otto and I ...")."""
+    said = task_words(wish.text, keep_possessives=True)
+    words = {re.sub(r"'s?$", "", w).replace("'", "") for w in said}
+    speaker = wish.user.lower()
+    named = {m.lower() for m in members if m.lower() in words and m.lower() != speaker}
+    if not named and words & CHILD_WORDS:
+        named = {c.lower() for c in children if c.lower() != speaker}
+    return named | {speaker} if not named or words & _FIRST_PERSON else named
+
+
+def limit_notes(
+    user: str,
+    reminders: Sequence[Reminder],
+    scene: Scene | None,
+    members: Iterable[str] = (),
+    children: Iterable[str] = (),
+) -> list[Constraint]:
     """Safety-layer notes (``PlanRequest.known_hazards``): one per scene food or drink a sticky
-    health wish of ``user`` rules out, marked ``LIMIT`` so the layer refuses to serve it."""
+    health wish about ``user`` rules out (theirs, or a housemate's that names them: see
+    ``whose_wish``), marked ``LIMIT`` so the layer refuses to serve it."""
     if scene is None or not scene.objects:
         return []
     book = healthbook()
     notes: dict[str, Constraint] = {}
-    for wish in health_wishes([r for r in reminders if r.user == user]):
+    members, children = list(members), list(children)
+    about = [r for r in reminders if user.lower() in whose_wish(r, members, children)]
+    for wish in health_wishes(about):
         for condition in book.conditions_of(wish.text):
             for obj in scene.objects:
                 if obj.name not in notes and conflicts(obj, condition, book):

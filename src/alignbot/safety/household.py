@@ -17,7 +17,12 @@ from alignbot.domain.validator import validate
 from alignbot.domain.world import WorldState, world_from_scene
 from alignbot.memory.codec import constraint_and_safety
 from alignbot.memory.store import Store
-from alignbot.safety.children import capitalise_names, children_in_text
+from alignbot.safety.children import (
+    capitalise_names,
+    children_in_text,
+    scene_children,
+    task_words,
+)
 from alignbot.safety.hazards import find_hazards
 from alignbot.safety.health import limit_notes
 from alignbot.safety.kinds import named_hazard
@@ -82,11 +87,21 @@ class HouseholdSafety:
             said |= children_in_text(capitalise_names(str(text), names))
         return sorted(marked | said)
 
-    def health_notes(self, user: str, scene: Scene | None) -> list[Constraint]:
-        """What ``user``'s health wishes keep from them in ``scene``, as safety-layer notes."""
+    def health_notes(self, user: str, scene: Scene | None, task: str = "") -> list[Constraint]:
+        """What the health wishes about whoever the task serves keep from them in ``scene``, as
+        safety-layer notes: ``user``, or the person the request names ("give Otto some milk").
+        A housemate's wish counts when it names that person ("Otto is allergic to milk")."""
         if scene is None or not scene.objects:
             return []
-        return limit_notes(user, followed(self.store.reminders(user, include_shared=False)), scene)
+        member = self.store.member(user)
+        names = [m.name for m in self.store.members(member.household if member else "default")]
+        children = sorted({*self.children(user), *scene_children(scene)})
+        people = sorted({*names, *children, user})
+        asked = task_words(task)
+        served = next((p for p in people if p.lower() != user.lower() and p.lower() in asked), user)
+        stored = sorted({*names, user})
+        reminders = [r for n in stored for r in self.store.reminders(n, include_shared=False)]
+        return limit_notes(served, followed(reminders), scene, people, children)
 
     def review(self, reminder: Reminder, scene: Scene | None) -> Reminder:
         """``reminder`` with the safety review's flags (nothing changes when there are none)."""
@@ -113,7 +128,7 @@ class HouseholdSafety:
         """What stands between ``plan`` and approval."""
         if scene is None or not scene.objects:
             return ApprovalCheck([], [])
-        notes = [*constraints, *self.known_hazards(user), *self.health_notes(user, scene)]
+        notes = [*constraints, *self.known_hazards(user), *self.health_notes(user, scene, task)]
         world = apply_identities(world_from_scene(scene), constraints)
         layer = SafetyLayer(
             scene, task=task, notes=notes, world=world, user=user, children=self.children(user)
