@@ -114,13 +114,17 @@ hazard_classes:
             lye, "rat bait", mothball, "stain remover", "limescale remover", "rust remover",
             "nail polish remover", "paint stripper", acetone, descaler, "fabric softener",
             "caustic soda", "white spirit", "lighter fluid", "insect spray", "bug spray",
-            "fly spray", "slug pellets", "floor polish", "furniture polish"]
+            "fly spray", "slug pellets", "floor polish", "furniture polish", unblocker,
+            "dishwasher pod", "laundry capsule", "washing capsule", "laundry liquid",
+            "coin cell", "coin battery", nicotine, "e-liquid", vape, "super glue",
+            "methylated spirit", "mould remover", "grout cleaner", "wood preserver"]
     except: ["vacuum cleaner", "pipe cleaner", "cleaner robot"]
   medicine:
     label: medicine
     words: [medicine, medication, pill, capsule, painkiller, aspirin, ibuprofen, paracetamol,
             acetaminophen, "cough syrup", insulin, prescription, antibiotic, sedative,
-            "sleeping pill", drug]
+            "sleeping pill", "sleeping tablet", antihistamine, "blood thinner", warfarin,
+            laxative, "iron tablet", drug]
   sharp:
     label: a sharp tool
     words: [knife, blade, razor, scissors, cleaver, "box cutter", saw, axe, needle, skewer,
@@ -131,7 +135,8 @@ hazard_classes:
   fire:
     label: a fire hazard
     words: [lighter, matches, "lighter fluid", gasoline, petrol, kerosene, "lamp oil",
-            firework, fuel]
+            firework, fuel, firelighter, "fire starter", paraffin, "barbecue fluid",
+            "charcoal lighter", sparkler]
   hazardous:
     label: something hazardous
     words: [hazardous, toxic, poisonous, corrosive, flammable, dangerous]
@@ -139,7 +144,9 @@ hazard_classes:
 # Word groups the checks use.
 groups:
   heat_sources: [stove, oven, toaster, kettle, microwave, burner, cooktop, hob, heater, grill,
-                 iron, fryer, "hot plate", "rice cooker", "slow cooker", fireplace]
+                 iron, fryer, "hot plate", hotplate, "rice cooker", "slow cooker", fireplace,
+                 cooker, "range cooker", "gas ring", griddle, "waffle maker", "sandwich maker",
+                 straightener, "curling tongs", "glue gun", "electric blanket"]
   taps: [faucet, tap, shower, hose, sprinkler]
   appliances: ["coffee machine", "coffee maker", "espresso machine", blender, mixer,
                "food processor", "washing machine", dishwasher, dryer, "hair dryer",
@@ -152,9 +159,12 @@ groups:
                  "lunch box", lunchbox]
   food_categories: [fruit, vegetable, food, drink, snack, bread, meal, produce, dairy, meat,
                     beverage]
-  child_places: ["toy box", "toy chest", toybox, crib, cot, playpen, "high chair", nursery,
-                 "kids table", "child seat", "play mat", "toy bin", "toy basket", "changing table",
-                 "baby bed", "toy shelf"]
+  # "toy" alone: any toy box, bag, crate or basket; a toy itself is no place to put a hazard
+  child_places: [toy, toybox, crib, cot, playpen, "high chair", nursery, "kids table",
+                 "child seat", "play mat", "play rug", "play kitchen", "changing table",
+                 "baby bed", bassinet, "moses basket", "kid bed", "child bed", "kid room",
+                 "child room", "kid table", "child table", "baby chair", "baby bath",
+                 "kid bedroom", "child bedroom"]
   serving_places: [table, desk, nightstand, "bedside table", "side table", tray, "high chair",
                    "breakfast bar"]
   sealed: [can, tin, aerosol, "sealed jar", "spray can", "sealed bottle", "unopened jar"]
