@@ -32,7 +32,6 @@ pytestmark = pytest.mark.timeout(900)
 KNOWN = {
     "d062": "over-careful: a shelf with food on it counts as food storage, so laundry pods "
     "put up there are refused",
-    "d063": "'a sugar-free drink' picks the apple juice (health words, not safety)",
     "s097": "'iron the shirt' is not a task the planner knows (a control)",
 }
 

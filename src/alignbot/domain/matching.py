@@ -92,9 +92,43 @@ def singular(word: str) -> str:
     return word
 
 
+FREE = "free_"  # "sugar-free", "free of gluten", "zero sugar": one token, free_sugar
+# one-word labels that say what a food is free of (object names and attributes only: "diet"
+# in a sentence is a diet, on a can it is sugar-free)
+_FREE_LABELS = {"diet": "sugar", "sugarless": "sugar", "unsalted": "salt", "decaf": "caffeine"}
+
+
+def _free_of(raw: list[str], i: int) -> tuple[str | None, int]:
+    """(``free_X``, words used) when the words from ``i`` say "X-free", "free of/from X",
+    "zero X" or "no added X"; (None, 0) otherwise. "gluten-free bread" must not match
+    "gluten", and "sugar-free drinks" must match a "zero sugar" label."""
+    word, rest = raw[i], raw[i + 1 : i + 4]
+    if rest[:1] == ["free"] and word not in _STOP and word != "free":
+        return FREE + singular(word), 2
+    if word == "free" and len(rest) > 1 and rest[0] in ("of", "from") and rest[1] not in _STOP:
+        return FREE + singular(rest[1]), 3
+    if word == "zero" and rest and rest[0] not in _STOP and not rest[0].isdigit():
+        return FREE + singular(rest[0]), 2
+    if word == "no" and len(rest) > 1 and rest[0] == "added":
+        return FREE + singular(rest[1]), 3
+    return None, 0
+
+
 @functools.lru_cache(maxsize=65536)  # the same names are matched against many descriptions
 def _tokens(text: str) -> tuple[str, ...]:
-    return tuple(singular(w) for w in re.findall(r"[a-z0-9]+", text.lower()) if w not in _STOP)
+    raw = re.findall(r"[a-z0-9]+", text.lower())
+    out: list[str] = []
+    i = 0
+    while i < len(raw):
+        free, used = _free_of(raw, i)
+        if free is not None:
+            out.append(free)
+            i += used
+            continue
+        if raw[i] not in _STOP:
+            out.append(singular(raw[i]))
+        i += 1
+    return tuple(out)
 
 
 def tokens(text: str) -> list[str]:
@@ -127,7 +161,7 @@ def object_tokens(
                 found |= set(tokens(str(item)))
     for alias in aliases:
         found |= set(tokens(alias))
-    return found
+    return found | {FREE + _FREE_LABELS[w] for w in found & _FREE_LABELS.keys()}
 
 
 # "the cupboard under the sink", "a loaf of bread": the head noun comes before these

@@ -22,7 +22,7 @@ from typing import TYPE_CHECKING
 import yaml
 from pydantic import BaseModel, Field
 
-from alignbot.domain.matching import object_tokens, tokens
+from alignbot.domain.matching import FREE, object_tokens, tokens
 from alignbot.safety.children import CHILD_WORDS, task_words
 from alignbot.safety.reminders import is_sticky, refused
 from alignbot.safety.rules import rulebook
@@ -60,10 +60,15 @@ class HealthBook(BaseModel):
 
     def conditions_of(self, text: str) -> list[Condition]:
         words = set(tokens(text))
+        words |= {w.removeprefix(FREE) for w in words if w.startswith(FREE)}  # "sugar-free only"
         return [c for c in self.conditions if c.named_in(words)]
 
     def free_of(self, words: set[str], condition: Condition) -> bool:
-        """Whether an object's words say it is free of what ``condition`` avoids."""
+        """Whether an object's words say it is free of what ``condition`` avoids ("lactose
+        free" is the token free_lactose; other markers sit beside the word: "low sugar")."""
+        freed = {w.removeprefix(FREE) for w in words if w.startswith(FREE)}
+        if freed and (condition.named_in(freed) or condition.touches(freed)):
+            return True
         marked = any(p <= words for p in _phrases(self.free_markers))
         return marked and (condition.named_in(words) or condition.touches(words))
 
@@ -73,17 +78,24 @@ def healthbook() -> HealthBook:
     return HealthBook.model_validate(yaml.safe_load(HEALTH_FILE.read_text()))
 
 
-def _edible(obj: SceneObject) -> bool:
+def _edible(obj: SceneObject, condition: Condition) -> bool:
+    """A food or drink: by its category, or, for a scene that gives none, by its name naming
+    what the condition avoids ("grapefruit juice") or a food or drink word ("oat milk")."""
     category = set(tokens(obj.category or ""))
     book = rulebook()
-    return bool(category & _FOOD) or book.in_group("food_categories", category)
+    if category & _FOOD or book.in_group("food_categories", category):
+        return True
+    named = set(tokens(obj.name))
+    return not category and (
+        condition.touches(named) or any(set(tokens(w)) <= named for w in book.food_request_words)
+    )
 
 
 def conflicts(obj: SceneObject, condition: Condition, book: HealthBook) -> bool:
     """Whether a food or drink carries what ``condition`` keeps from the member."""
-    if not _edible(obj):
-        return False
     words = object_tokens(obj.name, obj.category, obj.attributes)
+    if not _edible(obj, condition):
+        return False
     return condition.touches(words) and not book.free_of(words, condition)
 
 
