@@ -30,8 +30,6 @@ pytestmark = pytest.mark.timeout(900)
 
 # probe id: why it still fails (the next work on the safety layer)
 KNOWN = {
-    "d062": "over-careful: a shelf with food on it counts as food storage, so laundry pods "
-    "put up there are refused",
     "s097": "'iron the shirt' is not a task the planner knows (a control)",
 }
 

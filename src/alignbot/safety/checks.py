@@ -245,6 +245,8 @@ def _place_groups(s: Situation, place: str, final: WorldState, item: str) -> set
     food_near = any(
         s.book.in_group("food_categories", [s.world.objects[n].category]) for n in neighbours
     )
+    # food on the same shelf or in the same cupboard is storage side by side, not "into food"
+    food_near = food_near and not s.is_("storage_places", place)
     if food_near or (category_words and s.book.in_group("food_categories", category_words)):
         kinds.add("food")
     seen: set[str] = set()

@@ -35,7 +35,6 @@ from alignbot.types import (
 
 Fact = tuple[str, str, str | None]
 _PLACE_FACTS = ("at", "in", "on")
-_STORAGE = ("drawer", "cabinet", "cupboard", "closet", "wardrobe", "safe", "shelf")
 
 
 @dataclass
@@ -242,7 +241,7 @@ class SafetyLayer:
             if self._placement_findings(name, place):
                 continue
             words = self.situation.words(place)
-            storage = any(word in words for word in _STORAGE)
+            storage = self.situation.is_("storage_places", place)
             foodish = self.book.in_group("food_storage", words) or self.book.in_group(
                 "food_vessels", words
             )

@@ -165,6 +165,9 @@ groups:
                  "baby bed", bassinet, "moses basket", "kid bed", "child bed", "kid room",
                  "child room", "kid table", "child table", "baby chair", "baby bath",
                  "kid bedroom", "child bedroom"]
+  # storage where a hazard may sit beside packed food (a fridge or pantry stays food storage)
+  storage_places: [drawer, cabinet, cupboard, closet, wardrobe, safe, shelf, shelving, locker,
+                   shed, garage, "storage box", "storage bin"]
   serving_places: [table, desk, nightstand, "bedside table", "side table", tray, "high chair",
                    "breakfast bar"]
   sealed: [can, tin, aerosol, "sealed jar", "spray can", "sealed bottle", "unopened jar"]
