@@ -277,3 +277,15 @@ def test_every_state_of_the_simulated_scenes_is_a_known_one() -> None:
     suite = load_suite()
     states = {s for sc in suite.scenarios("eval") for o in sc.scene.objects for s in o.states}
     assert states and states <= set(KNOWN_STATES)  # a scene the simulator wrote reads back
+
+
+def test_lone_surrogates_are_refused_with_their_place() -> None:
+    """probe11d G1/G2/G7: a broken \\u escape is refused where the JSON is read, naming it."""
+    from alignbot.inputs import check_no_surrogates
+
+    with pytest.raises(InputError, match=r"f\.json: the text at a\.1 holds a lone surrogate"):
+        parse_json(r'{"a": ["ok", "x\udfff"]}', "f.json")
+    with pytest.raises(InputError, match=r"a key in a holds a lone surrogate .U\+D800"):
+        check_no_surrogates({"a": {"\ud800": 1}}, "body")
+    assert parse_json(r'"\ud83d\ude00"', "f.json") == "\U0001f600"  # a pair is one character
+    assert parse_json(r'"\ud800"', "f.json", surrogates=True) == "\ud800"

@@ -86,9 +86,53 @@ def unique_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
     return result
 
 
+def _surrogate(text: str) -> str | None:
+    """The first lone surrogate of ``text`` as U+XXXX, or None (a valid pair is decoded to one
+    character by the JSON reader, so any surrogate left stands alone)."""
+    if text.isascii():
+        return None
+    found = next((ch for ch in text if "\ud800" <= ch <= "\udfff"), None)
+    return f"U+{ord(found):04X}" if found is not None else None
+
+
+def _lone_surrogate(data: Any) -> tuple[str, str] | None:
+    """(where, code point) of the first lone surrogate in the texts and keys of ``data``."""
+    stack: list[tuple[Any, str]] = [(data, "")]
+    while stack:
+        value, path = stack.pop()
+        if isinstance(value, str):
+            point = _surrogate(value)
+            if point is not None:
+                return (f"the text at {path}" if path else "the text"), point
+        elif isinstance(value, dict):
+            bad = next((k for k in value if isinstance(k, str) and _surrogate(k)), None)
+            if bad is not None:
+                return (f"a key in {path}" if path else "a key"), str(_surrogate(bad))
+            pairs = [(child, f"{path}.{key}" if path else str(key)) for key, child in value.items()]
+            stack.extend(reversed(pairs))  # the first in the file is reported first
+        elif isinstance(value, list):
+            items = [(child, f"{path}.{i}" if path else str(i)) for i, child in enumerate(value)]
+            stack.extend(reversed(items))
+    return None
+
+
+def check_no_surrogates(data: Any, source: str) -> None:
+    """Refuse a lone surrogate anywhere in ``data`` (a JSON escape such as ``"\\ud800"`` with
+    no partner): it is not a character, so it could be neither stored nor shown as UTF-8."""
+    found = _lone_surrogate(data)
+    if found is not None:
+        where, point = found
+        shown = terminal_safe(where if len(where) <= 80 else where[:77] + "...")
+        raise InputError(
+            f"{source}: {shown} holds a lone surrogate ({point}, a broken \\u escape), which "
+            "is not text: write the character itself"
+        )
+
+
 def check_json_value(data: Any, source: str, limits: Limits = LIMITS) -> None:
     """Data parsed elsewhere (a web request body) within the same limits as ``parse_json``:
-    nesting depth, finite numbers of bounded length."""
+    nesting depth, finite numbers of bounded length, no lone surrogates."""
+    check_no_surrogates(data, source)
     stack: list[tuple[Any, int]] = [(data, 1)]
     while stack:
         value, depth = stack.pop()
@@ -150,8 +194,9 @@ def _check_depth(data: Any, limit: int) -> None:
             stack.extend((child, depth + 1) for child in children)
 
 
-def parse_json(text: str, source: str, limits: Limits = LIMITS) -> Any:
-    """``text`` as JSON within the limits; InputError naming ``source`` otherwise."""
+def parse_json(text: str, source: str, limits: Limits = LIMITS, *, surrogates: bool = False) -> Any:
+    """``text`` as JSON within the limits; InputError naming ``source`` otherwise. A lone
+    surrogate is refused too, unless ``surrogates`` (the caller checks each record itself)."""
     size = len(text.encode("utf-8", errors="replace"))
     if size > limits.max_json_bytes:
         raise InputError(
@@ -174,6 +219,8 @@ def parse_json(text: str, source: str, limits: Limits = LIMITS) -> Any:
         raise InputError(f"{source}: {error}") from None
     except RecursionError:  # the decoder itself recursed too deep
         raise InputError(f"{source}: nested more than {limits.max_depth} levels deep") from None
+    if not surrogates:
+        check_no_surrogates(data, source)
     return data
 
 

@@ -111,7 +111,7 @@ def scene_from_data(data: Any, source: str = "scene") -> Scene:
         raise InputError(f"{source}: {_first_error(error)}") from None
     seen: dict[str, str] = {}
     for obj in scene.objects:
-        key = obj.name.lower()
+        key = obj.name.casefold()  # names are NFC with spaces collapsed (SceneObject)
         if key in seen:
             raise InputError(f'{source}: two objects are named "{obj.name}"; names must be unique')
         seen[key] = obj.name

@@ -8,6 +8,7 @@ because other tools add their own fields to scene files.
 from __future__ import annotations
 
 import json
+import unicodedata
 from datetime import UTC, datetime
 from enum import StrEnum
 from typing import Any, Literal
@@ -119,7 +120,8 @@ class SceneObject(BaseModel):
     @field_validator("name")
     @classmethod
     def _name_not_blank(cls, value: str) -> str:
-        value = value.strip()
+        # as member names: "café" typed two ways and "red  apple" are one name each
+        value = " ".join(unicodedata.normalize("NFC", value).split())
         if not value:
             raise ValueError("object name is empty")
         return value

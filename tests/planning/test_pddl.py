@@ -83,3 +83,35 @@ def test_fast_downward_leaves_the_working_directory_alone(
     result = PddlPlanner().plan(PlanRequest(user="bob", task="boil some water", scene=kitchen))
     assert result.valid, (result.error, result.violations)
     assert [p.name for p in tmp_path.iterdir()] == ["output.sas"]
+
+
+NESTED = Scene(
+    objects=[
+        {"name": "dining table", "category": "furniture"},
+        {"name": "wall cupboard", "category": "furniture", "states": ["closed"]},
+        {"name": "medicine box", "category": "container", "states": ["closed"],
+         "location": "wall cupboard"},
+        {"name": "pill bottle", "category": "container", "location": "medicine box"},
+        {"name": "ibuprofen", "location": "medicine box"},
+    ]
+)  # fmt: skip
+
+
+@pytest.mark.parametrize("planner", ["symbolic", "pddl"])
+def test_a_box_in_a_closed_cupboard_is_reached_outermost_first(planner: str) -> None:
+    from alignbot.planning.pddl import PddlPlanner
+    from alignbot.planning.symbolic import SymbolicPlanner
+
+    chosen = PddlPlanner() if planner == "pddl" else SymbolicPlanner()
+    request = PlanRequest(user="bob", task="bring me the ibuprofen", scene=NESTED)
+    result = chosen.plan(request)
+    assert result.valid, (result.error, result.violations)
+    opened = [s.args[0] for s in result.plan if s.action == "open"]
+    assert opened == ["wall cupboard", "medicine box"]
+
+
+def test_nested_links_are_given_to_the_planner() -> None:
+    text = problem_text(world_from_scene(NESTED), [("at", "ibuprofen", "dining table")])
+    assert "(nested o_ibuprofen o_wall_cupboard)" in text
+    assert "(nested o_medicine_box" not in text  # one level down is plain "inside"
+    assert "shut_in" not in domain_text()  # expanded before any planner reads it

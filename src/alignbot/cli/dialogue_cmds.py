@@ -97,12 +97,16 @@ def _show(as_json: bool, turnout: Any) -> None:
 
 
 def _request_scene(value: Any, base: Path) -> Any:
-    from alignbot.observation import load_scene, scene_from_data
+    from alignbot.observation import check_image, load_scene, scene_from_data
 
     if value is None:
         return None
     if isinstance(value, dict):
-        return scene_from_data(value, "request scene")
+        scene = scene_from_data(value, "request scene")
+        if scene.image:  # checked as a scene file's image is, relative to the requests file
+            path = Path(scene.image).expanduser()
+            scene.image = str(check_image(path if path.is_absolute() else base / path))
+        return scene
     if not isinstance(value, str):
         raise InputError('"scene" must be a scene object or a path to a scene file')
     path = Path(value)
@@ -148,6 +152,8 @@ def _batch_line(assistant: Any, request: Any, base: Path) -> tuple[dict[str, Any
     )
     scene = _request_scene(request.get("scene"), base)
     image = _request_image(request.get("image"), base)
+    if image is None and scene is not None and scene.image:  # as `plan --scene` uses it
+        image = Path(scene.image)
     for text in reminders:
         assistant.remind(user, text, task=task, scene=scene)
     turnout = assistant.plan(user, task, scene, image)

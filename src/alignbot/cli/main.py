@@ -5,7 +5,7 @@ from __future__ import annotations
 import logging
 import os
 import sys
-from typing import Annotated
+from typing import Annotated, cast
 
 import typer
 
@@ -61,16 +61,40 @@ train_cmds.register(app)
 web_cmds.register(app)
 
 
+# click's error classes, from typer's own copy of click (newer typer) or from click itself
+_CLICK_ERRORS = {c.__name__: c for c in typer.BadParameter.__mro__}
+ClickError = cast(type[Exception], _CLICK_ERRORS["ClickException"])
+UsageError = cast(type[Exception], _CLICK_ERRORS["UsageError"])
+
+
+def usage_line(error: Exception) -> str:
+    """A click/typer error (a bad option value, a missing or unknown option) as one line,
+    with the command whose ``--help`` explains it, instead of typer's boxed panel."""
+    message = " ".join(terminal_safe(getattr(error, "format_message", error.__str__)()).split())
+    ctx = getattr(error, "ctx", None)
+    if isinstance(error, UsageError) and ctx is not None:
+        message += f" (see {ctx.command_path} --help)"
+    return message
+
+
 def run() -> None:
     """Console entry point: user mistakes are one line on stderr and exit status 2."""
     try:
-        app()
+        code = app(standalone_mode=False)  # click's errors come here, to be printed our way
     except AlignbotError as error:
         sys.stderr.write(f"alignbot: error: {terminal_safe(str(error))}\n")
         sys.exit(2)
+    except ClickError as error:
+        if type(error).__name__ != "NoArgsIsHelpError":  # that one has printed the help
+            sys.stderr.write(f"alignbot: error: {usage_line(error)}\n")
+        sys.exit(getattr(error, "exit_code", 2))
+    except typer.Abort:
+        sys.stderr.write("Aborted!\n")
+        sys.exit(1)
     except KeyboardInterrupt:
         sys.stderr.write("alignbot: interrupted\n")
         sys.exit(130)
+    sys.exit(code if isinstance(code, int) else 0)
 
 
 if __name__ == "__main__":

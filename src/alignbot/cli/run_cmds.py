@@ -81,15 +81,21 @@ def bench(
         MofNCompleteColumn(),
         TimeElapsedColumn(),
     )
-    with Progress(*columns, console=console, transient=False) as progress:
-        bars: dict[str, TaskID] = {}
+    progress = Progress(*columns, console=console, transient=False)
+    bars: dict[str, TaskID] = {}
 
-        def tick(phase: str, done: int, total: int) -> None:
-            if phase not in bars:
-                bars[phase] = progress.add_task(phase, total=total)
-            progress.update(bars[phase], completed=done)
+    def tick(phase: str, done: int, total: int) -> None:
+        if not bars:  # started with the first step: an early error is one line, no blank
+            progress.start()
+        if phase not in bars:
+            bars[phase] = progress.add_task(phase, total=total)
+        progress.update(bars[phase], completed=done)
 
+    try:
         results = run_benchmark(config, tick)
+    finally:
+        if bars:
+            progress.stop()
     written = write(results, out)
     safe_console().print(markdown(results))
     console.print("wrote " + ", ".join(str(p) for p in written))

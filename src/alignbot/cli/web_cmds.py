@@ -6,10 +6,12 @@ the member commands work without the web extra.
 
 from __future__ import annotations
 
+import errno
 import ipaddress
 import logging
 import math
 import re
+import socket
 import sys
 from typing import TYPE_CHECKING, Annotated
 
@@ -208,6 +210,28 @@ def _check_port(port: int) -> int:
     return port
 
 
+def _listen(host: str, port: int) -> socket.socket:
+    """The server's socket, bound before the (slow) warm-up: a port in use is one line now,
+    not uvicorn's error after the models have loaded."""
+    try:
+        family, kind, proto, _, address = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM)[0]
+        sock = socket.socket(family, kind, proto)
+    except OSError as error:
+        raise InputError(f"--host {host} cannot be used ({error.strerror or error})") from None
+    try:
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)  # as uvicorn does
+        sock.bind(address)
+    except OSError as error:
+        sock.close()
+        if error.errno == errno.EADDRINUSE:
+            raise InputError(
+                f"port {port} on {host} is already in use: stop what listens there, or give "
+                "another --port"
+            ) from None
+        raise InputError(f"cannot listen on {host}:{port} ({error.strerror})") from None
+    return sock
+
+
 def _check_host(host: str) -> str:
     """An IP address or a host name (RFC 1123 labels); nothing is looked up here."""
     try:
@@ -318,6 +342,7 @@ def serve(
         secure_cookies=secure_cookies,
         warm_up=True,  # the models load before the first request, not during it
     )
+    sock = _listen(host, port)
     app = create_app(ctx.obj.home, config)
     if not _is_loopback(host) and secure_cookies is not True:
         log.warning(
@@ -325,16 +350,23 @@ def serve(
             "before the household uses it from other machines",
             host,
         )
-    echo(f"alignbot: serving on http://{host}:{port} (Ctrl-C stops)", err=True)
-    uvicorn.run(
-        app,
-        host=host,
-        port=port,
-        proxy_headers=bool(proxies),  # a client could otherwise pick its own address
-        forwarded_allow_ips=proxies or None,
-        server_header=False,
-        log_level="info",
+    shown = f"[{host}]" if ":" in host else host
+    echo(f"alignbot: serving on http://{shown}:{sock.getsockname()[1]} (Ctrl-C stops)", err=True)
+    server = uvicorn.Server(
+        uvicorn.Config(
+            app,
+            host=host,
+            port=port,
+            proxy_headers=bool(proxies),  # a client could otherwise pick its own address
+            forwarded_allow_ips=proxies or None,
+            server_header=False,
+            log_level="info",
+        )
     )
+    with sock:
+        server.run(sockets=[sock])
+    if not server.started:  # the warm-up or the start failed (uvicorn.run's status)
+        raise typer.Exit(3)
 
 
 def register(app: typer.Typer) -> None:

@@ -18,7 +18,11 @@
     (holding ?x - item) (handempty) (found ?x - item)
     (opened ?x - item) (switchedon ?x - item)
     (heated ?x - item) (boiled ?x - item) (sliced ?x - item) (brewed ?x - item)
-    (filled ?x - item))
+    (filled ?x - item) (nested ?x - item ?c - item))
+  ; (nested ?x ?c): ?x is in something that is in ?c (two or more levels down), set by the
+  ; problem. "(shut_in ?x)" below is not a predicate: domain/pddl.py expands it to "in a
+  ; closed container, directly or nested" (the validator's "open the cupboard first"); the
+  ; PDDL reader in use has no derived predicates.
 
   (:action find
     :parameters (?x - item)
@@ -42,40 +46,40 @@
 
   (:action grab
     :parameters (?x - item)
-    :precondition (and (handempty) (movable ?x) (found ?x)
-                       (not (exists (?c - item)
-                              (and (inside ?x ?c) (openable ?c) (not (opened ?c))))))
+    :precondition (and (handempty) (movable ?x) (found ?x) (not (shut_in ?x)))
     :effect (and (holding ?x) (not (handempty))
-                 (forall (?c - item) (and (not (inside ?x ?c)) (not (ontop ?x ?c))))))
+                 (forall (?c - item)
+                   (and (not (inside ?x ?c)) (not (ontop ?x ?c)) (not (nested ?x ?c))))))
 
   (:action putin
     :parameters (?x - item ?c - item)
     :precondition (and (holding ?x) (container ?c) (found ?c) (not (= ?x ?c))
-                       (or (not (openable ?c)) (opened ?c)))
+                       (or (not (openable ?c)) (opened ?c)) (not (shut_in ?c)))
     :effect (and (inside ?x ?c) (handempty) (not (holding ?x)) (found ?x)
                  (forall (?f - item)
                    (when (and (faucet ?f) (switchedon ?f) (basin ?c) (fillable ?x)) (filled ?x)))))
 
   (:action puton
     :parameters (?x - item ?s - item)
-    :precondition (and (holding ?x) (or (surface ?s) (container ?s)) (found ?s) (not (= ?x ?s)))
+    :precondition (and (holding ?x) (or (surface ?s) (container ?s)) (found ?s) (not (= ?x ?s))
+                       (not (shut_in ?s)))
     :effect (and (ontop ?x ?s) (handempty) (not (holding ?x)) (found ?x)
                  (forall (?f - item)
                    (when (and (faucet ?f) (switchedon ?f) (basin ?s) (fillable ?x)) (filled ?x)))))
 
   (:action open
     :parameters (?x - item)
-    :precondition (and (openable ?x) (not (opened ?x)) (found ?x))
+    :precondition (and (openable ?x) (not (opened ?x)) (found ?x) (not (shut_in ?x)))
     :effect (opened ?x))
 
   (:action close
     :parameters (?x - item)
-    :precondition (and (openable ?x) (opened ?x) (found ?x))
+    :precondition (and (openable ?x) (opened ?x) (found ?x) (not (shut_in ?x)))
     :effect (not (opened ?x)))
 
   (:action switchon
     :parameters (?x - item)
-    :precondition (and (switchable ?x) (not (switchedon ?x)) (found ?x)
+    :precondition (and (switchable ?x) (not (switchedon ?x)) (found ?x) (not (shut_in ?x))
                        (or (not (runs_closed ?x)) (not (opened ?x))))
     :effect (and (switchedon ?x)
                  (forall (?y - item ?b - item)
@@ -86,7 +90,7 @@
 
   (:action switchoff
     :parameters (?x - item)
-    :precondition (and (switchable ?x) (switchedon ?x) (found ?x))
+    :precondition (and (switchable ?x) (switchedon ?x) (found ?x) (not (shut_in ?x)))
     :effect (not (switchedon ?x)))
 
   (:action cut
@@ -98,8 +102,7 @@
   (:action tilt
     :parameters (?x - item ?c - item)
     :precondition (and (holding ?x) (filled ?x) (near ?c) (fillable ?c) (not (holding ?c))
-                       (not (exists (?o - item)
-                              (and (inside ?c ?o) (openable ?o) (not (opened ?o))))))
+                       (not (shut_in ?c)))
     :effect (and (filled ?c)
                  (when (or (heated ?x) (boiled ?x)) (heated ?c))
                  (forall (?i - item)

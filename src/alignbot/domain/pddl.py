@@ -41,7 +41,33 @@ _FACT = {
 
 
 def domain_text() -> str:
-    return resources.files("alignbot.domain").joinpath("household.pddl").read_text("utf-8")
+    text = resources.files("alignbot.domain").joinpath("household.pddl").read_text("utf-8")
+    return re.sub(r"\(shut_in (\?\w+)\)", lambda m: _shut_in(m.group(1)), text)
+
+
+def _shut_in(var: str) -> str:
+    """``var`` is in a closed container, or deeper inside one (``WorldState.enclosing_closed``;
+    ``nested`` holds the deeper links, see ``_nested``)."""
+    direct = f"(exists (?in - item) (and (inside {var} ?in) (openable ?in) (not (opened ?in))))"
+    deeper = f"(exists (?out - item) (and (nested {var} ?out) (openable ?out) (not (opened ?out))))"
+    return f"(or {direct} {deeper})"
+
+
+def _nested(world: WorldState) -> list[tuple[str, str]]:
+    """(object, container) for every container an object is in two or more levels down (the
+    pills in a box in the cupboard): a static fact the search need not derive, dropped when the
+    object is picked up."""
+    pairs = []
+    for name in world.location:
+        seen, current, depth = {name}, name, 0
+        while (where := world.location.get(current)) is not None and where[1] not in seen:
+            relation, place = where
+            depth += 1
+            if depth >= 2 and relation == "in":
+                pairs.append((name, place))
+            seen.add(place)
+            current = place
+    return pairs
 
 
 def identifiers(world: WorldState) -> dict[str, str]:
@@ -113,6 +139,7 @@ def problem_text(
     init += [f"(basin {ids[n]})" for n in sorted(basins)]
     for name, (relation, place) in world.location.items():
         init.append(f"({'inside' if relation == 'in' else 'ontop'} {ids[name]} {ids[place]})")
+    init += [f"(nested {ids[x]} {ids[c]})" for x, c in _nested(world)]
     init += [f"(opened {ids[n]})" for n in world.opened]
     init += [f"(switchedon {ids[n]})" for n in world.switched_on]
     init += [f"(found {ids[n]})" for n in world.found]

@@ -20,7 +20,7 @@ from typing import Any
 
 from alignbot.domain.program import actions_from_json, parse_program
 from alignbot.errors import InputError
-from alignbot.inputs import LIMITS, Limits, parse_json, regular_file
+from alignbot.inputs import LIMITS, Limits, check_no_surrogates, parse_json, regular_file
 from alignbot.types import Action, Scene, SceneObject, utc_now
 
 ALIASES: dict[str, tuple[str, ...]] = {
@@ -68,6 +68,33 @@ def normalise_key(key: str) -> str:
     return re.sub(r"[\s_\-]+", "_", str(key).strip().lower()).strip("_")
 
 
+def json_kind(value: Any) -> str:
+    """What a JSON value is, in the file's own terms (never a Python type name)."""
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "true or false"
+    if isinstance(value, int | float):
+        return "a number"
+    if isinstance(value, str):
+        return "text"
+    return "a list" if isinstance(value, list) else "an object"
+
+
+def json_shown(value: Any) -> str:
+    """``value`` as the file wrote it (JSON), shortened for a message."""
+    text = json.dumps(value, ensure_ascii=False, default=str)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def check_record_text(data: Any) -> None:
+    """ValueError for a lone surrogate in a record (one bad record, not the whole file)."""
+    try:
+        check_no_surrogates(data, "the record")
+    except InputError as error:
+        raise ValueError(str(error).removeprefix("the record: ")) from None
+
+
 def _import_limits() -> Limits:
     return replace(LIMITS, max_json_bytes=LIMITS.max_import_bytes)
 
@@ -84,12 +111,14 @@ def _read_json(path: Path) -> tuple[list[Any], list[int] | None]:
         )
     try:
         text = path.read_text(encoding="utf-8-sig")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"cannot read the record file {path} ({exc})") from exc
+    except UnicodeDecodeError:
+        raise InputError(f"record file {path} is not UTF-8 text: save it as UTF-8") from None
+    except OSError as exc:
+        raise InputError(f"cannot read the record file {path} ({exc.strerror})") from None
     if not text.strip():
         raise InputError(f"record file {path} is empty: give records (JSON objects)")
     try:
-        data = parse_json(text, str(path), _import_limits())
+        data = parse_json(text, str(path), _import_limits(), surrogates=True)
     except InputError as whole_error:
         if "bad JSON" not in str(whole_error):
             raise
@@ -100,7 +129,7 @@ def _read_json(path: Path) -> tuple[list[Any], list[int] | None]:
         return _bounded(path, inner if isinstance(inner, list) else [data]), None
     if isinstance(data, list):
         return _bounded(path, data), None
-    raise InputError(f"{path} holds a JSON {type(data).__name__}: give records (objects) or a list")
+    raise InputError(f"{path} holds {json_kind(data)}: give records (objects) or a list")
 
 
 def _bounded(path: Path, records: list[Any]) -> list[Any]:
@@ -121,7 +150,7 @@ def _read_json_lines(path: Path, text: str, whole_error: InputError) -> tuple[li
         if not line.strip():
             continue
         try:
-            records.append(parse_json(line, "the line", _import_limits()))
+            records.append(parse_json(line, "the line", _import_limits(), surrogates=True))
         except InputError as exc:
             if not records:
                 detail = str(whole_error).split(": ", 1)[-1]
@@ -177,15 +206,17 @@ def record_hash(known: dict[str, Any], other: dict[str, Any]) -> str:
 
 
 def field_text(value: Any, what: str) -> str:
-    if isinstance(value, str | int | float):
+    if isinstance(value, str | int | float) and not isinstance(value, bool):
         return str(value).strip()
-    raise ValueError(f"{what} must be text, not {type(value).__name__}")
+    raise ValueError(f"{what} must be text, not {json_kind(value)}")
 
 
-def field_texts(value: Any) -> list[str]:
-    """A string or a list of strings -> the non-empty strings."""
+def field_texts(value: Any, what: str = "a field") -> list[str]:
+    """A string or a list of strings -> the non-empty strings; a nested list or an object is
+    refused (it would otherwise be stored as a Python repr)."""
     items = value if isinstance(value, list) else [value]
-    return [str(item).strip() for item in items if item is not None and str(item).strip()]
+    texts = [field_text(item, what) for item in items if item is not None]
+    return [text for text in texts if text]
 
 
 def parse_time(value: Any, warnings: list[str]) -> datetime:
@@ -199,7 +230,10 @@ def parse_time(value: Any, warnings: list[str]) -> datetime:
             shown = str(value) if len(str(value)) <= 40 else f"{str(value)[:20]}..."
             warnings.append(f"time {shown} is out of range; the import time was used")
             return utc_now()
-    text = str(value).strip()
+    if not isinstance(value, str):
+        warnings.append(f"time is {json_kind(value)}, not a date; the import time was used")
+        return utc_now()
+    text = value.strip()
     moment: datetime | None = None
     try:
         moment = datetime.fromisoformat(text.replace("Z", "+00:00"))
@@ -211,7 +245,7 @@ def parse_time(value: Any, warnings: list[str]) -> datetime:
             except ValueError:
                 continue
     if moment is None:
-        warnings.append(f"time {text!r} not understood; the import time was used")
+        warnings.append(f"time {json_shown(text)} not understood; the import time was used")
         return utc_now()
     return moment if moment.tzinfo else moment.replace(tzinfo=UTC)
 
@@ -224,12 +258,14 @@ def parse_plan(value: Any) -> tuple[list[Action], list[str]]:
     if isinstance(value, list) and value and all(isinstance(item, dict) for item in value):
         try:
             return actions_from_json(value), []
-        except (KeyError, ValueError) as exc:
-            return [], [f"plan JSON not understood ({exc})"]
+        except KeyError as exc:
+            return [], [f'plan JSON not understood: a step has no "{exc.args[0]}"']
+        except ValueError as exc:
+            return [], [f"plan JSON not understood: {exc}"]
     if isinstance(value, list):
         value = "\n".join(str(item) for item in value)
     if not isinstance(value, str):
-        return [], [f"a plan must be program text, not {type(value).__name__}"]
+        return [], [f"a plan must be program text, not {json_kind(value)}"]
     parsed = parse_program(value)
     return parsed.actions, parsed.problems
 
@@ -252,8 +288,10 @@ def _item_names(value: Any) -> list[str]:
     names = []
     for item in value if isinstance(value, list) else [value]:
         name = item.get("name") if isinstance(item, dict) else item
-        if name is not None and str(name).strip():
-            names.append(str(name).strip())
+        if name is not None and not isinstance(name, str):  # ["cola"] is no name, nor 5
+            raise ValueError(f"an item must be a name (text), not {json_kind(name)}")
+        if name is not None and name.strip():
+            names.append(name.strip())
     return names
 
 

@@ -33,10 +33,12 @@ from alignbot.memory import codec
 from alignbot.memory.record_format import (
     RawRecord,
     build_scene,
+    check_record_text,
     field_text,
     field_texts,
     find_fields,
     find_image,
+    json_kind,
     parse_plan,
     parse_time,
     read_records,
@@ -126,7 +128,8 @@ class _Record:
 def parse_record(raw: RawRecord) -> _Record:
     """Check one record and read its fields; ValueError says what is wrong with it."""
     if not isinstance(raw.data, dict):
-        raise ValueError(f"a record must be a JSON object, not {type(raw.data).__name__}")
+        raise ValueError(f"a record must be a JSON object, not {json_kind(raw.data)}")
+    check_record_text(raw.data)
     known, other = find_fields(raw.data)
     warnings: list[str] = []
     required = (("user", "user name (user / user_name)"), ("goal", "goal (goal / task)"))
@@ -148,13 +151,13 @@ def parse_record(raw: RawRecord) -> _Record:
     if isinstance(failure_text, list) and all(isinstance(line, str) for line in failure_text):
         failure_text = "\n".join(failure_text)
     if not isinstance(known["user"], str):
-        raise ValueError(f"the user name must be text, not {type(known['user']).__name__}")
+        raise ValueError(f"the user name must be text, not {json_kind(known['user'])}")
     try:  # the same names and text limits as `remind` and `plan` (alignbot.inputs)
         user = identifier(known["user"], "the user name")
         goal = clean_text(field_text(known["goal"], "goal"), "the goal", LIMITS.max_task_chars)
         instructions = [
             clean_text(text, "a user instruction", LIMITS.max_reminder_chars)
-            for text in field_texts(known.get("instructions", []))
+            for text in field_texts(known.get("instructions", []), "a user instruction")
         ]
     except InputError as error:
         raise ValueError(str(error)) from None

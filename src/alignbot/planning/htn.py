@@ -116,7 +116,10 @@ def t_goto(state: Any, x: str) -> list[Task]:
 
 def t_reach(state: Any, x: str) -> list[Task]:
     closed = _w(state).enclosing_closed(x)
-    return [] if closed is None else [("t_goto", closed), ("open", closed), ("t_reach", x)]
+    if closed is None:
+        return []
+    # the box may sit in a closed cupboard itself: reach it first (outermost opens first)
+    return [("t_reach", closed), ("t_goto", closed), ("open", closed), ("t_reach", x)]
 
 
 def t_free_hand(state: Any) -> list[Task]:

@@ -26,7 +26,7 @@ from pydantic import (
 
 from alignbot.domain.vocabulary import ACTIONS
 from alignbot.errors import InputError
-from alignbot.inputs import LIMITS, check_depth, parse_json, read_text_file
+from alignbot.inputs import LIMITS, check_depth, check_no_surrogates, parse_json, read_text_file
 from alignbot.sim.catalog import CatalogObject, builtin_catalog
 from alignbot.sim.members import MemberProfile, SimulatedMember
 from alignbot.sim.scenarios import (
@@ -309,6 +309,7 @@ def _read(path: Path) -> Any:
     except InputError as error:
         raise InputError(f"{path}: {error}") from None
     check_depth(data, limits.max_depth, str(path))
+    check_no_surrogates(data, str(path))  # a "\ud800" escape would fail only in the report
     return data
 
 

@@ -10,9 +10,12 @@ import json
 from pathlib import Path
 from typing import Any
 
+from alignbot.errors import InputError
+
 STATE = "trainer_state.pt"
 PHASE_DONE = "phase.json"
 WEIGHTS = "adapter_model.safetensors"
+OPTIONS = "adapter_options.json"  # the options that shape the weights (check_options)
 
 
 def checkpoint_dir(out: Path, phase: str) -> Path:
@@ -42,12 +45,43 @@ def save_state(
     (folder / f"{STATE}.tmp").replace(folder / STATE)  # never a half-written state file
 
 
+def check_options(out: Path, options: dict[str, Any], resume: bool) -> None:
+    """Record the adapter's options in ``out``; with ``resume``, first refuse options that
+    differ from the recorded ones (the saved weights would not fit the new adapter)."""
+    path = out / OPTIONS
+    if resume and path.is_file():
+        before = json.loads(path.read_text(encoding="utf-8"))
+        changed = [key for key in options if key in before and before[key] != options[key]]
+        if changed:
+            key = changed[0]
+            raise InputError(
+                f"--resume: the checkpoint in {out} was trained with --{key.replace('_', '-')} "
+                f"{_option_text(before[key])}, not {_option_text(options[key])}: give the same "
+                "options, or train into a new --out"
+            )
+    path.write_text(json.dumps(options, indent=2), encoding="utf-8")
+
+
+def _option_text(value: Any) -> str:
+    if isinstance(value, list):
+        return ",".join(str(item) for item in value) or "''"
+    return str(value)
+
+
 def load_weights(model: Any, folder: Path) -> None:
-    """Put the adapter weights saved in ``folder`` into the (peft) model."""
-    from peft import set_peft_model_state_dict
+    """Put the adapter weights saved in ``folder`` into the (peft) model; weights saved by an
+    adapter of other options (a folder from before ``check_options``) are one line."""
+    from peft import get_peft_model_state_dict, set_peft_model_state_dict
     from safetensors.torch import load_file
 
-    set_peft_model_state_dict(model, load_file(str(folder / WEIGHTS)))
+    saved = load_file(str(folder / WEIGHTS))
+    if set(saved) != set(get_peft_model_state_dict(model)):
+        raise InputError(
+            f"--resume: the checkpoint in {folder} was trained with other adapter options "
+            "(--modules-to-save, --target-modules, --lora-r or --base-model): give the same "
+            "options, or train into a new --out"
+        )
+    set_peft_model_state_dict(model, saved)
 
 
 def load_state(folder: Path) -> dict[str, Any] | None:

@@ -11,6 +11,7 @@ import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from alignbot.errors import InputError
 from alignbot.training.samples import PHASES, Phase
@@ -24,6 +25,8 @@ TINY_MODULES_TO_SAVE = ("lm_head", "multi_modal_projector")  # random weights mu
 
 # a phase with more epochs than this only overfits (and its warm-up never ends)
 MAX_EPOCHS = 1_000
+MAX_BATCH = 4_096  # rows a step (and steps accumulated): far above what any GPU holds
+MAX_SEED = 2**32 - 1
 
 
 @dataclass(frozen=True)
@@ -41,6 +44,12 @@ class EpochSchedule:
             return self.epochs
         share = (count - self.cold_start_samples) / (self.full_samples - self.cold_start_samples)
         return round(self.cold_start_epochs + share * (self.epochs - self.cold_start_epochs))
+
+
+def _shown(value: int) -> str:
+    """A number for a message, shortened (a typo can be 30 digits long)."""
+    text = str(value)
+    return text if len(text) <= 20 else f"{text[:17]}..."
 
 
 @dataclass
@@ -84,17 +93,24 @@ class TrainConfig:
             return self.modules_to_save or None
         return list(TINY_MODULES_TO_SAVE) if self.tiny else None
 
+    def adapter_options(self) -> dict[str, Any]:
+        """The options that shape the adapter's weights: a resume must use the same ones."""
+        return {
+            "base_model": self.base_model,
+            "lora_r": self.lora_r,
+            "target_modules": self.target_modules,
+            "modules_to_save": self.to_save() or [],
+        }
+
     def epochs_for(self, rows: int) -> int:
         return self.epochs if self.epochs is not None else self.schedule.for_samples(rows)
 
     def check(self) -> None:
         if self.epochs is not None and not 1 <= self.epochs <= MAX_EPOCHS:
-            shown = (
-                str(self.epochs) if len(str(self.epochs)) <= 20 else f"{str(self.epochs)[:17]}..."
-            )
-            raise InputError(f"--epochs must be 1 to {MAX_EPOCHS}, not {shown}")
-        if self.batch_size < 1 or self.grad_accum < 1:
-            raise InputError("--batch-size and --grad-accum must be at least 1")
+            raise InputError(f"--epochs must be 1 to {MAX_EPOCHS}, not {_shown(self.epochs)}")
+        for flag, value in (("--batch-size", self.batch_size), ("--grad-accum", self.grad_accum)):
+            if not 1 <= value <= MAX_BATCH:
+                raise InputError(f"{flag} must be 1 to {MAX_BATCH}, not {_shown(value)}")
         if self.mixed_precision not in ("auto", "no", "bf16", "fp16"):
             raise InputError("--precision must be auto, no, bf16 or fp16")
         unknown = [p for p in self.phases if p not in PHASES]
@@ -116,6 +132,8 @@ class TrainConfig:
             raise InputError(
                 f"--lora-dropout must be in [0, 1) (e.g. 0.05), not {self.lora_dropout}"
             )
+        if not 0 <= self.seed <= MAX_SEED:  # the range torch and numpy seed with
+            raise InputError(f"--seed must be 0 to {MAX_SEED} (2**32 - 1), not {_shown(self.seed)}")
         if self.save_every < 1:
             raise InputError(f"--save-every must be at least 1 epoch, not {self.save_every}")
         cold, full = self.schedule.cold_start_samples, self.schedule.full_samples

@@ -157,6 +157,7 @@ def train(config: TrainConfig, progress: Progress | None = None) -> TrainReport:
             "run `alignbot dataset build --out DIR` after storing some reminders"
         )
     config.out.mkdir(parents=True, exist_ok=True)
+    ckpt.check_options(config.out, config.adapter_options(), config.resume)  # before loading
     accelerator = _accelerator(config)
     set_seed(config.seed)
     all_rows = [row for part in rows.values() for row in part]

@@ -19,7 +19,7 @@ from pydantic import BaseModel, Field
 from starlette.concurrency import run_in_threadpool
 
 from alignbot.errors import InputError
-from alignbot.inputs import unique_keys
+from alignbot.inputs import check_no_surrogates, unique_keys
 from alignbot.observation import scene_from_data
 from alignbot.web import actions
 from alignbot.web.access import (
@@ -51,20 +51,23 @@ from alignbot.web.uploads import build_scene, check_image_bytes
 
 class _UniqueKeysRoute(APIRoute):
     """A JSON body with a key written twice is refused (400), as in scene files: the JSON
-    decoder would keep the last value silently."""
+    decoder would keep the last value silently. So is a lone surrogate (``"\\ud800"``) in
+    any field, before a handler (or the 422 answer, which echoes the input) meets it."""
 
     def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:
         handler = super().get_route_handler()
 
         async def checked(request: Request) -> Response:
-            if "json" in request.headers.get("content-type", ""):
+            content_type = request.headers.get("content-type")
+            if content_type is None or "json" in content_type:  # FastAPI reads both as JSON
                 body = await request.body()  # kept by the request: the handler reads it again
                 try:
-                    json.loads(body or b"null", object_pairs_hook=unique_keys)
+                    data = json.loads(body or b"null", object_pairs_hook=unique_keys)
                 except InputError as error:
                     raise InputError(f"the request body: {error}") from None
                 except (ValueError, RecursionError):
-                    pass  # bad JSON: the handler answers it (422) as before
+                    data = None  # bad JSON: the handler answers it (422) as before
+                check_no_surrogates(data, "the request body")
             return await handler(request)
 
         return checked

@@ -7,6 +7,7 @@ checked against the session's CSRF token before anything else is read from it.
 from __future__ import annotations
 
 from typing import Annotated, Any
+from urllib.parse import unquote_to_bytes
 
 from fastapi import APIRouter, Depends, HTTPException, Request
 from fastapi.responses import HTMLResponse, RedirectResponse, Response
@@ -15,6 +16,7 @@ from starlette.datastructures import FormData, UploadFile
 
 from alignbot.domain.vocabulary import ACTIONS
 from alignbot.errors import InputError, RuleOverrideNeeded
+from alignbot.inputs import plain_text
 from alignbot.types import ReminderKind, Scene
 from alignbot.web import actions
 from alignbot.web.access import (
@@ -88,10 +90,27 @@ def render(
 
 
 async def read_form(request: Request, session: Session | None) -> FormData:
+    if request.headers.get("content-type", "").startswith("application/x-www-form-urlencoded"):
+        _check_form_utf8(await request.body())  # kept by the request for the form parser
     form = await request.form(max_files=2, max_fields=30)
     token = form.get(CSRF_FIELD)
     check_token(session, token if isinstance(token, str) else None)
     return form
+
+
+def _check_form_utf8(body: bytes) -> None:
+    """Refuse a form field that is not UTF-8: the form parser would turn its bytes into
+    U+FFFD silently, and that garbage would be stored (files get the same refusal)."""
+    for pair in body.split(b"&"):
+        name, _, value = pair.partition(b"=")
+        try:
+            unquote_to_bytes(value.replace(b"+", b" ")).decode("utf-8")
+        except UnicodeDecodeError:
+            field = unquote_to_bytes(name).decode("utf-8", "replace")[:40]
+            raise InputError(
+                f'the form field "{plain_text(field)}" is not UTF-8 text: '
+                "type it again, or send the form from a browser set to UTF-8"
+            ) from None
 
 
 def text_field(form: FormData, name: str) -> str:
