@@ -320,8 +320,11 @@ def _give(r: GoalBuilder, m: re.Match[str]) -> None:
 _OTHERS = ("him", "her", "them")
 
 
+# "a cup of water (from the kitchen tap)", "some water from the tap": a tap is where water
+# comes from, so it says nothing more than "water"
 _OF_WATER = re.compile(
-    r"^(?:a |an |some |the |my |another )?(?P<vessel>[a-z -]+?) of (?:cold )?water$"
+    r"^(?:a |an |some |the |my |another )?(?:(?P<vessel>[a-z -]+?) of )?(?:cold |fresh )?water"
+    r"(?: (?:from|out of|at) (?:the )?(?:[a-z]+ )?(?:tap|faucet|sink))?$"
 )
 
 
@@ -332,7 +335,8 @@ def water_vessel(world: WorldState, phrase: str) -> ObjectQuery | None:
         return None
     if not any("faucet" in o.affordances for o in world.objects.values()):
         return None
-    for said in (singular(match.group("vessel")), "cup", "glass", "mug"):
+    said_vessel = match.group("vessel")
+    for said in (*([singular(said_vessel)] if said_vessel else []), "cup", "glass", "mug"):
         vessel = ObjectQuery(text=said, quantifier="any", movable=True)
         if any("fillable" in world.objects[n].affordances for n in candidates(world, vessel)):
             return vessel  # "a glass of water" where the only glass cannot hold water: a cup
@@ -835,7 +839,7 @@ def read_task(
     pending: list[ClauseReading] = []  # "I'm parched": a request only if nothing else is
     failed: list[ClauseReading] = []
     for clause in parts:
-        outcome = read_clause(reader, language, clause)
+        outcome = read_clause(reader, language, _someone_served(clause, world))
         if isinstance(outcome, ClauseReading):
             pending_one = outcome.indirect and not outcome.problems
             (pending if pending_one else failed).append(outcome)
@@ -867,6 +871,34 @@ def read_task(
         problems=list(dict.fromkeys(reader.problems)),
         explanation=explain(world, understood, language) if understood else "",
     )
+
+
+_SERVED = re.compile(
+    r"^(?P<verb>(?:give|bring|hand|get|fetch|serve|pass|pour|make|grab|take))\s+"
+    r"(?P<who>(?:(?:the|my|our|little)\s+)?[a-z]+)\s+"
+    r"(?=(?:a|an|some|the|my|his|her|their|another|one|two|three|\d+)\b)"
+)
+
+
+def _someone_served(clause: str, world: WorldState) -> str:
+    """ "get Rosa a cup of water", "give the kids some juice": the person served is left out of
+    the thing asked for (read as "get them ..."); the safety layer still reads who it is from
+    the request itself. A word that names something in the scene is not a person."""
+    match = _SERVED.match(clause)
+    if match is None:
+        return clause
+    who = match.group("who").split()[-1]
+    if who in ("me", "us", "him", "her", "them", "it") or _names_an_object(world, who):
+        return clause
+    return f"{match.group('verb')} them {clause[match.end() :]}"
+
+
+def _names_an_object(world: WorldState, word: str) -> bool:
+    """Whether ``word`` is a word of some object's name, category or attributes ("Rosa's
+    beaker" names an owner: Rosa is no object)."""
+    known = {t for name in world.objects for t in world.tokens_of(name)}
+    owners = {m.group(1) for name in world.objects for m in re.finditer(r"(\w+)'s?\b", name)}
+    return singular(word) in known and word not in owners
 
 
 def _settled(reader: GoalBuilder) -> list[GoalLiteral]:
