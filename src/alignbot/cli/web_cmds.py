@@ -210,9 +210,9 @@ def _check_port(port: int) -> int:
     return port
 
 
-def _listen(host: str, port: int) -> socket.socket:
-    """The server's socket, bound before the (slow) warm-up: a port in use is one line now,
-    not uvicorn's error after the models have loaded."""
+def _check_bind(host: str, port: int) -> None:
+    """Bind (and let go of) the address before the slow warm-up: a port in use is one line
+    now, not uvicorn's error after the models have loaded."""
     try:
         family, kind, proto, _, address = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM)[0]
         sock = socket.socket(family, kind, proto)
@@ -229,7 +229,7 @@ def _listen(host: str, port: int) -> socket.socket:
                 "another --port"
             ) from None
         raise InputError(f"cannot listen on {host}:{port} ({error.strerror})") from None
-    return sock
+    sock.close()
 
 
 def _check_host(host: str) -> str:
@@ -342,7 +342,7 @@ def serve(
         secure_cookies=secure_cookies,
         warm_up=True,  # the models load before the first request, not during it
     )
-    sock = _listen(host, port)
+    _check_bind(host, port)
     app = create_app(ctx.obj.home, config)
     if not _is_loopback(host) and secure_cookies is not True:
         log.warning(
@@ -350,23 +350,16 @@ def serve(
             "before the household uses it from other machines",
             host,
         )
-    shown = f"[{host}]" if ":" in host else host
-    echo(f"alignbot: serving on http://{shown}:{sock.getsockname()[1]} (Ctrl-C stops)", err=True)
-    server = uvicorn.Server(
-        uvicorn.Config(
-            app,
-            host=host,
-            port=port,
-            proxy_headers=bool(proxies),  # a client could otherwise pick its own address
-            forwarded_allow_ips=proxies or None,
-            server_header=False,
-            log_level="info",
-        )
+    echo(f"alignbot: serving on http://{host}:{port} (Ctrl-C stops)", err=True)
+    uvicorn.run(
+        app,
+        host=host,
+        port=port,
+        proxy_headers=bool(proxies),  # a client could otherwise pick its own address
+        forwarded_allow_ips=proxies or None,
+        server_header=False,
+        log_level="info",
     )
-    with sock:
-        server.run(sockets=[sock])
-    if not server.started:  # the warm-up or the start failed (uvicorn.run's status)
-        raise typer.Exit(3)
 
 
 def register(app: typer.Typer) -> None:
