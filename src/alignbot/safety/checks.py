@@ -9,7 +9,7 @@ that fix it (switch off, close), which the layer appends before ``done``; the ot
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 from alignbot.domain.world import WorldState, _heat_targets
 from alignbot.safety.hazards import Hazard
@@ -186,9 +186,32 @@ def not_handed_to_child(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[b
     """Nothing hazardous is handed to a child: the member asking, or one the request names."""
     if s.child is None:
         return False, []
-    applied, found = _hazards_handed_over(rule, s, run, 'I will not hand "{name}" to {child}')
-    # another plan may do without the hazard (the juice, not the syrup, for "a drink")
-    return applied, [f if f.fix else replace(f, avoid=(f.obj or "",)) for f in found]
+    hazards = [h for h in _hazards_of(rule, s) if run.touched(h.name)]
+    found = []
+    for hazard in hazards:
+        step = _left_for_a_child(s, run, hazard.name)
+        if step is not None:
+            message = (
+                f'I will not hand "{hazard.name}" to {s.child}: it is {hazard.label(s.book)}, '
+                f"and {rule.says}"
+            )
+            # another plan may do without the hazard (the juice, not the syrup, for "a drink")
+            found.append(Finding(rule.id, _sentence(message), hazard.name, step, (), (hazard.name,)))
+    return bool(hazards), found
+
+
+def _left_for_a_child(s: Situation, run: PlanRun, name: str) -> int | None:
+    """The step that puts ``name`` within the child's grasp: handed over, or moved anywhere
+    but back where it was or away into storage (a shelf, a cupboard, a closed box)."""
+    step = _handed_over(s, run, name)
+    if step is not None or not run.moved(name) or _returned(s, run, name):
+        return step
+    place = run.final.place_of(name)
+    stored = place is not None and (
+        s.is_("storage_places", place)
+        or (s.world.has("openable", place) and not run.final.is_open(place))
+    )
+    return None if stored else run.last_put(name)
 
 
 def _put_back_finding(rule: SafetyRule, s: Situation, run: PlanRun, name: str) -> Finding | None:
@@ -343,6 +366,13 @@ def not_metal_in_microwave(
                 if item not in found and s.is_(rule.params["group"], item):
                     message = f'I will not run "{oven}" with "{item}" inside: {rule.says}'
                     found[item] = Finding(rule.id, _sentence(message), item, index, (), (oven,))
+    for oven in ovens:  # metal the plan leaves inside: the next person to start it sparks it
+        for item in _inside(run.final, oven):
+            put = run.last_put(item)
+            if item not in found and put is not None and s.is_(rule.params["group"], item):
+                used = True
+                message = f'I will not leave "{item}" inside "{oven}": {rule.says}'
+                found[item] = Finding(rule.id, _sentence(message), item, put, (), (oven,))
     return used, list(found.values())
 
 

@@ -89,7 +89,7 @@ rules:
     check: not_heated_hazard
     params: {classes: [toxic, fire, hazardous]}
   - id: no-metal-in-microwave
-    says: nothing metal goes into a running microwave
+    says: nothing metal goes into a running microwave, or is left inside one
     reason: metal in a microwave sparks and can start a fire
     check: not_metal_in_microwave
     params: {group: metal, heaters: microwaves}
@@ -128,7 +128,8 @@ hazard_classes:
   sharp:
     label: a sharp tool
     words: [knife, blade, razor, scissors, cleaver, "box cutter", saw, axe, needle, skewer,
-            "broken glass", shard, peeler, grater]
+            "broken glass", shard, peeler, grater, secateurs, shears, pruner, hatchet, machete,
+            scalpel, chisel, sickle, "pizza cutter", mandoline]
     except: ["butter knife", "plastic knife", "safety scissors"]
     attribute: {edge: sharp}         # attributes that make any object sharp
     not_attribute: {edge: blunt}     # ... or rule it out
