@@ -196,7 +196,9 @@ def not_handed_to_child(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[b
                 f"and {rule.says}"
             )
             # another plan may do without the hazard (the juice, not the syrup, for "a drink")
-            found.append(Finding(rule.id, _sentence(message), hazard.name, step, (), (hazard.name,)))
+            found.append(
+                Finding(rule.id, _sentence(message), hazard.name, step, (), (hazard.name,))
+            )
     return bool(hazards), found
 
 
