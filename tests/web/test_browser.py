@@ -166,6 +166,8 @@ def test_plan_feedback_approve_and_the_case_appears(
     page.wait_for_selector("[data-testid=steps]")
     assert "/dialogues/" in page.url and fits_the_screen(page)
     assert page.locator("[data-testid=verdict]").first.inner_text().startswith("✓")
+    # the picture loads after the page does: wait for it (a broken image never completes)
+    page.wait_for_function("() => document.querySelector('img.scene')?.naturalWidth > 0")
     assert page.locator("img.scene").evaluate("img => img.naturalWidth") == picture.width
     shot(page, "03-first-plan")
 
