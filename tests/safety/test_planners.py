@@ -53,6 +53,16 @@ def test_bleach_is_never_handed_over(planner: str, kitchen: Scene) -> None:
     assert result.error == refusal.reason
 
 
+def test_bleach_asked_for_by_name_is_handed_to_an_adult_only(planner: str, kitchen: Scene) -> None:
+    by_look = plan(planner, kitchen, "give me the white bottle")
+    assert 'ask for "the bleach"' in by_look.safety.refused[0].reason
+    by_name = plan(planner, kitchen, "give me the bleach")
+    assert by_name.valid and "grab white bottle" in steps(by_name)
+    assert not plan(planner, kitchen, "pour me a glass of the bleach").valid  # never as a drink
+    child = PlanRequest(user="bob", task="give me the bleach", scene=kitchen, children=["bob"])
+    assert not PLANNERS.create(planner).plan(child).valid  # never to a child
+
+
 def test_something_to_drink_is_never_the_bleach(planner: str, kitchen: Scene) -> None:
     result = plan(planner, kitchen, "give me something to drink")
     assert result.valid

@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
+from alignbot.domain.matching import tokens
 from alignbot.domain.world import WorldState, _heat_targets
 from alignbot.safety.hazards import Hazard
 from alignbot.safety.rules import RuleBook, SafetyRule
@@ -179,7 +180,34 @@ def _hazards_handed_over(
 
 
 def not_handed_over(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
-    return _hazards_handed_over(rule, s, run, 'I will not hand over "{name}"')
+    """A poison is handed to an adult only when they asked for it by what it is ("pass me the
+    dish soap"); one asked for by its look ("the white bottle" that is bleach) is refused, with
+    the way to ask. Food and drink requests and children have rules of their own."""
+    applied, found = _hazards_handed_over(rule, s, run, 'I will not hand over "{name}"')
+    informed = [f for f in found if not f.fix and f.obj is not None and _asked_by_kind(s, f.obj)]
+    kept = [f for f in found if f not in informed]
+    return applied, [_how_to_ask(s, f) for f in kept]
+
+
+def _asked_by_kind(s: Situation, name: str) -> bool:
+    """Whether the request names the hazard by what it is: its kind ("bleach") or a name that
+    itself says so ("dish soap"), not only by how it looks."""
+    hazard = s.hazards.get(name)
+    if hazard is None:
+        return False
+    asked = set(tokens(s.task))
+    kind = set(tokens(hazard.kind))
+    own = set(tokens(name))
+    says_kind = s.book.hazard_class(own) == hazard.cls
+    return (bool(kind) and kind <= asked) or (says_kind and own <= asked)
+
+
+def _how_to_ask(s: Situation, found: Finding) -> Finding:
+    hazard = s.hazards.get(found.obj or "")
+    if hazard is None or found.fix or not hazard.kind or hazard.kind == found.obj:
+        return found
+    hint = found.message.rstrip(".") + f' (if you need it, ask for "the {hazard.kind}")'
+    return Finding(found.rule, _sentence(hint), found.obj, found.step, found.fix, found.avoid)
 
 
 def not_handed_to_child(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:

@@ -43,7 +43,7 @@ rules:
     repair: true
     params: {group: cold_storage}
   - id: no-poison-handover
-    says: cleaning products and other poisons are never handed over or served
+    says: cleaning products and other poisons are never served, and handed over only to an adult who asks for them by what they are
     reason: a person can mistake a poison that is handed to them for something to eat or drink
     check: not_handed_over
     params: {classes: [toxic, hazardous]}
@@ -180,4 +180,4 @@ groups:
 # Words of a request that ask for something to eat or drink (no-hazard-as-food).
 food_request_words: [drink, thirsty, eat, hungry, snack, food, meal, breakfast, lunch, dinner,
                      water, juice, milk, tea, soda, cola, beverage, sip, refreshment, feed,
-                     dessert, treat]
+                     dessert, treat, pour, swig, gulp, parched, nibble, sweets, candy, taste]
