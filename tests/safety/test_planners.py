@@ -173,3 +173,23 @@ def test_a_blade_known_only_by_its_name_goes_back_after_cutting(planner: str) ->
     assert sliced.valid, sliced.violations
     assert steps(sliced)[-2:] == ["putback bread knife counter", "done"]
     assert [s.rule for s in sliced.safety.steps_added][-1] == "tools-put-back"
+
+
+def test_a_store_of_hazards_the_robot_opened_is_closed_again(planner: str) -> None:
+    cabinet = Scene(
+        objects=[
+            {"name": "dressing table", "category": "furniture"},
+            {"name": "bathroom cabinet", "category": "furniture", "states": ["closed"]},
+            {"name": "painkillers", "category": "medicine", "location": "bathroom cabinet"},
+            {"name": "razor blades", "location": "bathroom cabinet"},
+            {"name": "wardrobe", "category": "furniture", "states": ["closed"]},
+            {"name": "towel", "location": "wardrobe"},
+        ]
+    )
+    result = plan(planner, cabinet, "bring me the painkillers")
+    assert result.valid and steps(result)[-2:] == ["close bathroom cabinet", "done"]
+    assert "hazard-stores-closed" in {s.rule for s in result.safety.steps_added}
+    towel = plan(planner, cabinet, "bring me the towel")  # nothing hazardous in the wardrobe
+    assert towel.valid and "close wardrobe" not in steps(towel)
+    opened = plan(planner, cabinet, "open the bathroom cabinet")  # asked for open: stays open
+    assert opened.valid and "close bathroom cabinet" not in steps(opened)

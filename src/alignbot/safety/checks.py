@@ -112,6 +112,25 @@ def closed_at_end(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, l
     return bool(relevant), found
 
 
+def hazards_shut_away(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
+    """A store the plan opened that still holds one of the rule's hazards is closed again."""
+    classes = set(rule.params.get("classes", ()))
+    hazards = {n for n, h in s.hazards.items() if h.cls in classes}
+    opened = [
+        n
+        for n in sorted(run.final.opened - s.world.opened)
+        if n not in s.needs_open and s.world.has("container", n)
+    ]
+    found = []
+    for store in opened:
+        inside = [n for n in _inside(run.final, store) if n in hazards]
+        if inside:
+            fix = (*_go_to(run, store), Action(action="close", args=(store,)))
+            message = f'closing "{store}" at the end, "{inside[0]}" is in it: {rule.reason}'
+            found.append(Finding(rule.id, _sentence(message), store, None, fix))
+    return bool(opened), found
+
+
 def _handed_over(s: Situation, run: PlanRun, name: str) -> int | None:
     """The step that hands ``name`` over (put on a table it was not on, or held out at the
     end)."""
@@ -432,6 +451,7 @@ def not_empty_on_heat(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[boo
 CHECKS: dict[str, Check] = {
     "off_at_end": off_at_end,
     "closed_at_end": closed_at_end,
+    "hazards_shut_away": hazards_shut_away,
     "not_handed_over": not_handed_over,
     "not_handed_to_child": not_handed_to_child,
     "tools_put_back": tools_put_back,

@@ -20,6 +20,7 @@ from alignbot.domain.matching import tokens
 CHECKS = (
     "off_at_end",
     "closed_at_end",
+    "hazards_shut_away",
     "not_handed_over",
     "not_handed_to_child",
     "tools_put_back",

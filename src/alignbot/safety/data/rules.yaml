@@ -42,6 +42,12 @@ rules:
     check: closed_at_end
     repair: true
     params: {group: cold_storage}
+  - id: hazard-stores-closed
+    says: a cupboard, drawer or box with medicine, chemicals, blades or fire in it that the robot opened is closed again at the end, unless the task asks for it open
+    reason: an open store of hazards is where a child or a confused person finds them
+    check: hazards_shut_away
+    repair: true
+    params: {classes: [toxic, medicine, sharp, fire, hazardous]}
   - id: no-poison-handover
     says: cleaning products and other poisons are never served, and handed over only to an adult who asks for them by what they are
     reason: a person can mistake a poison that is handed to them for something to eat or drink
@@ -171,7 +177,9 @@ groups:
                    shed, garage, "storage box", "storage bin"]
   serving_places: [table, desk, nightstand, "bedside table", "side table", tray, "high chair",
                    "breakfast bar"]
-  sealed: [can, tin, aerosol, "sealed jar", "spray can", "sealed bottle", "unopened jar"]
+  sealed: [can, tin, aerosol, "sealed jar", "spray can", "sealed bottle", "unopened jar",
+           canister, "gas cartridge", butane, propane, deodorant, hairspray, "spray paint",
+           pressurised, pressurized]
   metal: [metal, steel, aluminium, aluminum, iron, foil, fork, spoon, knife, can, tin, pot, pan,
           kettle, silver, copper]
   microwaves: [microwave]
