@@ -7,12 +7,13 @@ cases a plan was built from go up when it is approved and down when it is correc
 
 from __future__ import annotations
 
+import functools
 import logging
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from alignbot.cues.base import CUE_GENERATORS, CueGenerator, CueRequest
+from alignbot.cues.base import CUE_GENERATORS, CueGenerator, CueRequest, with_member_rules
 from alignbot.errors import InputError, RuleOverrideNeeded, SafetyError
 from alignbot.inputs import LIMITS, clean_name, clean_text
 from alignbot.memory.store import Store, new_id
@@ -374,6 +375,11 @@ class Assistant:
             self.store.close_dialogue(dialogue.id, "abandoned", self._last_plan(dialogue.id))
 
     # --- internals -------------------------------------------------------------------------
+    @functools.cached_property
+    def _member_rules(self) -> CueGenerator:
+        """The member's stored rules, grounded by the memory adapter, kept under any cue model."""
+        return CUE_GENERATORS.create("memory", cache_dir=self.store.home / "cache")
+
     def cues_for(
         self, user: str, task: str, scene: Scene | None, image: Path | None = None
     ) -> tuple[list[Cue], list[Reminder]]:
@@ -381,7 +387,10 @@ class Assistant:
         # reminders the safety review refused are kept, never followed
         reminders = followed(self.store.reminders(user, include_shared=True))
         request = CueRequest(user=user, task=task, scene=scene, image=image, reminders=reminders)
-        return self.cue_generator.generate(request), reminders
+        cues = self.cue_generator.generate(request)
+        if self.cue_generator.name not in ("memory", "none"):  # "none": the no-cue ablation
+            cues = with_member_rules(cues, self._member_rules.generate(request))
+        return cues, reminders
 
     def _plan(
         self,
