@@ -376,3 +376,30 @@ def check_image_file(path: Path, limits: Limits = LIMITS) -> Path:
         )
     check_image_data(path, f"image {path}", limits, IMAGE_FORMATS)
     return path
+
+
+# one-word answers that carry no wish of their own: stored as a reminder, "no" or "more"
+# would be a confirmed cue that means nothing in every later plan
+_EMPTY_WORDS = (
+    "no nope nah nay not yes yeah yep yup ok okay k sure fine good bad wrong right more less "
+    "again redo retry other another different else change hmm hm huh what why how eh meh "
+    "thanks thank please pls idk dunno maybe whatever"
+)
+_EMPTY_ANSWERS = frozenset(_EMPTY_WORDS.split())
+
+
+def feedback_text(value: str) -> str:
+    """Feedback on a plan, cleaned; a line that is not UTF-8 (escaped bytes), a bare one-word
+    answer ("no", "more", "ok") or text too short to name a wish is refused, never stored."""
+    if any("\udc80" <= ch <= "\udcff" for ch in value):
+        raise InputError("the feedback is not UTF-8 text: type it again")
+    text = plain_text(value)
+    words = re.findall(r"\w+", text.casefold())
+    if not words:
+        raise InputError("the feedback is empty: say what is wrong with the plan")
+    if len(words) == 1 and (words[0] in _EMPTY_ANSWERS or len(words[0]) < 3):
+        raise InputError(
+            f'the feedback "{text[:40]}" is too short to act on: '
+            "say what to change (for example 'no cola, water instead')"
+        )
+    return text

@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
+import sys
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, NoReturn
 
 import typer
 
 from alignbot.cli.common import make_assistant, open_store, read_scene, safe_console
-from alignbot.inputs import plain_text
+from alignbot.errors import InputError
+from alignbot.inputs import feedback_text, plain_text, terminal_safe
 
 if TYPE_CHECKING:
     from rich.console import Console
@@ -17,6 +21,9 @@ if TYPE_CHECKING:
 
 _APPROVE = {"y", "yes", "ok", "okay", "approve", "good", "fine", "looks good", "lgtm", ""}
 _QUIT = {"q", "quit", "exit", "stop", "abandon"}
+_DECLINE = {"n", "no", "nope", "nah", "not yet", "no thanks"}
+_APPROVE_QUESTION = "Approve this plan, or tell me what to change (q to stop)"
+_CHANGE_QUESTION = "What should I change? (q to stop)"
 
 
 def chat(
@@ -29,41 +36,102 @@ def chat(
     max_rounds: Annotated[int, typer.Option("--max-rounds", min=1, max=1000)] = 10,
 ) -> None:
     """Plan, then take feedback round after round until the plan is approved."""
-    from rich.prompt import Prompt
-
-    from alignbot.cli.display import show_result
-
     console = safe_console()
     observed = read_scene(scene)
+    _escape_bad_bytes()
     with open_store(ctx.obj.home) as store:
         assistant = make_assistant(store, cues=cues, planner=planner)
-        task = task or Prompt.ask(f"[bold]{user}[/], what should the robot do", console=console)
+        try:
+            task = task or _ask(console, f"[bold]{user}[/], what should the robot do", None)
+        except EOFError:
+            _input_ended(None)
         turnout = assistant.plan(user, task, observed)
-        for _ in range(max_rounds):
+        try:
+            _rounds(console, assistant, turnout, max_rounds)
+        except EOFError:
+            _input_ended(user)
+
+
+def _rounds(console: Console, assistant: Assistant, turnout: Turnout, max_rounds: int) -> None:
+    from alignbot.cli.display import show_result
+
+    question = _APPROVE_QUESTION
+    for _ in range(max_rounds):
+        if question is _APPROVE_QUESTION:
             show_result(console, turnout.result)
-            answer = Prompt.ask(
-                "Approve this plan? [y] or tell me what to change (q to stop)", default="y"
-            )
-            answer = plain_text(answer)  # a line of control characters only (NUL) is blank
-            if not answer:
-                console.print("[dim]say y to approve, q to stop, or what to change[/]")
+        answer = _ask(console, question, "y" if question is _APPROVE_QUESTION else None)
+        question = _APPROVE_QUESTION
+        if not answer:
+            console.print("[dim]say y to approve, q to stop, or what to change[/]")
+            continue
+        word = answer.lower().rstrip(".!")
+        if word in _QUIT:
+            assistant.abandon(turnout.dialogue.id)
+            console.print("[dim]dialogue closed without approval[/]")
+            return
+        if word in _DECLINE:  # a plain no: not approved, and no reminder "no"
+            question = _CHANGE_QUESTION
+            continue
+        if word in _APPROVE:
+            if not turnout.result.plan:
+                console.print("[red]there is no plan to approve; tell me what to change[/]")
                 continue
-            if answer.lower() in _QUIT:
-                assistant.abandon(turnout.dialogue.id)
-                console.print("[dim]dialogue closed without approval[/]")
+            if _approve(console, assistant, turnout):
                 return
-            if answer.lower() in _APPROVE:
-                if not turnout.result.plan:
-                    console.print("[red]there is no plan to approve; tell me what to change[/]")
-                    continue
-                if _approve(console, assistant, turnout):
-                    return
-                continue
-            turnout = assistant.feedback(turnout.dialogue.id, answer)
-            if turnout.reminder is not None:
-                turnout = _check_safety(console, assistant, turnout)
-                turnout = _check_reading(console, assistant, turnout)
-        console.print("[yellow]stopping after the maximum number of rounds[/]")
+            continue
+        turnout = _feedback(console, assistant, turnout, answer)
+    console.print("[yellow]stopping after the maximum number of rounds[/]")
+
+
+def _feedback(console: Console, assistant: Assistant, turnout: Turnout, answer: str) -> Turnout:
+    """One round of feedback; a content-free answer ("more", "ok?") is asked again."""
+    try:
+        text = feedback_text(answer)
+    except InputError as error:
+        console.print(f"[red]{error}[/]")
+        return turnout
+    turnout = assistant.feedback(turnout.dialogue.id, text)
+    if turnout.reminder is not None:
+        turnout = _check_safety(console, assistant, turnout)
+        turnout = _check_reading(console, assistant, turnout)
+    return turnout
+
+
+def _escape_bad_bytes() -> None:
+    """Read stdin so that bytes that are not UTF-8 arrive escaped (and are refused by
+    ``_ask``) instead of a decode error or silently dropped letters."""
+    if isinstance(sys.stdin, io.TextIOWrapper):
+        # already read from (or not reconfigurable): keep it as it is
+        with contextlib.suppress(ValueError, io.UnsupportedOperation):
+            sys.stdin.reconfigure(errors="surrogateescape")
+
+
+def _ask(console: Console, question: str, default: str | None) -> str:
+    """One answer, cleaned; a line that is not UTF-8 is asked again, never cut down to the
+    letters that happened to decode."""
+    from rich.prompt import Prompt
+
+    while True:
+        if default is None:
+            answer = Prompt.ask(question, console=console)
+        else:
+            answer = Prompt.ask(question, console=console, default=default)
+        if not any("\udc80" <= ch <= "\udcff" for ch in answer):
+            return plain_text(answer)  # a line of control characters only (NUL) is blank
+        console.print("[red]that line is not UTF-8 text: type it again[/]")
+
+
+def _input_ended(user: str | None) -> NoReturn:
+    """End of input (closed stdin, Ctrl-D): one line; what was planned stays open."""
+    if user is None:
+        sys.stderr.write("alignbot: error: no more input: no task was given, nothing planned\n")
+    else:
+        sys.stderr.write(
+            "alignbot: error: no more input: the dialogue stays open; go on with "
+            f"`alignbot feedback --user {terminal_safe(user)} TEXT` or "
+            f"`alignbot approve --user {terminal_safe(user)}`\n"
+        )
+    raise typer.Exit(1)
 
 
 def _check_reading(console: Console, assistant: Assistant, turnout: Turnout) -> Turnout:

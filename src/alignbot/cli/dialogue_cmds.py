@@ -258,7 +258,9 @@ def feedback(
 ) -> None:
     """Correct the last plan: the feedback is remembered and the task is planned again."""
     from alignbot.dialogue.session import members_dialogue
+    from alignbot.inputs import feedback_text
 
+    text = feedback_text(text)  # "more" or "no" alone is asked again, not stored
     with open_store(ctx.obj.home) as store:
         assistant = _assistant(
             store, cues, planner, base_url, model, adapter, None, "user", cues_base_url, cues_model

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import errno
 import logging
 import os
 import sys
@@ -78,9 +79,47 @@ def usage_line(error: Exception) -> str:
 
 
 def run() -> None:
-    """Console entry point: user mistakes are one line on stderr and exit status 2."""
+    """Console entry point: user mistakes are one line on stderr and exit status 2; output
+    that cannot be written (a full disk, a closed pipe) is one line and exit status 1."""
+    try:
+        _run()
+    except OSError as error:
+        if not _stdout_failed(error):
+            raise
+        _silence_stdout()
+        reason = error.strerror or type(error).__name__
+        sys.stderr.write(f"alignbot: error: cannot write the output: {reason}\n")
+        sys.exit(1)
+
+
+_OUTPUT_ERRNOS = {errno.ENOSPC, errno.EPIPE, errno.EIO, errno.EDQUOT, errno.EFBIG}
+
+
+def _stdout_failed(error: OSError) -> bool:
+    """Whether ``error`` is stdout refusing what was written (not some file of the command)."""
+    if isinstance(error, BrokenPipeError) or error.errno in _OUTPUT_ERRNOS:
+        try:
+            sys.stdout.flush()
+        except OSError:
+            return True
+        return getattr(error, "filename", None) is None
+    return False
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null so that the exit flush of what is still buffered cannot fail
+    again and print Python's own 'Exception ignored' lines."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):  # stdout is not a real file (a test's capture)
+        pass
+
+
+def _run() -> None:
     try:
         code = app(standalone_mode=False)  # click's errors come here, to be printed our way
+        sys.stdout.flush()  # a full device is reported here, not at interpreter exit
     except AlignbotError as error:
         sys.stderr.write(f"alignbot: error: {terminal_safe(str(error))}\n")
         sys.exit(2)

@@ -11,7 +11,7 @@ from pydantic import BaseModel, ConfigDict, StrictBool, ValidationError
 
 from alignbot.domain.vocabulary import ACTIONS
 from alignbot.errors import InputError
-from alignbot.inputs import LIMITS, clean_name, clean_text, plain_text
+from alignbot.inputs import LIMITS, clean_name, clean_text, feedback_text, plain_text
 from alignbot.memory.store import Member
 from alignbot.types import Case, Constraint, Reminder, ReminderKind, Scene
 from alignbot.web.access import Forbidden, editable_reminder, own_dialogue
@@ -55,10 +55,9 @@ def start_plan(
 
 def give_feedback(b: Backend, member: Member, dialogue_id: str, text: str) -> Turnout:
     own_dialogue(b.store, member, dialogue_id)
-    if not text.strip():
-        raise InputError("the feedback is empty: say what is wrong with the plan")
     _limit(text, MAX_FEEDBACK, "feedback")
-    return b.assistant.feedback(dialogue_id, text.strip())
+    # empty, bare "no"/"more", or escaped bytes: refused, never a confirmed reminder
+    return b.assistant.feedback(dialogue_id, feedback_text(text))
 
 
 def confirm_reminder(b: Backend, member: Member, reminder_id: str) -> Reminder:
