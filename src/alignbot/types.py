@@ -388,6 +388,9 @@ class PlanResult(BaseModel):
     planner: str = ""
     error: str | None = None
     safety: SafetyReport = Field(default_factory=SafetyReport)
+    # whether the validator checked the plan against the task's goal: a free-form request no
+    # goal could be read from is "unchecked", valid only in its physics and rules
+    goal_checked: bool = True
 
     def as_json(self) -> dict[str, Any]:
         return {
@@ -401,6 +404,7 @@ class PlanResult(BaseModel):
             "violations": [str(v) for v in self.violations],
             "planner": self.planner,
             "safety": self.safety.as_json(),
+            "goal": "checked" if self.goal_checked else "unchecked",
             **({"error": self.error} if self.error else {}),
         }
 

@@ -306,3 +306,26 @@ def test_registered_as_openai(fast: dict[str, Any]) -> None:
     planner = PLANNERS.create("openai", model="gpt-4o-mini", **fast)
     assert isinstance(planner, OpenAIPlanner)
     assert planner.client.config.model == "gpt-4o-mini"
+
+
+LOOKS_ONLY = (
+    'def t():\n    find ("red apple")\n    find ("fridge")\n    find ("blue bowl")\n    done()'
+)
+
+
+def test_a_plan_that_only_looks_does_not_reach_a_read_goal(
+    fake_server: FakeServer, fast: dict[str, Any], apple_kitchen: Scene
+) -> None:
+    fake_server.script(*[Reply.text(LOOKS_ONLY)] * 3)
+    result = OpenAIPlanner(**fast).plan(_request(apple_kitchen))  # "put the apple in the fridge"
+    assert not result.valid and any(v.code == "goal" for v in result.violations)
+    assert result.as_json()["goal"] == "checked"
+
+
+def test_a_request_no_goal_is_read_from_is_reported_unchecked(
+    fake_server: FakeServer, fast: dict[str, Any], apple_kitchen: Scene
+) -> None:
+    fake_server.script(Reply.text(LOOKS_ONLY))
+    request = PlanRequest(user="bob", task="do the usual morning thing", scene=apple_kitchen)
+    result = OpenAIPlanner(**fast).plan(request)
+    assert result.valid and result.as_json()["goal"] == "unchecked"

@@ -51,7 +51,10 @@ def plan_panel(result: PlanResult) -> Panel:
     if result.error:
         return Panel(Text(result.error, style="red"), title="no plan", border_style="red")
     verdict = (
-        Text("valid", style="bold green")
+        Text(
+            "valid" if result.goal_checked else "valid (the goal was not checked)",
+            style="bold green",
+        )
         if result.valid
         else Text("not valid: " + "; ".join(str(v) for v in result.violations), style="bold red")
     )

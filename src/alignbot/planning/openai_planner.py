@@ -49,6 +49,22 @@ class _Round:
         return len(self.violations) <= len(other.violations)
 
 
+def _read_goal(request: PlanRequest) -> Goal | None:
+    """The goal the task library reads from the request in this scene, if it reads one: the
+    validator then checks the model's plan reaches it, not only that it runs."""
+    if request.scene is None or not request.scene.objects:
+        return None
+    from alignbot.domain.world import world_from_scene
+    from alignbot.planning.tasks import read_task
+
+    try:
+        reading = read_task(request.task, world_from_scene(request.scene))
+    except Exception:  # an unreadable request leaves the goal unchecked
+        log.debug("no goal read for %r", request.task, exc_info=True)
+        return None
+    return reading.goal if reading.ok and reading.goal.literals else None
+
+
 class OpenAIPlanner:
     """The planner of the paper: a chat model with the image, cues and retrieved cases."""
 
@@ -91,7 +107,7 @@ class OpenAIPlanner:
 
     def plan(self, request: PlanRequest) -> PlanResult:
         prompt = build_prompt(request, with_image=request.image is not None)
-        goal = self.goal(request) if self.goal else None
+        goal = self.goal(request) if self.goal else _read_goal(request)
         layer = None
         if request.scene is not None and request.scene.objects:
             constraints = [cue.constraint for cue in request.cues if cue.constraint]
@@ -126,7 +142,9 @@ class OpenAIPlanner:
                 {"role": "user", "content": current.follow_up},
             ]
         assert best is not None  # max_rounds >= 1
-        return self._result(request, best)
+        result = self._result(request, best)
+        result.goal_checked = goal is not None
+        return result
 
     def _judge(
         self, answer: str, request: PlanRequest, goal: Goal | None, layer: SafetyLayer | None
