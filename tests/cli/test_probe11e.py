@@ -80,3 +80,27 @@ def test_h17_closed_stdin_in_chat_is_one_line(tmp_path: Path) -> None:
     assert done.returncode == 1 and "Aborted" not in err
     assert err.startswith("alignbot: error: no more input: the dialogue stays open;")
     assert err.count("\n") == 1
+
+
+def _import(tmp_path: Path, record: dict) -> tuple[int, str, str]:  # type: ignore[type-arg]
+    path = tmp_path / "records.json"
+    path.write_text(json.dumps([record]), encoding="utf-8")
+    result = CliRunner().invoke(app, ["--home", str(tmp_path / "h"), "import", str(path)])
+    return result.exit_code, result.stdout, result.stderr
+
+
+def test_h4_keys_differing_only_by_case_refuse_the_record(tmp_path: Path) -> None:
+    record = {"user": "carol", "User": "dave", "goal": "bring me a drink", "instructions": "no"}
+    code, out, err = _import(tmp_path, record)
+    assert code == 1 and "1 records refused" in out
+    assert 'record 1: the keys "user" and "User" differ only by case' in err
+    assert err.count("\n") == 1
+
+
+@pytest.mark.parametrize("time", [-1, 0, "1999-12-31T23:59:59Z"])
+def test_h16_a_time_before_2000_is_a_one_line_warning(tmp_path: Path, time: object) -> None:
+    record = {"user": "bob", "goal": "drink", "instructions": ["no cola"], "time": time}
+    code, out, err = _import(tmp_path, record)
+    assert code == 0, out + err
+    lines = [line for line in (out + err).splitlines() if "before 2000" in line]
+    assert len(lines) == 1 and "the import time was used" in lines[0]

@@ -186,6 +186,7 @@ def find_fields(data: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
     """Known fields by canonical name (first non-empty spelling wins), and everything else."""
     known: dict[str, Any] = {}
     other: dict[str, Any] = {}
+    _check_spellings(data)
     for key, value in data.items():
         name = _KEY_TO_FIELD.get(normalise_key(key))
         if name is None:
@@ -193,6 +194,19 @@ def find_fields(data: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
         elif _present(value) and name not in known:
             known[name] = value
     return known, other
+
+
+def _check_spellings(data: dict[str, Any]) -> None:
+    """ValueError for two keys that differ only by case or separators ("user" and "User"):
+    which one is meant is a guess, as for a key given twice."""
+    seen: dict[str, str] = {}
+    for key in data:
+        first = seen.setdefault(normalise_key(key), key)
+        if first != key:
+            raise ValueError(
+                f"the keys {json_shown(first)} and {json_shown(key)} differ only by case or "
+                "spacing: keep one of them"
+            )
 
 
 def _present(value: Any) -> bool:
@@ -225,7 +239,7 @@ def parse_time(value: Any, warnings: list[str]) -> datetime:
         return utc_now()
     if isinstance(value, int | float) and not isinstance(value, bool):
         try:
-            return datetime.fromtimestamp(float(value), UTC)
+            return _after_2000(datetime.fromtimestamp(float(value), UTC), str(value), warnings)
         except (OverflowError, OSError, ValueError):  # out of range for a date, or not finite
             shown = str(value) if len(str(value)) <= 40 else f"{str(value)[:20]}..."
             warnings.append(f"time {shown} is out of range; the import time was used")
@@ -247,7 +261,20 @@ def parse_time(value: Any, warnings: list[str]) -> datetime:
     if moment is None:
         warnings.append(f"time {json_shown(text)} not understood; the import time was used")
         return utc_now()
-    return moment if moment.tzinfo else moment.replace(tzinfo=UTC)
+    moment = moment if moment.tzinfo else moment.replace(tzinfo=UTC)
+    return _after_2000(moment, json_shown(text), warnings)
+
+
+_EARLIEST = datetime(2000, 1, 1, tzinfo=UTC)
+
+
+def _after_2000(moment: datetime, shown: str, warnings: list[str]) -> datetime:
+    """A time before 2000 (-1, a zero date) is a placeholder or a mistake, not when a household
+    member said something: the import time is used, with a warning."""
+    if moment >= _EARLIEST:
+        return moment
+    warnings.append(f"time {shown} is before 2000; the import time was used")
+    return utc_now()
 
 
 def parse_plan(value: Any) -> tuple[list[Action], list[str]]:
