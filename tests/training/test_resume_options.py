@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from alignbot.errors import InputError
-from alignbot.training.checkpoint import OPTIONS, check_options
+from alignbot.training.checkpoint import OPTIONS, check_options, record_options
 from alignbot.training.schedule import TrainConfig
 
 
@@ -17,7 +17,8 @@ def options(**changes: object) -> dict[str, object]:
 
 def test_resume_after_other_modules_to_save_is_refused(tmp_path: Path) -> None:
     check_options(tmp_path, options(modules_to_save=[]), resume=False)
-    assert (tmp_path / OPTIONS).is_file()
+    assert not (tmp_path / OPTIONS).exists()  # checking writes nothing (H5)
+    record_options(tmp_path, options(modules_to_save=[]))
     with pytest.raises(InputError, match="trained with --modules-to-save '', not lm_head,multi"):
         check_options(tmp_path, options(), resume=True)
     with pytest.raises(InputError, match="--lora-r 8, not 4"):
@@ -25,7 +26,8 @@ def test_resume_after_other_modules_to_save_is_refused(tmp_path: Path) -> None:
 
 
 def test_the_same_options_resume_and_a_fresh_run_may_change_them(tmp_path: Path) -> None:
-    check_options(tmp_path, options(), resume=False)
+    record_options(tmp_path, options())
     check_options(tmp_path, options(), resume=True)
     check_options(tmp_path, options(lora_r=4), resume=False)  # no --resume: starts over
+    record_options(tmp_path, options(lora_r=4))
     check_options(tmp_path, options(lora_r=4), resume=True)

@@ -142,6 +142,9 @@ def _config(
     unknown = [p for p in chosen if p not in PHASES]
     if unknown or not chosen:
         raise InputError(f"--phases takes grounding and/or cues (comma-separated), not {phases!r}")
+    repeated = [p for i, p in enumerate(chosen) if p in chosen[:i]]
+    if repeated:
+        raise InputError(f"--phases names {repeated[0]} twice: give each phase once")
     if not (data / "dataset_info.json").exists():
         raise InputError(f"{data} is not a dataset folder: run `alignbot dataset build --out DIR`")
     options = {key: value for key, value in values.items() if value is not None}

@@ -46,8 +46,8 @@ def save_state(
 
 
 def check_options(out: Path, options: dict[str, Any], resume: bool) -> None:
-    """Record the adapter's options in ``out``; with ``resume``, first refuse options that
-    differ from the recorded ones (the saved weights would not fit the new adapter)."""
+    """With ``resume``, refuse options that differ from the ones recorded in ``out`` (the saved
+    weights would not fit the new adapter). Writes nothing: see ``record_options``."""
     path = out / OPTIONS
     if resume and path.is_file():
         before = json.loads(path.read_text(encoding="utf-8"))
@@ -59,7 +59,14 @@ def check_options(out: Path, options: dict[str, Any], resume: bool) -> None:
                 f"{_option_text(before[key])}, not {_option_text(options[key])}: give the same "
                 "options, or train into a new --out"
             )
-    path.write_text(json.dumps(options, indent=2), encoding="utf-8")
+
+
+def record_options(out: Path, options: dict[str, Any]) -> None:
+    """Record the adapter's options in ``out``, only once the base model and LoRA loaded: a
+    run refused before (a missing --base-model) leaves an existing adapter folder as it was."""
+    path = out / OPTIONS
+    path.with_suffix(".tmp").write_text(json.dumps(options, indent=2), encoding="utf-8")
+    path.with_suffix(".tmp").replace(path)
 
 
 def _option_text(value: Any) -> str:

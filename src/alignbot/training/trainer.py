@@ -163,6 +163,7 @@ def train(config: TrainConfig, progress: Progress | None = None) -> TrainReport:
     all_rows = [row for part in rows.values() for row in part]
     model, processor, base = _load_base(config, all_rows, accelerator)
     model = accelerator.prepare(add_lora(model, config))
+    ckpt.record_options(config.out, config.adapter_options())  # everything checked by now
     run = _Run(
         config,
         accelerator,
