@@ -289,3 +289,13 @@ def test_lone_surrogates_are_refused_with_their_place() -> None:
         check_no_surrogates({"a": {"\ud800": 1}}, "body")
     assert parse_json(r'"\ud83d\ude00"', "f.json") == "\U0001f600"  # a pair is one character
     assert parse_json(r'"\ud800"', "f.json", surrogates=True) == "\ud800"
+
+
+def test_h18_a_size_just_over_the_limit_reads_different(tmp_path: Path) -> None:
+    from alignbot.inputs import MIB, read_text_file
+
+    path = tmp_path / "big.json"
+    path.write_bytes(b" " * (MIB + 10))
+    exact = r"is 1,048,586 bytes; the limit is 1,048,576 bytes \(1 MiB\)"
+    with pytest.raises(InputError, match=exact):
+        read_text_file(path, "scene")

@@ -44,6 +44,18 @@ class Limits:
 
 
 LIMITS = Limits()
+
+
+def binary_size(size: int) -> str:
+    """A limit in round units: ``1 MiB``, ``64 KiB``."""
+    return f"{size / MIB:.4g} MiB" if size >= MIB else f"{size / 1024:.4g} KiB"
+
+
+def over_limit(size: int, limit: int) -> str:
+    """A size over its limit in exact bytes: rounded, 1 MiB + 10 bytes would read as equal."""
+    return f"{size:,} bytes; the limit is {limit:,} bytes ({binary_size(limit)})"
+
+
 # the image formats both the CLI and the web app take (Pillow's names)
 IMAGE_FORMATS = ("PNG", "JPEG", "WEBP", "GIF")
 # terminal escape sequences, whole: OSC (ESC ] ... BEL/ST, or C1 0x9d), CSI (ESC [ or C1 0x9b),
@@ -199,9 +211,7 @@ def parse_json(text: str, source: str, limits: Limits = LIMITS, *, surrogates: b
     surrogate is refused too, unless ``surrogates`` (the caller checks each record itself)."""
     size = len(text.encode("utf-8", errors="replace"))
     if size > limits.max_json_bytes:
-        raise InputError(
-            f"{source}: {size // 1024} KB is over the {limits.max_json_bytes // 1024} KB limit"
-        )
+        raise InputError(f"{source} is {over_limit(size, limits.max_json_bytes)}")
     try:
         data = json.loads(
             text,
@@ -231,8 +241,7 @@ def read_text_file(path: Path, what: str, limits: Limits = LIMITS) -> str:
     regular_file(path, what)
     size = path.stat().st_size
     if size > limits.max_json_bytes:
-        limit = limits.max_json_bytes // 1024
-        raise InputError(f"{path}: {size // 1024} KB is over the {limit} KB limit")
+        raise InputError(f"{path} is {over_limit(size, limits.max_json_bytes)}")
     try:
         return path.read_text(encoding="utf-8-sig")
     except UnicodeDecodeError:
@@ -371,9 +380,7 @@ def check_image_file(path: Path, limits: Limits = LIMITS) -> Path:
     regular_file(path, "image")
     size = path.stat().st_size
     if size > limits.max_image_bytes:
-        raise InputError(
-            f"image {path} is {size // MIB} MB; the limit is {limits.max_image_bytes // MIB} MB"
-        )
+        raise InputError(f"image {path} is {over_limit(size, limits.max_image_bytes)}")
     check_image_data(path, f"image {path}", limits, IMAGE_FORMATS)
     return path
 

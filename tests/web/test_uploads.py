@@ -41,7 +41,8 @@ def test_other_formats_and_non_images_are_refused() -> None:
 
 
 def test_size_and_pixel_limits() -> None:
-    with pytest.raises(TooLarge, match="the limit is 64 KB"):
+    # H18 (probe11e): the exact size, so that it never reads the same as the limit
+    with pytest.raises(TooLarge, match=r"is 71,684 bytes; the limit is 65,536 bytes \(64 KiB\)"):
         check_image_bytes(b"\x89PNG" + bytes(70 * 1024), CONFIG)
     small_limit = WebConfig(max_image_pixels=100)
     with pytest.raises(InputError, match="pixels"):

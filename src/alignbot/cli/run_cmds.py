@@ -62,6 +62,9 @@ def bench(
     chosen = [m.strip() for m in methods.split(",")] if methods is not None else list(METHODS)
     if methods is not None and not methods.strip():
         raise InputError(f"--methods is empty: give some of {', '.join(METHODS)}, or leave it out")
+    repeated = [m for i, m in enumerate(chosen) if m in chosen[:i]]
+    if repeated:
+        raise InputError(f"--methods names {repeated[0]} twice: give each method once")
     config = BenchConfig(
         out=out,
         suite=suite,

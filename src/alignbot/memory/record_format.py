@@ -20,7 +20,14 @@ from typing import Any
 
 from alignbot.domain.program import actions_from_json, parse_program
 from alignbot.errors import InputError
-from alignbot.inputs import LIMITS, Limits, check_no_surrogates, parse_json, regular_file
+from alignbot.inputs import (
+    LIMITS,
+    Limits,
+    check_no_surrogates,
+    over_limit,
+    parse_json,
+    regular_file,
+)
 from alignbot.types import Action, Scene, SceneObject, utc_now
 
 ALIASES: dict[str, tuple[str, ...]] = {
@@ -106,8 +113,8 @@ def _read_json(path: Path) -> tuple[list[Any], list[int] | None]:
     size = path.stat().st_size
     if size > LIMITS.max_import_bytes:
         raise InputError(
-            f"record file {path} is {size // 1024} KB; the limit is "
-            f"{LIMITS.max_import_bytes // 1024} KB: split it into smaller files"
+            f"record file {path} is {over_limit(size, LIMITS.max_import_bytes)}: "
+            "split it into smaller files"
         )
     try:
         text = path.read_text(encoding="utf-8-sig")

@@ -19,6 +19,7 @@ from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
+    StrictInt,
     ValidationError,
     ValidationInfo,
     field_validator,
@@ -51,10 +52,11 @@ GENERATION_RANGES = {
 class GenerationSettings(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
-    seed: int = 0
+    # strict: `true` is not a count (docs/suite-format.md), nor is "5" or 5.0
+    seed: StrictInt = 0
     # bounded like `alignbot bench --train-per-task`: each scenario is planned and judged
-    eval_per_task: int = 5
-    train_per_task: int = 50
+    eval_per_task: StrictInt = 5
+    train_per_task: StrictInt = 50
 
     @field_validator("seed", "eval_per_task", "train_per_task")
     @classmethod

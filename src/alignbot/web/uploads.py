@@ -11,20 +11,14 @@ import io
 from dataclasses import replace
 
 from alignbot.errors import InputError
-from alignbot.inputs import LIMITS, check_image_data, parse_json, plain_text
+from alignbot.inputs import LIMITS, check_image_data, over_limit, parse_json, plain_text
 from alignbot.observation import scene_from_data
 from alignbot.types import Scene
-from alignbot.web.config import MIB, WebConfig
+from alignbot.web.config import WebConfig
 
 
 class TooLarge(InputError):
     """An upload over the configured limit (HTTP 413)."""
-
-
-def _megabytes(size: int) -> str:
-    if size < MIB:
-        return f"{max(size // 1024, 1)} KB"
-    return f"{size / MIB:.1f} MB".replace(".0 MB", " MB")
 
 
 def check_image_bytes(data: bytes, config: WebConfig) -> bytes:
@@ -33,8 +27,7 @@ def check_image_bytes(data: bytes, config: WebConfig) -> bytes:
         raise InputError("the image file is empty: choose a PNG or JPEG photo")
     if len(data) > config.max_upload_bytes:
         raise TooLarge(
-            f"the image is {_megabytes(len(data))}; the limit is "
-            f"{_megabytes(config.max_upload_bytes)}: send a smaller photo"
+            f"the image is {over_limit(len(data), config.max_upload_bytes)}: send a smaller photo"
         )
     limits = replace(LIMITS, max_image_pixels=config.max_image_pixels)
     check_image_data(io.BytesIO(data), "the image", limits, config.image_formats)
@@ -43,7 +36,8 @@ def check_image_bytes(data: bytes, config: WebConfig) -> bytes:
 
 def parse_scene_text(text: str, source: str, config: WebConfig) -> Scene:
     if len(text.encode("utf-8")) > config.max_scene_bytes:
-        raise TooLarge(f"the {source} is over {_megabytes(config.max_scene_bytes)}")
+        size = len(text.encode("utf-8"))
+        raise TooLarge(f"the {source} is {over_limit(size, config.max_scene_bytes)}")
     limits = replace(LIMITS, max_json_bytes=config.max_scene_bytes)
     return scene_from_data(parse_json(text, f"the {source}", limits), source)
 
