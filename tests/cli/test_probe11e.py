@@ -104,3 +104,28 @@ def test_h16_a_time_before_2000_is_a_one_line_warning(tmp_path: Path, time: obje
     assert code == 0, out + err
     lines = [line for line in (out + err).splitlines() if "before 2000" in line]
     assert len(lines) == 1 and "the import time was used" in lines[0]
+
+
+@pytest.mark.parametrize("adapter", ["missing", "empty"])
+def test_h13_serve_refuses_an_unusable_adapter_at_start(tmp_path: Path, adapter: str) -> None:
+    (tmp_path / "empty").mkdir()
+    folder = str(tmp_path / adapter)
+    result = invoke(tmp_path / "h", "serve", "--port", "1", "--cues", "llava", "--adapter", folder)
+    assert isinstance(result.exception, InputError), result.output
+    assert str(result.exception).startswith(f"--adapter {folder} ")
+
+
+def test_h14_member_add_without_a_terminal_says_use_password_stdin(tmp_path: Path) -> None:
+    no_tty = {"stdin": subprocess.DEVNULL, "start_new_session": True}  # as under setsid
+    done = console(tmp_path, "member", "add", "tty", **no_tty)
+    assert done.returncode == 2
+    assert done.stderr.decode() == (
+        "alignbot: error: no terminal to ask for a password: pipe it with --password-stdin\n"
+    )
+
+
+def test_h15_member_child_refuses_a_name_that_is_no_member(tmp_path: Path) -> None:
+    result = invoke(tmp_path, "member", "child", "noorr")
+    assert isinstance(result.exception, InputError)
+    assert str(result.exception) == "no member 'noorr': add them with `alignbot member add noorr`"
+    assert invoke(tmp_path, "member", "list", "--json").output.strip() == "[]"

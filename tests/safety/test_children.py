@@ -80,6 +80,8 @@ def test_a_child_still_gets_what_is_safe() -> None:
 def test_marked_and_reminded_children_count(tmp_path: Path) -> None:
     runner = CliRunner()
     home = ["--home", str(tmp_path)]
+    with Store.open(tmp_path) as store:  # `member child` marks members only (probe11e H15)
+        store.add_member("zoe")
     assert runner.invoke(app, [*home, "member", "child", "zoe"]).exit_code == 0
     # a name in lower case counts where it is a member's; otherwise as written in prose
     runner.invoke(app, [*home, "remind", "--user", "lily", "--", "i like apple juice"])
@@ -104,7 +106,9 @@ def test_the_plan_command_refuses_a_marked_child(tmp_path: Path) -> None:
         '{"objects": [{"name": "table", "category": "furniture"},'
         ' {"name": "scissors", "category": "tool", "location": "table"}]}'
     )
-    runner.invoke(app, [*home, "member", "child", "lily"])
+    with Store.open(tmp_path) as store:
+        store.add_member("lily")
+    assert runner.invoke(app, [*home, "member", "child", "lily"]).exit_code == 0
     args = [*home, "plan", "--user", "lily", "--scene", str(scene), "--json"]
     done = runner.invoke(app, [*args, "--task", "give me the scissors"])
     assert done.exit_code == 1 and "no-hazard-to-child" in done.stdout

@@ -7,6 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 from typer.testing import CliRunner
 
 from alignbot.cli.main import app
@@ -50,7 +51,9 @@ def test_member_add_with_stdin_hashes_with_scrypt(tmp_path: Path) -> None:
     assert Roles(tmp_path).is_annotator("bob")
 
 
-def test_member_add_prompts_twice(tmp_path: Path) -> None:
+def test_member_add_prompts_twice(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    # the runner answers the hidden prompt itself; a real run needs a terminal (H14)
+    monkeypatch.setattr("alignbot.cli.web_cmds._terminal_available", lambda: True)
     code, out = cli(tmp_path, "member", "add", "ann", stdin="longpassword\nlongpassword\n")
     assert code == 0 and "added ann (household default)" in out
     assert "longpassword" not in out

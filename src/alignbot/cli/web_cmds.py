@@ -10,9 +10,11 @@ import errno
 import ipaddress
 import logging
 import math
+import os
 import re
 import socket
 import sys
+from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
 import typer
@@ -45,12 +47,24 @@ def _read_password(from_stdin: bool) -> str:
             if not line:
                 raise InputError("--password-stdin: standard input is empty; pipe the password in")
             password = line.rstrip("\r\n")
+        elif not _terminal_available():
+            raise InputError("no terminal to ask for a password: pipe it with --password-stdin")
         else:
             password = typer.prompt("Password", hide_input=True, confirmation_prompt=True)
         password.encode("utf-8")  # undecodable bytes arrive as lone surrogates
     except UnicodeError:
         raise InputError("the password is not UTF-8 text: type it again in UTF-8") from None
     return check_new_password(password)
+
+
+def _terminal_available() -> bool:
+    """Whether a hidden prompt can work: getpass reads /dev/tty, and without one it falls back
+    to stdin with warnings and the password echoed."""
+    try:
+        os.close(os.open("/dev/tty", os.O_RDWR | os.O_NOCTTY))
+    except OSError:
+        return False
+    return True
 
 
 @member_app.command("add")
@@ -134,6 +148,8 @@ def member_child(
     """Mark a member as a child: no plan for them, or naming them, hands over anything
     hazardous (or, with --off, take the mark away). No password is needed."""
     with open_store(ctx.obj.home) as store:
+        if store.member(name) is None:  # a typo must not add a member without a password
+            raise InputError(f"no member '{name}': add them with `alignbot member add {name}`")
         member = store.set_child(name, not off)
     echo(f"{member.name} is {'no longer ' if off else ''}marked as a child")
 
@@ -283,6 +299,23 @@ def _check_backends(cues: str, planner: str, interpreter: str) -> None:
             raise InputError(f"{flag} {name!r}: unknown {registry.kind}; choose one of: {choices}")
 
 
+def _check_adapter(cues: str, adapter: str | None) -> None:
+    """A missing or empty --adapter for --cues llava is the server's setup, refused at
+    start-up: otherwise every member's plan would answer 400 as if it were their mistake."""
+    if cues != "llava":
+        return
+    if adapter is None:
+        raise InputError("--cues llava needs --adapter ADAPTER (from `alignbot train`)")
+    folder = Path(adapter).expanduser()
+    if not folder.is_dir():
+        raise InputError(f"--adapter {folder} is not a folder: give the --out of `alignbot train`")
+    if not (folder / "adapter_config.json").is_file():
+        raise InputError(
+            f"--adapter {folder} holds no adapter (adapter_config.json): "
+            "train one with `alignbot train --data DIR --out ADAPTER`"
+        )
+
+
 def _is_loopback(host: str) -> bool:
     if host == "localhost":
         return True
@@ -326,6 +359,7 @@ def serve(
     _check_host(host)
     proxies = _check_proxies(trust_proxy)
     _check_backends(cues, planner, interpreter)
+    _check_adapter(cues, adapter)
     try:
         import uvicorn
 
