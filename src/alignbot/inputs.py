@@ -206,6 +206,18 @@ def _check_depth(data: Any, limit: int) -> None:
             stack.extend((child, depth + 1) for child in children)
 
 
+def loads_within(text: str | bytes, limits: Limits = LIMITS) -> Any:
+    """JSON with the number limits of every input (digits, NaN and Infinity refused, keys
+    unique): InputError for those, ValueError (the decoder's own) for text that is not JSON."""
+    return json.loads(
+        text,
+        parse_int=_number("int", limits.max_number_chars),
+        parse_float=_number("float", limits.max_number_chars),
+        parse_constant=_refuse_constant,
+        object_pairs_hook=unique_keys,
+    )
+
+
 def parse_json(text: str, source: str, limits: Limits = LIMITS, *, surrogates: bool = False) -> Any:
     """``text`` as JSON within the limits; InputError naming ``source`` otherwise. A lone
     surrogate is refused too, unless ``surrogates`` (the caller checks each record itself)."""

@@ -35,6 +35,7 @@ REQUIRED_FIELDS: dict[str, tuple[str, ...]] = {
 
 MAX_TASK = LIMITS.max_task_chars  # the CLI's limits, exactly (alignbot.inputs)
 MAX_FEEDBACK = LIMITS.max_reminder_chars
+MAX_DESCRIPTION = 5_000  # a scene in words, by the API and the form alike
 # the text limits of each editable reminder field
 EDIT_LIMITS = {"text": MAX_FEEDBACK, "cue": MAX_FEEDBACK, "task": MAX_TASK}
 

@@ -15,12 +15,13 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Depends, HTTPException, Request
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.routing import APIRoute
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, ConfigDict, Field
 from starlette.concurrency import run_in_threadpool
 
 from alignbot.errors import InputError
-from alignbot.inputs import check_no_surrogates, unique_keys
+from alignbot.inputs import check_no_surrogates, loads_within, over_limit
 from alignbot.observation import scene_from_data
+from alignbot.types import Scene
 from alignbot.web import actions
 from alignbot.web.access import (
     can_edit_reminder,
@@ -46,7 +47,7 @@ from alignbot.web.export import DATASETS, export_jsonl
 from alignbot.web.present import case_json, dialogue_view, history_json
 from alignbot.web.services import Backend
 from alignbot.web.training_export import training_available, training_zip
-from alignbot.web.uploads import build_scene, check_image_bytes
+from alignbot.web.uploads import TooLarge, build_scene, check_image_bytes
 
 
 class _UniqueKeysRoute(APIRoute):
@@ -61,8 +62,8 @@ class _UniqueKeysRoute(APIRoute):
             content_type = request.headers.get("content-type")
             if content_type is None or "json" in content_type:  # FastAPI reads both as JSON
                 body = await request.body()  # kept by the request: the handler reads it again
-                try:
-                    data = json.loads(body or b"null", object_pairs_hook=unique_keys)
+                try:  # a scene inside a body has the number limits of a scene file
+                    data = loads_within(body or b"null")
                 except InputError as error:
                     raise InputError(f"the request body: {error}") from None
                 except (ValueError, RecursionError):
@@ -91,9 +92,14 @@ class Me(BaseModel):
 
 
 class PlanBody(BaseModel):
+    # kept to be refused with 400 once signed in (plan): a typo or a `user` is not ignored
+    model_config = ConfigDict(extra="allow")
+
     task: str = Field(min_length=1, max_length=500, examples=["give me something to drink"])
     scene: dict[str, Any] | None = Field(None, description="A scene object (DESIGN.md format).")
-    description: str | None = Field(None, max_length=5000, description="The scene in words.")
+    description: str | None = Field(
+        None, max_length=actions.MAX_DESCRIPTION, description="The scene in words."
+    )
     image_base64: str | None = Field(None, description="The observation image, base64.")
 
 
@@ -163,14 +169,34 @@ def _decode_image(text: str | None) -> bytes | None:
         raise InputError("image_base64 is not valid base64") from None
 
 
+def _no_unknown_keys(body: BaseModel) -> None:
+    unknown = list(body.model_extra or {})
+    if unknown:
+        known = ", ".join(type(body).model_fields)
+        raise InputError(
+            f"the request body: unknown key {json.dumps(unknown[0])[:60]}: the keys are {known}"
+        )
+
+
+def _scene(data: dict[str, Any] | None, most: int) -> Scene | None:
+    """The body's scene with a scene file's size limit (its numbers were checked on reading)."""
+    if data is None:
+        return None
+    size = len(json.dumps(data, ensure_ascii=False).encode("utf-8"))
+    if size > most:
+        raise TooLarge(f"the scene is {over_limit(size, most)}")
+    return scene_from_data(data, "scene")
+
+
 @router.post("/plan")
 async def plan(body: PlanBody, auth: Signed, request: Request) -> dict[str, Any]:
     """Plan a task: cues from the member's reminders, retrieved cases, a checked plan."""
     state = web_state(request)
+    _no_unknown_keys(body)
     image = _decode_image(body.image_base64)
     if image is not None:  # a full decode: off the event loop
         await run_in_threadpool(check_image_bytes, image, state.config)
-    scene = scene_from_data(body.scene, "scene") if body.scene is not None else None
+    scene = _scene(body.scene, state.config.max_scene_bytes)
     observed = build_scene(scene, body.description)
     turnout = await state.services.plan(
         auth.member.name, lambda b: actions.start_plan(b, auth.member, body.task, observed, image)

@@ -6,6 +6,7 @@ the same services as the CLI. Serve it with ``alignbot serve``.
 
 from __future__ import annotations
 
+import json
 import logging
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
@@ -14,6 +15,8 @@ from pathlib import Path
 from urllib.parse import quote
 
 from fastapi import FastAPI, Request
+from fastapi.encoders import jsonable_encoder
+from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse, RedirectResponse, Response
 from fastapi.staticfiles import StaticFiles
 from fastapi.templating import Jinja2Templates
@@ -76,6 +79,14 @@ def _error_response(request: Request, status: int, message: str) -> Response:
     )
 
 
+def _clipped(value: object, most: int = 100) -> object:
+    """An input echoed in a 422, cut to ``most`` characters of its JSON."""
+    text = value if isinstance(value, str) else json.dumps(jsonable_encoder(value), default=str)
+    if len(text) <= most:
+        return value
+    return f"{text[:most]}... ({len(text):,} characters, not repeated)"
+
+
 def _install_handlers(app: FastAPI) -> None:
     @app.exception_handler(SignInRequired)
     async def sign_in(request: Request, error: SignInRequired) -> Response:
@@ -90,6 +101,12 @@ def _install_handlers(app: FastAPI) -> None:
         if isinstance(error, Busy):
             response.headers["Retry-After"] = str(error.retry_after_s)
         return response
+
+    @app.exception_handler(RequestValidationError)
+    async def invalid(request: Request, error: RequestValidationError) -> Response:
+        # FastAPI's own 422, less the echo: a 3 MB field must not come back whole
+        errors = [{**e, "input": _clipped(e.get("input"))} for e in error.errors()]
+        return JSONResponse({"detail": jsonable_encoder(errors)}, status_code=422)
 
     @app.exception_handler(StarletteHTTPException)
     async def http_error(request: Request, error: StarletteHTTPException) -> Response:

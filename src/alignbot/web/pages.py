@@ -223,6 +223,17 @@ async def _observation(request: Request, form: FormData) -> tuple[Scene | None, 
     config = web_state(request).config
     scene_file = await file_field(form, "scene_file")
     scene_text = text_field(form, "scene_json")
+    if scene_file is not None and scene_text:
+        raise InputError(
+            "both scene_file and scene_json were given: send the scene one way, not both"
+        )
+    description = text_field(form, "description")
+    # the API's limit: the page's maxlength binds only the browser
+    if len(description) > actions.MAX_DESCRIPTION:
+        raise InputError(
+            f"the description is {len(description):,} characters long: "
+            f"keep it under {actions.MAX_DESCRIPTION:,}"
+        )
     scene = None
     if scene_file is not None:
         scene = parse_scene_bytes(scene_file, "scene file", config)
@@ -231,7 +242,7 @@ async def _observation(request: Request, form: FormData) -> tuple[Scene | None, 
     image = await file_field(form, "image")
     if image is not None:  # a full decode: off the event loop
         await run_in_threadpool(check_image_bytes, image, config)
-    return build_scene(scene, text_field(form, "description")), image
+    return build_scene(scene, description), image
 
 
 @router.post("/plan")
