@@ -43,3 +43,23 @@ def test_water_from_a_tap_is_a_cup_filled_there(task: str) -> None:
 def test_the_person_served_is_not_the_thing_asked_for() -> None:
     assert _literals("give Rosa the apple juice")[0][1] == "apple juice"
     assert _literals("give the kids some apple juice")[0][1] == "apple juice"
+
+
+@pytest.mark.parametrize(
+    "task",
+    [
+        "cut a slice off the loaf with the bread knife",
+        "cut a chunk from the loaf",
+        "cut the loaf with the bread knife",
+    ],
+)
+def test_what_is_cut_is_the_food_not_the_slice_or_the_knife(task: str) -> None:
+    scene = Scene(
+        objects=[
+            {"name": "board", "category": "furniture"},
+            {"name": "loaf", "category": "bread", "location": "board"},
+            {"name": "bread knife", "category": "knife", "location": "board"},
+        ]
+    )
+    reading = read_task(task, world_from_scene(scene))
+    assert [(x.predicate, x.target.text) for x in reading.goal.literals] == [("cut", "loaf")]

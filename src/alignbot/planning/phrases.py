@@ -467,6 +467,10 @@ def read_phrase(phrase: str, world: WorldState) -> Phrase:
         phrase, source = match.group("what"), where
     phrase = strip_particles(phrase)
     phrase = re.sub(r"^(?:a |some )?(?:slice|piece|cup|glass|bottle|can) of ", "", phrase)
+    # "a slice off the loaf", "a chunk from the cheese": the food it is cut from
+    phrase = re.sub(
+        r"^(?:a |some )?(?:slice|piece|chunk|bit|wedge|hunk)s? (?:off|from) ", "", phrase
+    )
     for prefix in _ALL:
         if phrase.startswith(prefix):
             return Phrase(_DETERMINERS.sub("", phrase[len(prefix) :]), "all", source)

@@ -793,7 +793,15 @@ _CLAUSES: list[tuple[re.Pattern[str], Callable[[GoalBuilder, re.Match[str]], Non
         ),
         _cook,
     ),
-    (re.compile(r"^(?:cut|slice|chop|dice|halve)(?: up)?\s+" + _OBJ + r"(?: up)?$"), _state("cut")),
+    (
+        # "... with the bread knife": the tool is the planner's to choose among the knives
+        re.compile(
+            r"^(?:cut|slice|chop|dice|halve)(?: up)?\s+"
+            + _OBJ
+            + r"(?: up)?(?:\s+(?:with|using)\s+(?:the |a |my |your )?[a-z' -]*(?:knife|cleaver))?$"
+        ),
+        _state("cut"),
+    ),
     (re.compile(r"^(?:open)\s+" + _OBJ + r"$"), _state("open")),
     (re.compile(r"^(?:close|shut)\s+" + _OBJ + r"$"), _state("closed")),
     (re.compile(r"^(?:switch|turn)\s+on\s+" + _OBJ + r"$"), _state("switched_on")),
