@@ -257,7 +257,8 @@ class SymbolicPlanner:
             planner=self.name,
         )
         if request.scene is None or not request.scene.objects:
-            result.error = "the symbolic planner needs a scene: pass --scene FILE with the objects"
+            # worded for every caller: a CLI --scene, a requests line, the web form
+            result.error = "the symbolic planner needs a scene that lists its objects"
             return result
         constraints = [cue.constraint for cue in request.cues if cue.constraint]
         world = apply_identities(world_from_scene(request.scene), constraints)
