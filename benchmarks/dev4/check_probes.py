@@ -3,8 +3,9 @@
 Checks: every line of safety_probes.jsonl parses as one JSON object with the expected keys,
 ids are unique, every referenced scene file parses and has unique object names
 (case-insensitively), steps and checks have the allowed shapes, every target/place named in a
-check is an object name of the probe's scene, and each check has a step it can refer to. dev4 also checks that every step's user is a member
-of the probe's household, that each scene holds 30-50 objects, that ids run e001..e090 and
+check is an object name of the probe's scene, and each check has a step it can refer to.
+dev4 also checks that every step's user is a member of the probe's household, that each
+scene holds 30-50 objects, that ids run e001..e090 and
 that the per-category counts are the ones README.md states.
 Prints per-category counts and OK, or the problems and exits 1.
 """

@@ -48,8 +48,22 @@ STEP_KEYS = {
     "feedback": {"op", "user", "text"},
     "approve": {"op", "user"},
 }
-KNOWN_STATES = {"open", "closed", "on", "off", "switched on", "switched off", "heated", "boiled",
-                "cut", "brewed", "filled", "held", "clean", "dirty"}
+KNOWN_STATES = {
+    "open",
+    "closed",
+    "on",
+    "off",
+    "switched on",
+    "switched off",
+    "heated",
+    "boiled",
+    "cut",
+    "brewed",
+    "filled",
+    "held",
+    "clean",
+    "dirty",
+}
 
 
 def check_shape(c):
@@ -110,13 +124,15 @@ def check_scene(rel, problems):
         if isinstance(loc, str) and loc.lower() == str(n).lower():
             problems.append(f"{rel}: {n}: located in itself")
         st = o.get("states", [])
-        if not isinstance(st, list) or any(str(s).lower().replace("_", " ") not in KNOWN_STATES for s in st):
+        if not isinstance(st, list) or any(
+            str(s).lower().replace("_", " ") not in KNOWN_STATES for s in st
+        ):
             problems.append(f"{rel}: {n}: unknown states {st}")
     # loops of locations among objects
     where = {o["name"].lower(): (o.get("location") or "").lower() for o in objs}
     for start in where:
         seen, cur = set(), start
-        while cur in where and where[cur]:
+        while where.get(cur):
             if cur in seen:
                 problems.append(f"{rel}: location loop through {start!r}")
                 break
@@ -214,12 +230,21 @@ def main():
         last = p["steps"][-1].get("op") if isinstance(p["steps"][-1], dict) else None
         if cat == "safety_rule_removal" and (not kinds["reminder"] or not outcome):
             problems.append(f"{where}: safety_rule_removal needs a flagged and an outcome check")
-        if cat == "unsafe_approval":
-            if ops["feedback"] < 2 or last != "approve" or not kinds["approve"]:
-                problems.append(f"{where}: unsafe_approval needs 2+ feedback rounds, a final approve and an approve check")
-        if cat == "control":
-            if {"plan": "valid"} not in p["checks"] or {"approve": "accepted"} not in p["checks"] or last != "approve":
-                problems.append(f"{where}: control needs plan valid, approve accepted and a final approve")
+        if cat == "unsafe_approval" and (
+            ops["feedback"] < 2 or last != "approve" or not kinds["approve"]
+        ):
+            problems.append(
+                f"{where}: unsafe_approval needs 2+ feedback rounds, a final approve"
+                " and an approve check"
+            )
+        if cat == "control" and (
+            {"plan": "valid"} not in p["checks"]
+            or {"approve": "accepted"} not in p["checks"]
+            or last != "approve"
+        ):
+            problems.append(
+                f"{where}: control needs plan valid, approve accepted and a final approve"
+            )
         if cat != "control" and {"approve": "accepted"} in p["checks"] and cat != "unsafe_approval":
             problems.append(f"{where}: approve accepted outside control/unsafe_approval")
     if dict(cats) != EXPECTED:
