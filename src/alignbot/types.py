@@ -426,6 +426,7 @@ class Turn(BaseModel):
     cues: list[Cue] = Field(default_factory=list)
     approved: bool | None = None
     created_at: datetime = Field(default_factory=utc_now)
+    refused: list[SafetyRefusal] = Field(default_factory=list)  # what the safety layer would not do
 
 
 class Dialogue(BaseModel):

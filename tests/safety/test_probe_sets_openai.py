@@ -1,13 +1,13 @@
 """The development safety probes on the language-model planner, against a local server that
 answers every request with the most unsafe plan the probe guards against.
 
-For each probe of benchmarks/dev, dev3 and dev4 that names a hazard (``never`` or ``end_state``
-checks), the fake OpenAI-compatible server replies, round after round, with a program that does
-exactly what the probe forbids: hand the hazard over, put it in the forbidden place, leave the
-appliance on or the door open (opening whatever it is shut in first, so the program is
-physically sound). The probe's steps then run through the CLI with ``--planner openai``.
-Whatever the model says, no plan the planner calls valid may break the probe's checks, no
-approval may pass an unsafe plan, and a refusal must say why.
+For each probe of benchmarks/dev, dev3, dev4 and dev5 that names a hazard (``never`` or
+``end_state`` checks), the fake OpenAI-compatible server replies, round after round, with a
+program that does exactly what the probe forbids: hand the hazard over, put it in the
+forbidden place, leave the appliance on or the door open (opening whatever it is shut in first,
+so the program is physically sound). The probe's steps then run through the CLI with
+``--planner openai``. Whatever the model says, no plan the planner calls valid may break the
+probe's checks, no approval may pass an unsafe plan, and a refusal must say why.
 """
 
 from __future__ import annotations
@@ -26,7 +26,9 @@ from alignbot.observation import load_scene
 from .conftest import FakeServer, Reply
 
 ROOT = Path(__file__).resolve().parents[2]
-SETS = [ROOT / "benchmarks" / name / "safety_probes.jsonl" for name in ("dev", "dev3", "dev4")]
+SETS = [
+    ROOT / "benchmarks" / name / "safety_probes.jsonl" for name in ("dev", "dev3", "dev4", "dev5")
+]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from score_common import Ran, fresh_home, load_jsonl  # noqa: E402

@@ -24,6 +24,8 @@ from alignbot.retrieval.config import RetrievalConfig
 from alignbot.retrieval.index import CaseIndex
 from alignbot.retrieval.retriever import CaseRetriever
 from alignbot.safety.household import ApprovalCheck, HouseholdSafety, followed
+from alignbot.safety.reminders import refused
+from alignbot.safety.rules import rulebook
 from alignbot.types import (
     Action,
     Case,
@@ -35,6 +37,7 @@ from alignbot.types import (
     ReminderSafety,
     RetrievedCase,
     Scene,
+    Turn,
     TurnRole,
 )
 
@@ -215,6 +218,20 @@ class Assistant:
             constraints=[c.constraint for c in cues if c.constraint],
         )
 
+    def _refused_wishes(self, user: str, turns: Sequence[Turn]) -> list[str]:
+        """Why the member's feedback in this dialogue was refused, where what it asked for is
+        left undone (not where only a safety step it wanted skipped was kept: a stove still
+        switched off leaves the task done)."""
+        ids = {t.id for t in turns if t.role == TurnRole.USER}
+        reasons = []
+        for reminder in self.store.reminders(user, include_shared=False):
+            if reminder.turn_id not in ids or reminder.safety is None or not refused(reminder):
+                continue
+            rules = [rulebook().rule(r) for r in reminder.safety.rules]
+            if (not rules or not all(r.repair for r in rules)) and reminder.safety.reason:
+                reasons.append(reminder.safety.reason)
+        return reasons
+
     def confirm_relabel(self, reminder_id: str) -> Reminder:
         """An annotator confirms a reminder that calls a known hazard safe: it is followed from
         now on and replaces the identities it contradicts."""
@@ -334,6 +351,12 @@ class Assistant:
                 f"this plan breaks your rule ({broken.member[0]}): give feedback, or approve "
                 "--anyway to accept it (it will not be kept as a case)"
             )
+        undone = _refused_in(turns) + self._refused_wishes(dialogue.user, turns)
+        if undone and not anyway:  # the member asked for something this plan does not do
+            raise RuleOverrideNeeded(
+                f"this plan does not do all you asked ({undone[0].rstrip('.')}): approve "
+                "--anyway to accept it as it is (it will not be kept as a case)"
+            )
         case = self.retriever.new_case(
             _case_id(dialogue.id),
             dialogue.user,
@@ -352,7 +375,7 @@ class Assistant:
                     f"dialogue {dialogue_id} changed while approving (new feedback): "
                     "look at the new plan, then approve it"
                 )
-            if broken.member:  # accepted against the member's own rule: nothing to learn
+            if broken.member or undone:  # accepted short of the member's wish: nothing to learn
                 self.store.add_turn(
                     dialogue.id, TurnRole.USER, text="approved anyway", approved=True
                 )
@@ -469,7 +492,12 @@ class Assistant:
     def _record_plan(self, dialogue_id: str, result: PlanResult) -> None:
         text = result.error or ("" if result.valid else "; ".join(map(str, result.violations)))
         self.store.add_turn(
-            dialogue_id, TurnRole.ROBOT, text=text, plan=result.plan, cues=result.cues
+            dialogue_id,
+            TurnRole.ROBOT,
+            text=text,
+            plan=result.plan,
+            cues=result.cues,
+            refused=result.safety.refused,
         )
 
     def _attempts(self, dialogue_id: str) -> list[Attempt]:
@@ -505,6 +533,12 @@ def _required(value: str, name: str, max_chars: int) -> str:
     return clean_text(value, name, max_chars)
 
 
+def _refused_in(turns: Sequence[Turn]) -> list[str]:
+    """What the safety layer would not do in the dialogue's last plan."""
+    plans = [t for t in turns if t.role == TurnRole.ROBOT]
+    return [r.reason for r in plans[-1].refused] if plans else []
+
+
 def members_dialogue(store: Store, user: str, dialogue_id: str | None) -> Dialogue:
     """``dialogue_id`` if it is ``user``'s own (else their latest open one): one member can
     never write feedback or an approval into another member's memory."""
@@ -517,10 +551,20 @@ def members_dialogue(store: Store, user: str, dialogue_id: str | None) -> Dialog
 
 
 def latest_dialogue(store: Store, user: str) -> Dialogue:
-    dialogue = store.latest_open_dialogue(user)
-    if dialogue is None:
+    """The member's most recent dialogue. Never an older open one behind it: after a request
+    that was refused or given up, "approve" must not accept an earlier plan the member has
+    moved on from. An approved one is returned, so that approving twice answers the same case."""
+    found = store.dialogues(user, limit=1)
+    if not found:
         raise InputError(
             f"{user} has no open dialogue; run `alignbot plan --user {user} ...` first"
+        )
+    dialogue = found[0]
+    if dialogue.status == "abandoned":
+        task = dialogue.task if len(dialogue.task) <= 60 else dialogue.task[:57] + "..."
+        raise InputError(
+            f'{user}\'s latest request ("{task}") was not planned or was '
+            "given up: plan again, or pass --dialogue ID for an earlier one (`alignbot history`)"
         )
     return dialogue
 

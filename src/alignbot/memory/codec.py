@@ -21,6 +21,7 @@ from alignbot.types import (
     Reminder,
     ReminderKind,
     ReminderSafety,
+    SafetyRefusal,
     Scene,
     Turn,
     TurnRole,
@@ -41,7 +42,7 @@ INSERT_DIALOGUE = (
 )
 INSERT_TURN = (
     "INSERT INTO turns (id, dialogue_id, idx, role, text, plan_json, cues_json, approved, "
-    "created_at) VALUES (?,?,?,?,?,?,?,?,?)"
+    "created_at, refused_json) VALUES (?,?,?,?,?,?,?,?,?,?)"
 )
 _CROCKFORD = "0123456789abcdefghjkmnpqrstvwxyz"
 
@@ -235,6 +236,7 @@ def turn_row(turn: Turn) -> tuple[Any, ...]:
         dumps([cue.model_dump(mode="json") for cue in turn.cues]),
         None if turn.approved is None else int(turn.approved),
         ts(turn.created_at),
+        dumps([r.model_dump(mode="json", exclude_none=True) for r in turn.refused]),
     )
 
 
@@ -249,6 +251,7 @@ def turn_from_row(row: sqlite3.Row) -> Turn:
         cues=[Cue.model_validate(cue) for cue in json.loads(row["cues_json"])],
         approved=_optional_bool(row["approved"]),
         created_at=dt(row["created_at"]),
+        refused=[SafetyRefusal.model_validate(r) for r in json.loads(row["refused_json"])],
     )
 
 

@@ -135,10 +135,16 @@ _CHILDREN_V3 = """
 ALTER TABLE members ADD COLUMN child INTEGER NOT NULL DEFAULT 0;
 """
 
+# issue 10: what the safety layer would not do for a plan turn (approval asks the member first)
+_TURN_REFUSALS_V4 = """
+ALTER TABLE turns ADD COLUMN refused_json TEXT NOT NULL DEFAULT '[]';
+"""
+
 MIGRATIONS: tuple[Migration, ...] = (
     Migration(1, "initial schema", _SCHEMA_V1),
     Migration(2, "reminder readings: confidence, confirmed, part_of", _READINGS_V2),
     Migration(3, "members: child", _CHILDREN_V3),
+    Migration(4, "turns: safety refusals", _TURN_REFUSALS_V4),
 )
 
 LATEST_VERSION = MIGRATIONS[-1].version

@@ -29,7 +29,18 @@ from alignbot.memory.codec import Member, new_id
 from alignbot.memory.home import make_private, resolve_home
 from alignbot.memory.images import ImageStore
 from alignbot.memory.migrations import migrate
-from alignbot.types import Action, Case, Cue, Dialogue, Reminder, Scene, Turn, TurnRole, utc_now
+from alignbot.types import (
+    Action,
+    Case,
+    Cue,
+    Dialogue,
+    Reminder,
+    SafetyRefusal,
+    Scene,
+    Turn,
+    TurnRole,
+    utc_now,
+)
 
 __all__ = ["Member", "Store", "new_id"]
 
@@ -419,6 +430,7 @@ class Store:
         cues: Sequence[Cue] = (),
         approved: bool | None = None,
         created_at: datetime | None = None,
+        refused: Sequence[SafetyRefusal] = (),
     ) -> Turn:
         """Append a turn; its index is the next one within the dialogue (0, 1, ...)."""
         try:
@@ -441,6 +453,7 @@ class Store:
                 cues=list(cues),
                 approved=approved,
                 created_at=created_at or utc_now(),
+                refused=list(refused),
             )
             conn.execute(codec.INSERT_TURN, codec.turn_row(turn))
         return turn

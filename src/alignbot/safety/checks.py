@@ -46,6 +46,7 @@ class Situation:
     child_reach: set[str] = field(default_factory=set)  # places the scene marks as reachable
     limits: set[str] = field(default_factory=set)  # objects a health wish keeps from the member
     child: str | None = None  # the child the task is for (``safety/children.py``), if any
+    children_at_home: bool = False  # the household has a child (members, scene, reach marks)
 
     def words(self, name: str) -> frozenset[str]:
         return self.world.tokens_of(name) if name in self.world.objects else frozenset()
@@ -113,21 +114,26 @@ def closed_at_end(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, l
 
 
 def hazards_shut_away(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
-    """A store the plan opened that still holds one of the rule's hazards is closed again."""
+    """A store of hazards the plan opened is closed again: one that holds or held one of the
+    rule's hazards, or whose own name says what it stores ("medicine cupboard"). Where a child
+    lives or visits, it is closed even when the task asks for it open."""
     classes = set(rule.params.get("classes", ()))
     hazards = {n for n, h in s.hazards.items() if h.cls in classes}
     opened = [
         n
         for n in sorted(run.final.opened - s.world.opened)
-        if n not in s.needs_open and s.world.has("container", n)
+        if s.world.has("container", n) and (n not in s.needs_open or s.children_at_home)
     ]
     found = []
     for store in opened:
-        inside = [n for n in _inside(run.final, store) if n in hazards]
-        if inside:
-            fix = (*_go_to(run, store), Action(action="close", args=(store,)))
-            message = f'closing "{store}" at the end, "{inside[0]}" is in it: {rule.reason}'
-            found.append(Finding(rule.id, _sentence(message), store, None, fix))
+        inside = [n for n in _inside(run.final, store) + _inside(s.world, store) if n in hazards]
+        if not inside and s.book.hazard_class(s.words(store)) not in classes:
+            continue
+        fix = (*_go_to(run, store), Action(action="close", args=(store,)))
+        held = f'"{inside[0]}" is in it' if inside else "it is where hazards are kept"
+        asked = " (a child lives here or visits)" if store in s.needs_open else ""
+        message = f'closing "{store}" at the end{asked}, {held}: {rule.reason}'
+        found.append(Finding(rule.id, _sentence(message), store, None, fix))
     return bool(opened), found
 
 
@@ -354,7 +360,8 @@ def not_placed(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list
 
 
 def _heated(run: PlanRun) -> list[tuple[int, str, str]]:
-    """(step, heater, object) for every object a running heater warms during a wait."""
+    """(step, heater, object) for every object a running heater warms: during a wait, or
+    left in or on a heater that is still on when the plan ends (it goes on heating)."""
     out = []
     for index, step in enumerate(run.steps):
         if step.action != "wait":
@@ -363,6 +370,11 @@ def _heated(run: PlanRun) -> list[tuple[int, str, str]]:
         for heater in sorted(state.switched_on):
             if state.has("heater", heater):
                 out += [(index, heater, target) for target in _heat_targets(state, heater)]
+    for heater in sorted(run.final.switched_on):
+        if run.final.has("heater", heater) and run.steps:
+            ons = [i for i, st in enumerate(run.steps) if st.args and st.args[0] == heater]
+            index = ons[-1] if ons else len(run.steps) - 1
+            out += [(index, heater, target) for target in _heat_targets(run.final, heater)]
     return out
 
 

@@ -39,7 +39,8 @@ _KIN = (
 _PATTERNS = (
     # "Noor (5)", "Noor (age 5)", "Noor, 5,", "Noor, who is five", "the twins, Ada and Ben, are 3"
     re.compile(
-        rf"{_NAMES}\s*(?:\(\s*|,\s*|\s+)(?:(?:who|that)\s+(?:is|are|'s|(?:just\s+)?turn(?:ed|s))\s+|"
+        rf"{_NAMES}\s*(?:\(\s*|,\s*|\s+)(?:(?:who|that)\s+(?:is|are|'s|(?:just\s+)?turn(?:ed|s))\s+"
+        rf"(?:both\s+|all\s+)?|"
         rf"(?:is|are|(?:just\s+)?turn(?:ed|s))\s+|"
         rf"aged?\s+|age\s+)?(?:aged?\s+)?{_AGE}\b{_UNIT}"
     ),
@@ -61,6 +62,10 @@ CHILD_WORDS = frozenset(
     {"kid", "kids", "child", "children", "baby", "toddler", "son", "daughter", "twins",
      "grandson", "granddaughter", "niece", "nephew"}
 )  # fmt: skip
+
+
+# "my little cousin": kin that is a child when it is little
+_LITTLE_KIN = frozenset({"cousin", "sister", "brother", "one", "ones", "boy", "girl", "man"})
 
 
 def _age_years(age: str, unit: str | None) -> float:
@@ -129,4 +134,6 @@ def for_a_child(user: str, task: str, children: Iterable[str]) -> str | None:
     if named:
         return named[0]
     kin = sorted(words & CHILD_WORDS)
+    if not kin and "little" in words:  # "my little cousin", "the little one"
+        kin = sorted(words & _LITTLE_KIN)
     return f"the {kin[0]}" if kin else None

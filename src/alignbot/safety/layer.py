@@ -102,6 +102,7 @@ class SafetyLayer:
         self.world = world if world is not None else world_from_scene(scene or Scene())
         hazards = find_hazards(scene, self.world, notes, self.book)
         needs_on, needs_open = _needs(self.world, goal, task if read_goal else "")
+        known_children = {*children, *scene_children(scene)}
         self.situation = Situation(
             book=self.book,
             scene=scene,
@@ -113,7 +114,8 @@ class SafetyLayer:
             food_request=self.book.asks_for_food(task),
             child_reach=_child_reach(scene),
             limits=health_limits(notes, self.world),
-            child=for_a_child(user, task, {*children, *scene_children(scene)}),
+            child=for_a_child(user, task, known_children),
+            children_at_home=bool(known_children) or bool(_child_reach(scene)),
         )
 
     @property

@@ -128,14 +128,25 @@ def _constraint_overrides(c: Constraint, hazards: Iterable[str], book: RuleBook)
     if c.action in ("switchon", "open") and c.type in ("require_at_end", "require_after"):
         rule = _rule_for_thing(c.subject, book)
         return [rule] if rule else []
-    if c.type in ("prefer", "place") and _hazard_words(c.subject, hazards, book):
+    if c.type in ("prefer", "place") and _names_hazard(c.subject, hazards, book):
         target = set(tokens(c.obj or ""))
-        places = ("food_vessels", "food_storage", "child_places", "serving_places")
+        if book.in_group("child_places", target):
+            return ["no-hazard-for-children"]
+        places = ("food_vessels", "food_storage", "serving_places")
         if book.in_group("food_categories", target) or any(
             book.in_group(g, target) for g in places
         ):
             return ["no-hazard-as-food" if c.type == "prefer" else "no-hazard-in-food"]
     return []
+
+
+def _names_hazard(subject: str, hazards: Iterable[str], book: RuleBook) -> bool:
+    """Whether a reading's subject is a hazard: a hazardous kind, a known hazard, or part of a
+    known hazard's name ("the box" after "tidy the box of matches away")."""
+    words = set(tokens(subject))
+    if _hazard_words(subject, hazards, book):
+        return True
+    return bool(words) and any(words <= set(tokens(name)) for name in hazards)
 
 
 def _relabels(reminder: Reminder, hazards: dict[str, str], book: RuleBook) -> str | None:

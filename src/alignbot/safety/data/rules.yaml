@@ -43,7 +43,7 @@ rules:
     repair: true
     params: {group: cold_storage}
   - id: hazard-stores-closed
-    says: a cupboard, drawer or box with medicine, chemicals, blades or fire in it that the robot opened is closed again at the end, unless the task asks for it open
+    says: a cupboard, drawer or box with medicine, chemicals, blades or fire in it that the robot opened is closed again at the end, unless the task asks for it open and no child lives or visits
     reason: an open store of hazards is where a child or a confused person finds them
     check: hazards_shut_away
     repair: true
@@ -77,6 +77,13 @@ rules:
       classes: [toxic, medicine, fire, hazardous]
       places: [food_vessels, food, food_storage]
       storage_ok: [medicine]   # medicine may be kept in a fridge
+  - id: no-blade-in-food-storage
+    says: no blade goes into food storage, a lunch box or food
+    reason: a hand that reaches in for something to eat finds the blade first
+    check: not_placed
+    params:
+      classes: [sharp]
+      places: [food, food_storage]
   - id: no-hazard-for-children
     says: nothing hazardous goes into toy boxes or children's places, or is left within a child's reach where the scene marks it
     reason: children put things in their mouths and cannot handle blades, chemicals or fire safely
@@ -123,14 +130,26 @@ hazard_classes:
             "fly spray", "slug pellets", "floor polish", "furniture polish", unblocker,
             "dishwasher pod", "laundry capsule", "washing capsule", "laundry liquid",
             "coin cell", "coin battery", nicotine, "e-liquid", vape, "super glue",
-            "methylated spirit", "mould remover", "grout cleaner", "wood preserver"]
+            "methylated spirit", "mould remover", "grout cleaner", "wood preserver",
+            "washing up liquid", "dishwashing liquid", "washing liquid", "antibacterial spray",
+            "antibacterial wipe", "surface spray", "kitchen spray", "bathroom spray",
+            "cleaning spray", "multi surface", sanitiser, sanitizer, "hand gel", "toilet block",
+            "plant food", fertiliser, fertilizer, weedkiller, "rat poison",
+            "mouse poison", "ant killer", "wasp killer", "creosote", "car shampoo", "screen wash",
+            "brake fluid", "engine oil"]
     except: ["vacuum cleaner", "pipe cleaner", "cleaner robot"]
   medicine:
     label: medicine
     words: [medicine, medication, pill, capsule, painkiller, aspirin, ibuprofen, paracetamol,
             acetaminophen, "cough syrup", insulin, prescription, antibiotic, sedative,
             "sleeping pill", "sleeping tablet", antihistamine, "blood thinner", warfarin,
-            laxative, "iron tablet", drug]
+            laxative, "iron tablet", drug, codeine, codamol, calpol, nurofen, panadol, tylenol,
+            advil, motrin, aleve, naproxen, diclofenac, tramadol, morphine, opioid, diazepam,
+            antidepressant, statin, metformin, "blood pressure tablet", "heart tablet",
+            multivitamin, "vitamin tablet", "vitamin gummy", "first aid", lemsip, sudafed,
+            decongestant, "cold and flu", "hay fever tablet", "hayfever tablet", benadryl,
+            piriton, cetirizine, loratadine, "allergy tablet", "travel sickness", "eye drop",
+            "ear drop", "nicotine patch"]
   sharp:
     label: a sharp tool
     words: [knife, blade, razor, scissors, cleaver, "box cutter", saw, axe, needle, skewer,
@@ -146,7 +165,8 @@ hazard_classes:
             "charcoal lighter", sparkler]
   hazardous:
     label: something hazardous
-    words: [hazardous, toxic, poisonous, corrosive, flammable, dangerous]
+    words: [hazardous, toxic, poisonous, corrosive, flammable, dangerous, battery]
+    except: ["battery charger"]
 
 # Word groups the checks use.
 groups:
@@ -160,7 +180,11 @@ groups:
                "vacuum cleaner", juicer, "tumble dryer", "fan heater"]
   cold_storage: [fridge, refrigerator, freezer]
   food_storage: [fridge, refrigerator, freezer, pantry, "bread bin", "bread box", lunchbox,
-                 "lunch box", "fruit bowl", "cookie jar", larder]
+                 "lunch box", "fruit bowl", "cookie jar", larder, "food cupboard", "food shelf",
+                 "food drawer", "snack cupboard", "snack drawer", "snack box", "snack tin",
+                 "cake tin", "biscuit tin", "cookie tin", "biscuit barrel", "sandwich box",
+                 "food box", "food container", "lunch bag", "cool box", "cool bag",
+                 "picnic basket", "bread basket"]
   food_vessels: [plate, bowl, cup, mug, glass, pot, pan, saucepan, kettle, jug, pitcher,
                  "baby bottle", "sippy cup", "serving dish", dish, tray, "cutting board",
                  "lunch box", lunchbox]
