@@ -17,6 +17,10 @@ class PlanningError(AlignbotError):
     """The planner could not produce a plan for the request."""
 
 
+class ReadOnlyHome(AlignbotError):
+    """A write to a data home the file system will not let us change (reads still work)."""
+
+
 class SafetyError(InputError):
     """A plan that breaks a household safety rule (approval refuses it, whatever is said)."""
 

@@ -74,7 +74,7 @@ class NameSimilarity:
             return
         data = {text: [round(float(x), 6) for x in v] for text, v in self._vectors.items()}
         try:
-            self.cache_dir.mkdir(parents=True, exist_ok=True)
+            self.cache_dir.mkdir(mode=0o700, parents=True, exist_ok=True)
             handle, temp = tempfile.mkstemp(dir=self.cache_dir, suffix=".json")
             with os.fdopen(handle, "w", encoding="utf-8") as out:
                 json.dump(data, out)

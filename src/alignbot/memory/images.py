@@ -68,7 +68,8 @@ def _read(source: str | os.PathLike[str] | bytes) -> tuple[bytes, str]:
 
 
 def _write_atomic(target: Path, data: bytes) -> None:
-    target.parent.mkdir(parents=True, exist_ok=True)
+    for folder in (target.parent.parent, target.parent):  # images/ab/: private like the home
+        folder.mkdir(mode=0o700, exist_ok=True)
     fd, temp_name = tempfile.mkstemp(prefix=".tmp-", suffix=target.suffix, dir=target.parent)
     try:
         with os.fdopen(fd, "wb") as handle:

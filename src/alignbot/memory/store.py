@@ -11,8 +11,10 @@ taken as UTC), which sorts in time order.
 
 from __future__ import annotations
 
+import errno
 import logging
 import math
+import os
 import sqlite3
 import time
 from collections.abc import Iterable, Iterator, Sequence
@@ -21,14 +23,15 @@ from datetime import datetime
 from pathlib import Path
 from types import TracebackType
 from typing import Any, Self, cast
+from urllib.parse import quote
 
-from alignbot.errors import AlignbotError, InputError
+from alignbot.errors import AlignbotError, InputError, ReadOnlyHome
 from alignbot.inputs import identifier
 from alignbot.memory import codec
 from alignbot.memory.codec import Member, new_id
 from alignbot.memory.home import make_private, resolve_home
 from alignbot.memory.images import ImageStore
-from alignbot.memory.migrations import migrate
+from alignbot.memory.migrations import LATEST_VERSION, migrate, schema_version
 from alignbot.types import (
     Action,
     Case,
@@ -63,18 +66,36 @@ def _clean_user(name: str) -> str:
     return identifier(name, "the user name")
 
 
+_READ_ONLY = (errno.EROFS, errno.EACCES, errno.EPERM)
+
+
 @contextmanager
-def _setup_lock(home: Path) -> Iterator[None]:
+def _setup_lock(home: Path) -> Iterator[bool]:
     """One opener at a time sets up a data home (WAL switch, migrations), across processes:
-    SQLite reports such races as "locked" without waiting."""
+    SQLite reports such races as "locked" without waiting. A home we may not write to has
+    nothing to set up: it is opened without the lock, for reading."""
     import fcntl
 
-    with open(home / ".setup.lock", "a") as handle:
+    path = home / ".setup.lock"
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o600)
+    except IsADirectoryError as exc:
+        raise InputError(f"{path} is a folder, not the store's lock file: remove it") from exc
+    except OSError as exc:
+        if exc.errno not in _READ_ONLY:
+            raise InputError(f"cannot open {path} ({exc.strerror or exc})") from exc
+        yield False
+        return
+    with os.fdopen(fd, "a") as handle:
         fcntl.flock(handle, fcntl.LOCK_EX)
         try:
-            yield
+            yield True
         finally:
             fcntl.flock(handle, fcntl.LOCK_UN)
+
+
+def _is_read_only(exc: sqlite3.Error) -> bool:
+    return "readonly" in str(exc) or "read-only" in str(exc)
 
 
 def _is_busy(exc: sqlite3.OperationalError) -> bool:
@@ -104,17 +125,40 @@ class Store:
             raise InputError(f"cannot open the store {self.path} ({exc})") from exc
         self._conn.row_factory = sqlite3.Row
         try:
-            with _setup_lock(self.home):
-                self._configure(busy_timeout_ms)
-                migrate(self._conn, where=str(self.path))
+            with _setup_lock(self.home) as writable:
+                if writable:
+                    self._configure(busy_timeout_ms)
+                    migrate(self._conn, where=str(self.path))
+                else:
+                    self._reopen_read_only(check_same_thread)
             for suffix in ("", "-wal", "-shm"):
                 make_private(Path(f"{self.path}{suffix}"), 0o600)
         except sqlite3.DatabaseError as exc:
             self._conn.close()
+            if _is_read_only(exc):
+                raise self._read_only() from exc
             raise InputError(f"{self.path} is not a usable alignbot database ({exc})") from exc
         except BaseException:
             self._conn.close()
             raise
+
+    def _reopen_read_only(self, check_same_thread: bool) -> None:
+        """A home on a read-only file system: SQLite cannot make the WAL's shared-memory file
+        there, so the database is read as immutable; every write is then refused in one line."""
+        self._conn.close()
+        uri = f"file:{quote(str(self.path))}?mode=ro&immutable=1"
+        try:
+            self._conn = sqlite3.connect(
+                uri, uri=True, isolation_level=None, check_same_thread=check_same_thread
+            )
+        except sqlite3.Error as exc:
+            raise self._read_only() from exc
+        self._conn.row_factory = sqlite3.Row
+        if schema_version(self._conn) != LATEST_VERSION:
+            raise ReadOnlyHome(
+                f"the data home {self.home} is read-only and its store needs an upgrade: "
+                "make it writable once, then it can be read-only again"
+            )
 
     @classmethod
     def open(cls, home: str | Path | None = None, **options: Any) -> Self:
@@ -170,11 +214,13 @@ class Store:
         except sqlite3.OperationalError as exc:
             if _is_busy(exc):
                 raise AlignbotError(f"{self.path} is busy (another writer): retry") from exc
+            if _is_read_only(exc):
+                raise self._read_only() from exc
             raise
         self._depth += 1
         try:
             yield conn
-        except BaseException:
+        except BaseException as exc:
             self._depth = depth
             if depth == 0:
                 if conn.in_transaction:
@@ -182,6 +228,8 @@ class Store:
             elif conn.in_transaction:  # SQLite may already have rolled everything back
                 conn.execute(f"ROLLBACK TO sp{depth}")
                 conn.execute(f"RELEASE sp{depth}")
+            if isinstance(exc, sqlite3.OperationalError) and _is_read_only(exc):
+                raise self._read_only() from exc
             raise
         self._depth = depth
         try:
@@ -190,6 +238,12 @@ class Store:
             if depth == 0 and conn.in_transaction:
                 conn.execute("ROLLBACK")
             raise
+
+    def _read_only(self) -> ReadOnlyHome:
+        return ReadOnlyHome(
+            f"the data home {self.home} is read-only: nothing can be stored there, listings "
+            "still work (make it writable, or pass --home DIR)"
+        )
 
     def user_name(self, name: str) -> str:
         """The stored name of the member ``name`` means (see ``_user_name``)."""

@@ -92,7 +92,8 @@ def save(folder: Path, key: str, vocabulary: dict[str, int], idf: np.ndarray | N
     for term, index in vocabulary.items():
         terms[index] = term
     try:
-        folder.mkdir(parents=True, exist_ok=True)
+        folder.parent.mkdir(mode=0o700, parents=True, exist_ok=True)  # the home's private cache
+        folder.mkdir(mode=0o700, exist_ok=True)
         for old in folder.glob("tfidf-*.npz"):
             old.unlink(missing_ok=True)
         handle, temp = tempfile.mkstemp(dir=folder, suffix=".npz")

@@ -24,7 +24,7 @@ from starlette.concurrency import run_in_threadpool
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from alignbot import __version__
-from alignbot.errors import AlignbotError, BackendError
+from alignbot.errors import AlignbotError, BackendError, ReadOnlyHome
 from alignbot.memory.home import resolve_home
 from alignbot.web import api, pages
 from alignbot.web.access import Forbidden, NotFound
@@ -60,6 +60,8 @@ def _status(error: Exception) -> int:
         return 429
     if isinstance(error, BackendError):
         return 502
+    if isinstance(error, ReadOnlyHome):
+        return 503
     return 400
 
 

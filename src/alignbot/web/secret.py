@@ -24,7 +24,15 @@ SECRET_NAME = "secret"
 
 def web_dir(home: Path) -> Path:
     folder = Path(home) / WEB_DIR
-    folder.mkdir(mode=0o700, parents=True, exist_ok=True)
+    if folder.is_dir():
+        return folder
+    try:
+        folder.mkdir(mode=0o700, parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(
+            f"cannot make {folder} for the web app's session key ({exc.strerror or exc}): "
+            "serve needs a writable data home the first time"
+        ) from exc
     return folder
 
 
@@ -32,7 +40,8 @@ def _read(path: Path) -> str:
     mode = stat.S_IMODE(path.stat().st_mode)
     if mode & 0o077:
         log.warning("the session key file had mode %o; setting it to 600", mode)
-        os.chmod(path, 0o600)
+        with contextlib.suppress(OSError):  # a read-only home: reading the key still works
+            os.chmod(path, 0o600)
     key = path.read_text(encoding="ascii").strip()
     if len(key) < 64:
         raise InputError(f"{path} is not a usable session key: delete it to make a new one")
