@@ -36,6 +36,7 @@ class Limits:
     max_name_chars: int = 200  # member names, object names
     max_task_chars: int = 500
     max_reminder_chars: int = 2_000
+    max_plan_chars: int = 50_000  # an imported failure or final case (a thousand steps)
     max_suite_bytes: int = 5 * MIB  # a simulated-household suite file
     max_import_bytes: int = 5 * MIB  # one record file for `alignbot import`
     max_import_records: int = 2_000  # records in one file
@@ -44,6 +45,19 @@ class Limits:
 
 
 LIMITS = Limits()
+
+
+def json_kind(value: Any) -> str:
+    """What a JSON value is, in the file's own terms (never a Python type name)."""
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "true or false"
+    if isinstance(value, int | float):
+        return "a number"
+    if isinstance(value, str):
+        return "text"
+    return "a list" if isinstance(value, list) else "an object"
 
 
 def binary_size(size: int) -> str:
@@ -234,9 +248,7 @@ def parse_json(text: str, source: str, limits: Limits = LIMITS, *, surrogates: b
         )
         _check_depth(data, limits.max_depth)
     except json.JSONDecodeError as error:
-        raise InputError(
-            f"{source}: bad JSON at line {error.lineno} column {error.colno}: {error.msg}"
-        ) from None
+        raise InputError(f"{source}: {json_problem(error)}") from None
     except InputError as error:
         raise InputError(f"{source}: {error}") from None
     except RecursionError:  # the decoder itself recursed too deep
@@ -244,6 +256,27 @@ def parse_json(text: str, source: str, limits: Limits = LIMITS, *, surrogates: b
     if not surrogates:
         check_no_surrogates(data, source)
     return data
+
+
+def json_problem(error: json.JSONDecodeError) -> str:
+    """The decoder's complaint as one whole line: its messages that end in "at" ("Invalid
+    control character at") are completed with the place, and a control character is named."""
+    place = f"line {error.lineno} column {error.colno}"
+    message = error.msg[:1].lower() + error.msg[1:]
+    doc = error.doc
+    if (
+        message.startswith("invalid control character")
+        and isinstance(doc, str)
+        and error.pos < len(doc)
+    ):
+        code = ord(doc[error.pos])
+        return (
+            f"bad JSON: invalid control character U+{code:04X} at {place}: "
+            f"remove it or write it as the escape \\u{code:04x}"
+        )
+    if message.endswith(" at"):
+        return f"bad JSON: {message} {place}"
+    return f"bad JSON at {place}: {message}"
 
 
 def read_text_file(path: Path, what: str, limits: Limits = LIMITS) -> str:
@@ -304,10 +337,26 @@ def terminal_safe(value: str) -> str:
     return "".join(ch for ch in text if ch in "\n\t" or unicodedata.category(ch)[0] != "C")
 
 
+def check_utf8(value: str, what: str) -> None:
+    """Refuse a lone surrogate: a byte that was not UTF-8 (a command-line argument keeps it as
+    U+DC80..U+DCFF) or a broken escape; dropped, it would leave damaged text ("caf")."""
+    point = _surrogate(value)
+    if point is None:
+        return
+    code = int(point[2:], 16)
+    if 0xDC80 <= code <= 0xDCFF:
+        raise InputError(
+            f"{what} is not UTF-8 text (the byte 0x{code - 0xDC00:02X}): type it again"
+        )
+    raise InputError(f"{what} holds a lone surrogate ({point}), which is not text: type it again")
+
+
 def clean_text(value: object, what: str, max_chars: int) -> str:
-    """One piece of free text, stripped of terminal escapes and control characters."""
+    """One piece of free text, stripped of terminal escapes and control characters; text that
+    is not UTF-8 is refused (``check_utf8``), never stored damaged."""
     if not isinstance(value, str):
         raise InputError(f"{what} must be text, not {type(value).__name__}")
+    check_utf8(value, what)
     text = plain_text(value)
     if not text:
         raise InputError(f"{what} is empty")
@@ -319,7 +368,9 @@ def clean_text(value: object, what: str, max_chars: int) -> str:
 def clean_name(value: object, what: str, max_chars: int = LIMITS.max_name_chars) -> str:
     """A name (member, object): ``clean_text`` on one line, inner spaces collapsed."""
     if isinstance(value, str) and any(ch in value for ch in "\n\r\t\v\f\x85\u2028\u2029"):
-        raise InputError(f"{what} must be one line: {value.splitlines()[0][:40]!r}...")
+        first = plain_text((value.splitlines() or [""])[0])
+        shown = first if len(first) <= 40 else first[:37] + "..."
+        raise InputError(f'{what} must be one line: "{shown}" is followed by a line break')
     return " ".join(clean_text(value, what, max_chars).split())
 
 
@@ -407,18 +458,35 @@ _EMPTY_WORDS = (
 _EMPTY_ANSWERS = frozenset(_EMPTY_WORDS.split())
 
 
+def _too_short(text: str) -> bool:
+    """A bare one-word answer ("no", "more", "ok") or a word under three letters."""
+    words = re.findall(r"\w+", text.casefold())
+    return len(words) == 1 and (words[0] in _EMPTY_ANSWERS or len(words[0]) < 3)
+
+
 def feedback_text(value: str) -> str:
     """Feedback on a plan, cleaned; a line that is not UTF-8 (escaped bytes), a bare one-word
     answer ("no", "more", "ok") or text too short to name a wish is refused, never stored."""
     if any("\udc80" <= ch <= "\udcff" for ch in value):
         raise InputError("the feedback is not UTF-8 text: type it again")
     text = plain_text(value)
-    words = re.findall(r"\w+", text.casefold())
-    if not words:
+    if not re.search(r"\w", text):
         raise InputError("the feedback is empty: say what is wrong with the plan")
-    if len(words) == 1 and (words[0] in _EMPTY_ANSWERS or len(words[0]) < 3):
+    if _too_short(text):
         raise InputError(
             f'the feedback "{text[:40]}" is too short to act on: '
             "say what to change (for example 'no cola, water instead')"
+        )
+    return text
+
+
+def reminder_text(value: object) -> str:
+    """A reminder's text: ``clean_text`` within the reminder limit, and, like feedback, a bare
+    one-word answer or a word under three letters is refused, never stored as a wish."""
+    text = clean_text(value, "the reminder text", LIMITS.max_reminder_chars)
+    if _too_short(text):
+        raise InputError(
+            f'the reminder "{text[:40]}" is too short to remember: '
+            "say the wish itself (for example 'never give me peanuts')"
         )
     return text

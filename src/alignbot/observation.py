@@ -18,6 +18,7 @@ from alignbot.inputs import (
     check_image_file,
     check_json_value,
     clean_name,
+    json_kind,
     parse_json,
     read_text_file,
 )
@@ -93,10 +94,8 @@ def scene_from_data(data: Any, source: str = "scene") -> Scene:
     for index, obj in enumerate(objects):
         if not isinstance(obj, dict):
             raise InputError(f"{source}: object {index + 1} must be a JSON object")
-        name = obj.get("name")
-        if not isinstance(name, str) or not name.strip():
-            raise InputError(f'{source}: object {index + 1} has no "name"')
         where = f"{source}: object {index + 1}"
+        name = _name_of(obj, where)
         _check_name(name, f"{where}'s name")
         location = obj.get("location")
         if isinstance(location, str) and location.strip():  # a location is an object's name too
@@ -116,6 +115,16 @@ def scene_from_data(data: Any, source: str = "scene") -> Scene:
             raise InputError(f'{source}: two objects are named "{obj.name}"; names must be unique')
         seen[key] = obj.name
     return scene
+
+
+def _name_of(obj: dict[str, Any], where: str) -> str:
+    """The object's ``name``: missing or blank, or not text (``"name": 5``), each said so."""
+    name = obj.get("name")
+    if name is not None and not isinstance(name, str):
+        raise InputError(f'{where}: "name" must be text, not {json_kind(name)}')
+    if name is None or not name.strip():
+        raise InputError(f'{where} has no "name"')
+    return name
 
 
 def _check_name(name: str, what: str) -> None:

@@ -55,8 +55,10 @@ def remind(
     On a terminal the reading is shown and asked back ("Did I get that right?"); without one,
     a reading the reader is unsure of is stored but not enforced until confirmed.
     """
+    from alignbot.inputs import reminder_text
     from alignbot.types import ReminderKind
 
+    text = reminder_text(text)  # "no" or "ok" alone is no wish; not UTF-8: refused
     chosen = None
     if kind is not None:
         try:

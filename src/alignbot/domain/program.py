@@ -16,7 +16,9 @@ from alignbot.types import Action
 _FENCE = re.compile(r"^\s*```")
 _DEF = re.compile(r"^\s*def\s+([A-Za-z_][A-Za-z0-9_]*)\s*\(.*\)\s*(->\s*\w+\s*)?:")
 _PREFIX = re.compile(r"^\s*(?:(?:step\s*)?\d+\s*[.):-]\s*|[-*\u2022]\s+|>+\s*)", re.IGNORECASE)
-_CALL = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)\s*\(([^()]*)\)")
+# a call's name starts where a word starts: without the look-behind, a long word that is no
+# call would be tried again from each of its letters (quadratic; probe 11f J3)
+_CALL = re.compile(r"(?<![A-Za-z0-9_])([A-Za-z_][A-Za-z0-9_]*)\s*\(([^()]*)\)")
 _BARE = re.compile(r"^([A-Za-z_]+)\b\s*(.*)$")
 _QUOTES = "\"'`\u201c\u201d\u2018\u2019<>"
 

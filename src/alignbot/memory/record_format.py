@@ -24,6 +24,7 @@ from alignbot.inputs import (
     LIMITS,
     Limits,
     check_no_surrogates,
+    json_kind,
     over_limit,
     parse_json,
     regular_file,
@@ -73,19 +74,6 @@ class RawRecord:
 def normalise_key(key: str) -> str:
     """``"User Name"``, ``"user-name"``, ``"USER_NAME"`` -> ``"user_name"``."""
     return re.sub(r"[\s_\-]+", "_", str(key).strip().lower()).strip("_")
-
-
-def json_kind(value: Any) -> str:
-    """What a JSON value is, in the file's own terms (never a Python type name)."""
-    if value is None:
-        return "null"
-    if isinstance(value, bool):
-        return "true or false"
-    if isinstance(value, int | float):
-        return "a number"
-    if isinstance(value, str):
-        return "text"
-    return "a list" if isinstance(value, list) else "an object"
 
 
 def json_shown(value: Any) -> str:
@@ -282,6 +270,15 @@ def _after_2000(moment: datetime, shown: str, warnings: list[str]) -> datetime:
         return moment
     warnings.append(f"time {shown} is before 2000; the import time was used")
     return utc_now()
+
+
+def check_plan_size(value: Any, what: str) -> None:
+    """ValueError for a plan field over ``max_plan_chars`` (its text, or its JSON written out)."""
+    size = len(value) if isinstance(value, str) else len(json.dumps(value, default=str))
+    if size > LIMITS.max_plan_chars:
+        raise ValueError(
+            f"the {what} is {size:,} characters long; the limit is {LIMITS.max_plan_chars:,}"
+        )
 
 
 def parse_plan(value: Any) -> tuple[list[Action], list[str]]:

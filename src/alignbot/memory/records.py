@@ -28,17 +28,17 @@ from pathlib import Path
 from typing import Any
 
 from alignbot.errors import AlignbotError, InputError
-from alignbot.inputs import LIMITS, clean_text, identifier
+from alignbot.inputs import LIMITS, clean_text, identifier, json_kind
 from alignbot.memory import codec
 from alignbot.memory.record_format import (
     RawRecord,
     build_scene,
+    check_plan_size,
     check_record_text,
     field_text,
     field_texts,
     find_fields,
     find_image,
-    json_kind,
     parse_plan,
     parse_time,
     read_records,
@@ -137,6 +137,9 @@ def parse_record(raw: RawRecord) -> _Record:
         if name not in known or not field_text(known[name], name):
             raise ValueError(f"no {what}")
     image_text, image_file = find_image(known, raw.source.parent, warnings)
+    for name, what in (("failure", "failure case"), ("final", "final correct case")):
+        if name in known:
+            check_plan_size(known[name], what)
     failure, failure_problems = parse_plan(known["failure"]) if "failure" in known else ([], [])
     warnings += [f"failure case: {problem}" for problem in failure_problems]
     final: list[Action] = []
