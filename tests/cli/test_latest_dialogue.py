@@ -65,3 +65,28 @@ def test_approving_the_latest_twice_answers_the_same_case(tmp_path: Path) -> Non
     assert json.loads(twice.output)["dialogue"] == json.loads(newer.output)["dialogue"]
     with Store.open(home) as store:
         assert len(store.cases("ann")) == 1
+
+
+def test_a_case_approved_shared_is_retrieved_for_the_household(tmp_path: Path) -> None:
+    def cases_for_alice(home: Path) -> list[object]:
+        answer = run(
+            home, "plan", "--user", "alice", "--scene", SCENE, "--json",
+            "--task", "bring me the cola", "--scope", "household",
+        )  # fmt: skip
+        return list(json.loads(answer.output)["cases"])
+
+    for shared, expected in ((False, 0), (True, 1)):
+        home = tmp_path / f"home-{shared}"
+        run(home, "plan", "--user", "bob", "--scene", SCENE, "--task", "bring me the cola")
+        flags = ["--shared"] if shared else []
+        assert run(home, "approve", "--user", "bob", *flags).exit_code == 0
+        assert len(cases_for_alice(home)) == expected
+
+
+def test_every_batch_answer_names_its_line_past_a_blank_one(tmp_path: Path) -> None:
+    request = json.dumps({"user": "ann", "task": "bring me the cola", "scene": SCENE})
+    path = tmp_path / "requests.jsonl"
+    path.write_text(f"{request}\n\n{request}\n")
+    done = run(tmp_path / "home", "plan", "--requests", str(path))
+    assert done.exit_code == 0, done.output
+    assert [json.loads(line)["line"] for line in done.output.splitlines()] == [1, 3]

@@ -173,7 +173,7 @@ def _run_batch(assistant: Any, path: Path) -> int:
                 raise request
             answer, planned = _batch_line(assistant, request, path.parent)
             failures += not planned
-            print_json(answer)
+            print_json({"line": number, **answer})  # blank lines are skipped: say which line
         except AlignbotError as error:
             failures += 1
             print_json({"line": number, "error": str(error)})
@@ -292,6 +292,10 @@ def approve(
         bool,
         typer.Option("--anyway", help="Accept a plan that breaks one of your rules (no case)."),
     ] = False,
+    shared: Annotated[
+        bool,
+        typer.Option("--shared", help="Share the case with the household (--scope household)."),
+    ] = False,
     as_json: JsonOpt = False,
 ) -> None:
     """Accept the last plan: it becomes a case for future retrieval.
@@ -304,7 +308,7 @@ def approve(
     with open_store(ctx.obj.home) as store:
         assistant = make_assistant(store)
         dialogue_id = members_dialogue(store, store.user_name(user), dialogue).id
-        case = assistant.approve(dialogue_id, anyway=anyway)
+        case = assistant.approve(dialogue_id, anyway=anyway, shared=shared)
         if case is None:
             if as_json:
                 print_json({"dialogue": dialogue_id, "case": None, "stored": False})

@@ -322,7 +322,9 @@ class Assistant:
             dialogue=self.store.dialogue(dialogue.id) or dialogue, result=result, reminder=reminder
         )
 
-    def approve(self, dialogue_id: str, *, anyway: bool = False) -> Case | None:
+    def approve(
+        self, dialogue_id: str, *, anyway: bool = False, shared: bool = False
+    ) -> Case | None:
         """The member accepts the last plan: it becomes a case; the cases used go up.
 
         A plan that breaks a household safety rule is refused (``SafetyError``). One that
@@ -363,6 +365,7 @@ class Assistant:
             dialogue.task,
             plan,
             scene=dialogue.scene.scene if dialogue.scene else None,
+            shared=shared,  # retrieved for the household's other members (--scope household)
         )
         with self.store.transaction():  # a kill midway leaves all of it or none of it
             # the state again, under the write lock: another writer may have got here first

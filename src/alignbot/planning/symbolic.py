@@ -232,14 +232,13 @@ class SymbolicPlanner:
     name: ClassVar[str] = "symbolic"
 
     def __init__(self, timeout_ms: int = 2000, **_: object) -> None:
-        self.timeout_ms = timeout_ms  # for the whole plan: every search shares it
+        # for the whole search of a plan (every search shares it); reading the request and
+        # loading the models before it are not counted, so a process's first plan gets the
+        # same answer as its second
+        self.timeout_ms = timeout_ms
 
     def plan(self, request: PlanRequest) -> PlanResult:
-        token = _DEADLINE.set(time.monotonic() + self.timeout_ms / 1000)
-        try:
-            return self._plan(request)
-        finally:
-            _DEADLINE.reset(token)
+        return self._plan(request)
 
     def _budget_ms(self) -> int:
         """What is left of the plan's time for one more search (all of it outside ``plan``)."""
@@ -296,6 +295,21 @@ class SymbolicPlanner:
         return self._finish(result, world, groundings, goal, constraints, layer)
 
     def _finish(
+        self,
+        result: PlanResult,
+        world: WorldState,
+        groundings: list[list[Fact]],
+        goal: Goal | None,
+        constraints: Sequence[Constraint],
+        layer: SafetyLayer,
+    ) -> PlanResult:
+        token = _DEADLINE.set(time.monotonic() + self.timeout_ms / 1000)
+        try:
+            return self._search(result, world, groundings, goal, constraints, layer)
+        finally:
+            _DEADLINE.reset(token)
+
+    def _search(
         self,
         result: PlanResult,
         world: WorldState,

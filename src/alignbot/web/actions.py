@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from pydantic import BaseModel, ConfigDict, StrictBool, ValidationError
+from pydantic import BaseModel, ConfigDict, StrictBool, ValidationError, field_validator
 
 from alignbot.domain.vocabulary import ACTIONS
 from alignbot.errors import InputError
@@ -87,6 +87,12 @@ def abandon(b: Backend, member: Member, dialogue_id: str) -> None:
     b.assistant.abandon(dialogue_id)
 
 
+class ConstraintEdit(Constraint):
+    """A constraint as an annotator writes it: an unknown field is refused, not dropped."""
+
+    model_config = ConfigDict(extra="forbid")
+
+
 class ReminderEdit(BaseModel):
     """An annotator's correction; only the fields given change (``constraint: null`` clears)."""
 
@@ -95,11 +101,17 @@ class ReminderEdit(BaseModel):
     text: str | None = None
     kind: ReminderKind | None = None
     cue: str | None = None
-    constraint: Constraint | None = None
+    constraint: ConstraintEdit | None = None
     task: str | None = None
     shared: StrictBool | None = None  # true or false: "yes" is not taken for true
     # an annotator confirms that a reminder calling a known hazard safe is right
     confirm_relabel: StrictBool | None = None
+
+    @field_validator("constraint", mode="before")
+    @classmethod
+    def _as_fields(cls, value: object) -> object:
+        """A constraint the form already built is checked field by field like a JSON one."""
+        return value.model_dump(exclude_none=True) if isinstance(value, Constraint) else value
 
 
 def constraint_from_fields(fields: dict[str, str]) -> Constraint | None:

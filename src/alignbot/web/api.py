@@ -15,7 +15,7 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Depends, HTTPException, Request
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.routing import APIRoute
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, StrictBool
 from starlette.concurrency import run_in_threadpool
 
 from alignbot.errors import InputError
@@ -104,16 +104,20 @@ class PlanBody(BaseModel):
 
 
 class FeedbackBody(BaseModel):
+    model_config = ConfigDict(extra="forbid")  # a typo in a key is refused, as in /api/plan
+
     dialogue: str
     text: str = Field(min_length=1, max_length=2000)
 
 
 class DialogueBody(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
     dialogue: str
 
 
 class ApproveBody(DialogueBody):
-    anyway: bool = False
+    anyway: StrictBool = False  # true or false: "yes" is not taken for true
 
 
 def _me(b: Backend, auth: Auth) -> Me:
