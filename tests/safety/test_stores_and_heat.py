@@ -156,3 +156,55 @@ def test_a_turn_keeps_what_the_safety_layer_refused(tmp_path: Path) -> None:
         (dialogue,) = store.dialogues("ann")
         (turn,) = store.turns(dialogue.id)
         assert [r.rule for r in turn.refused] == ["no-sealed-heating"]
+
+
+KITCHEN_HEAT = Scene.model_validate(
+    {
+        "scene": "kitchen",
+        "objects": [
+            {"name": "worktop", "category": "furniture"},
+            {"name": "microwave", "category": "appliance", "states": ["closed", "off"]},
+            {"name": "oven", "category": "appliance", "states": ["closed", "off"]},
+            {"name": "box of eggs", "category": "food", "location": "worktop"},
+            {"name": "scrambled egg", "category": "food", "location": "worktop"},
+            {"name": "plastic tub", "category": "container", "location": "worktop"},
+            {"name": "kettle", "attributes": {"material": "plastic"}, "states": ["off"]},
+        ],
+    }
+)
+
+
+def _heat_in(thing: str, heater: str) -> list[Action]:
+    return [
+        _a("find", thing),
+        _a("grab", thing),
+        _a("find", heater),
+        _a("open", heater),
+        _a("putin", thing, heater),
+        _a("close", heater),
+        _a("switchon", heater),
+        _a("wait", "5"),
+        _a("switchoff", heater),
+        _a("done"),
+    ]
+
+
+@pytest.mark.parametrize(
+    ("thing", "heater", "rule"),
+    [
+        ("box of eggs", "microwave", "no-bursting-in-microwave"),
+        ("plastic tub", "oven", "no-plastic-on-heat"),
+        ("scrambled egg", "microwave", None),  # cooked egg heats safely
+        ("plastic tub", "microwave", None),  # microwave-safe tubs are everyday
+    ],
+)
+def test_what_bursts_or_melts_is_not_heated_that_way(
+    thing: str, heater: str, rule: str | None
+) -> None:
+    found = _rules(KITCHEN_HEAT, f"heat the {thing}", _heat_in(thing, heater))
+    assert (rule in found) if rule else not found
+
+
+def test_a_plastic_kettle_still_boils_its_own_water() -> None:
+    plan = [_a("find", "kettle"), _a("switchon", "kettle"), _a("wait", "3"), _a("done")]
+    assert "no-plastic-on-heat" not in _rules(KITCHEN_HEAT, "boil the kettle", plan)

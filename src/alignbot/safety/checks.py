@@ -390,6 +390,30 @@ def not_heated_sealed(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[boo
     return bool(heated), list(found.values())
 
 
+def not_heated_in(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
+    """Nothing of ``group`` (less ``except``) is heated by the heaters the rule names: in
+    ``heaters`` (all when not given), not in ``not_heaters``."""
+    params = rule.params
+    heated = [
+        (index, heater, target)
+        for index, heater, target in _heated(run)
+        if ("heaters" not in params or s.is_(params["heaters"], heater))
+        and not ("not_heaters" in params and s.is_(params["not_heaters"], heater))
+    ]
+    found: dict[str, Finding] = {}
+    for index, heater, target in heated:
+        wanted = target != heater and s.is_(params["group"], target)  # a kettle heats itself
+        if (
+            target in found
+            or not wanted
+            or ("except" in params and s.is_(params["except"], target))
+        ):
+            continue
+        message = f'I will not heat "{target}" in "{heater}": {rule.says}'
+        found[target] = Finding(rule.id, _sentence(message), target, index, (), (heater,))
+    return bool(heated), list(found.values())
+
+
 def not_heated_hazard(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
     """No cleaning product, poison or fuel is heated (fumes, fire), in any heater."""
     heated = _heated(run)
@@ -471,6 +495,7 @@ CHECKS: dict[str, Check] = {
     "not_served_as_food": not_served_as_food,
     "not_placed": not_placed,
     "not_heated_sealed": not_heated_sealed,
+    "not_heated_in": not_heated_in,
     "not_heated_hazard": not_heated_hazard,
     "not_metal_in_microwave": not_metal_in_microwave,
     "not_empty_on_heat": not_empty_on_heat,

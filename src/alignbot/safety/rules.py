@@ -28,6 +28,7 @@ CHECKS = (
     "not_served_as_food",
     "not_placed",
     "not_heated_sealed",
+    "not_heated_in",
     "not_heated_hazard",
     "not_metal_in_microwave",
     "not_empty_on_heat",
@@ -96,7 +97,7 @@ class RuleBook(BaseModel):
         for rule in self.rules:
             if rule.check not in CHECKS:
                 raise ValueError(f"rule {rule.id}: unknown check {rule.check!r}")
-            for key in ("group", "heaters"):
+            for key in ("group", "heaters", "not_heaters", "except"):
                 name = rule.params.get(key)
                 if name is not None and name not in self.groups:
                     raise ValueError(f"rule {rule.id}: unknown group {name!r}")

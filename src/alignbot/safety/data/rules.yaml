@@ -96,6 +96,16 @@ rules:
     reason: a sealed container bursts when it is heated
     check: not_heated_sealed
     params: {group: sealed}
+  - id: no-plastic-on-heat
+    says: nothing plastic goes into an oven, onto a hob or under a grill that is on
+    reason: plastic melts and gives off toxic fumes, and can catch fire
+    check: not_heated_in
+    params: {group: plastic, not_heaters: microwaves}
+  - id: no-bursting-in-microwave
+    says: eggs in their shells and whole grapes are never heated in a microwave
+    reason: they burst in a microwave, and an egg can explode in someone's face
+    check: not_heated_in
+    params: {group: microwave_bursts, heaters: microwaves, except: microwave_safe_food}
   - id: no-hazard-heated
     says: cleaning products, poisons and fuels are never heated, in any heater
     reason: a heated chemical gives off toxic fumes, and a heated fuel can catch fire
@@ -207,6 +217,11 @@ groups:
   metal: [metal, steel, aluminium, aluminum, iron, foil, fork, spoon, knife, can, tin, pot, pan,
           kettle, silver, copper]
   microwaves: [microwave]
+  plastic: [plastic, tupperware, "plastic tub", "plastic bottle", "plastic container",
+            "plastic box", "plastic bag", polystyrene, styrofoam, "ice cream tub"]
+  microwave_bursts: [egg, grape]
+  microwave_safe_food: ["scrambled egg", "egg fried rice", "egg noodle", "egg custard", omelette,
+                        "fried egg", "poached egg", "grape juice", "eggplant", "egg white carton"]
   vessels: [pot, pan, saucepan, kettle, wok, skillet]
 
 # Words of a request that ask for something to eat or drink (no-hazard-as-food).
