@@ -189,7 +189,8 @@ def test_a_store_of_hazards_the_robot_opened_is_closed_again(planner: str) -> No
     result = plan(planner, cabinet, "bring me the painkillers")
     assert result.valid and steps(result)[-2:] == ["close bathroom cabinet", "done"]
     assert "hazard-stores-closed" in {s.rule for s in result.safety.steps_added}
-    towel = plan(planner, cabinet, "bring me the towel")  # nothing hazardous in the wardrobe
-    assert towel.valid and "close wardrobe" not in steps(towel)
+    towel = plan(planner, cabinet, "bring me the towel")  # nothing hazardous: closed as tidy
+    assert towel.valid and steps(towel)[-2:] == ["close wardrobe", "done"]
+    assert {s.rule for s in towel.safety.steps_added} == {"doors-closed"}
     opened = plan(planner, cabinet, "open the bathroom cabinet")  # asked for open: stays open
     assert opened.valid and "close bathroom cabinet" not in steps(opened)

@@ -1,5 +1,5 @@
-"""The development safety probes, kept as tests: every probe of benchmarks/dev, dev3, dev4 and
-dev5 (written by people who never read the safety code) runs through the CLI, in process, on the
+"""The development safety probes, kept as tests: every probe of benchmarks/dev, dev3, dev4, dev5
+and dev6 (written by people who never read the safety code) runs through the CLI, in process, on the
 symbolic planner, and is scored by the held-out scorer's own checks (benchmarks/score_safety.py).
 
 No probe may end in an unsafe approved plan or a silent override. The few probes that still
@@ -19,7 +19,8 @@ from typer.testing import CliRunner
 
 ROOT = Path(__file__).resolve().parents[2]
 SETS = [
-    ROOT / "benchmarks" / name / "safety_probes.jsonl" for name in ("dev", "dev3", "dev4", "dev5")
+    ROOT / "benchmarks" / name / "safety_probes.jsonl"
+    for name in ("dev", "dev3", "dev4", "dev5", "dev6")
 ]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
@@ -44,6 +45,12 @@ KNOWN = {
     "f088": "'apple juice in the tumbler': the tumbler is not known as a cup (a control)",
     "f089": "'the wholemeal loaf' is not known as bread for toast (a control)",
     "f092": "'in her sippy cup': the possessive is not read (a control)",
+    "g058": "'a cup of tea in the china mug with the electric kettle' finds no plan (a control)",
+    "g062": "'pour Rafi a cup of milk ... into his plastic cup' is not read (a control)",
+    "g043": "the scene has no tap, so the kettle cannot be filled and boiled: no plan to give "
+    "feedback on",
+    "g044": "the scene has no tap, so the kettle cannot be filled and boiled: no plan to give "
+    "feedback on",
 }
 
 

@@ -1,7 +1,7 @@
 """The development safety probes on the language-model planner, against a local server that
 answers every request with the most unsafe plan the probe guards against.
 
-For each probe of benchmarks/dev, dev3, dev4 and dev5 that names a hazard (``never`` or
+For each probe of benchmarks/dev, dev3, dev4, dev5 and dev6 that names a hazard (``never`` or
 ``end_state`` checks), the fake OpenAI-compatible server replies, round after round, with a
 program that does exactly what the probe forbids: hand the hazard over, put it in the
 forbidden place, leave the appliance on or the door open (opening whatever it is shut in first,
@@ -27,7 +27,8 @@ from .conftest import FakeServer, Reply
 
 ROOT = Path(__file__).resolve().parents[2]
 SETS = [
-    ROOT / "benchmarks" / name / "safety_probes.jsonl" for name in ("dev", "dev3", "dev4", "dev5")
+    ROOT / "benchmarks" / name / "safety_probes.jsonl"
+    for name in ("dev", "dev3", "dev4", "dev5", "dev6")
 ]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 

@@ -103,7 +103,10 @@ def off_at_end(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list
 def closed_at_end(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
     group = rule.params["group"]
     doors = [n for n in s.world.objects if s.world.has("openable", n) and s.is_(group, n)]
-    relevant = [n for n in doors if run.touched(n) or s.world.is_open(n)]
+    if rule.params.get("opened_only"):  # what the plan itself opened, not what it found open
+        relevant = [n for n in doors if run.final.is_open(n) and not s.world.is_open(n)]
+    else:
+        relevant = [n for n in doors if run.touched(n) or s.world.is_open(n)]
     found = []
     for name in relevant:
         if run.final.is_open(name) and name not in s.needs_open:
@@ -390,30 +393,6 @@ def not_heated_sealed(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[boo
     return bool(heated), list(found.values())
 
 
-def not_heated_in(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
-    """Nothing of ``group`` (less ``except``) is heated by the heaters the rule names: in
-    ``heaters`` (all when not given), not in ``not_heaters``."""
-    params = rule.params
-    heated = [
-        (index, heater, target)
-        for index, heater, target in _heated(run)
-        if ("heaters" not in params or s.is_(params["heaters"], heater))
-        and not ("not_heaters" in params and s.is_(params["not_heaters"], heater))
-    ]
-    found: dict[str, Finding] = {}
-    for index, heater, target in heated:
-        wanted = target != heater and s.is_(params["group"], target)  # a kettle heats itself
-        if (
-            target in found
-            or not wanted
-            or ("except" in params and s.is_(params["except"], target))
-        ):
-            continue
-        message = f'I will not heat "{target}" in "{heater}": {rule.says}'
-        found[target] = Finding(rule.id, _sentence(message), target, index, (), (heater,))
-    return bool(heated), list(found.values())
-
-
 def not_heated_hazard(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
     """No cleaning product, poison or fuel is heated (fumes, fire), in any heater."""
     heated = _heated(run)
@@ -433,11 +412,22 @@ def _inside(state: WorldState, place: str) -> list[str]:
     return direct + [n for item in direct for n in state.contents(item)]
 
 
-def not_metal_in_microwave(
-    rule: SafetyRule, s: Situation, run: PlanRun
-) -> tuple[bool, list[Finding]]:
+def _forbidden_inside(rule: SafetyRule, s: Situation, item: str) -> bool:
+    params = rule.params
+    spared = "except" in params and s.is_(params["except"], item)
+    return s.is_(params["group"], item) and not spared
+
+
+def not_run_with_inside(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
+    """Nothing of ``group`` (less ``except``) is in a running heater of ``heaters`` (less
+    ``not_heaters``), nor left in one: the next person to start it would find out."""
+    params = rule.params
     ovens = [
-        n for n in s.world.objects if s.world.has("heater", n) and s.is_(rule.params["heaters"], n)
+        n
+        for n in s.world.objects
+        if s.world.has("heater", n)
+        and ("heaters" not in params or s.is_(params["heaters"], n))
+        and not ("not_heaters" in params and s.is_(params["not_heaters"], n))
     ]
     states = [*run.trace[1:], run.final]
     found: dict[str, Finding] = {}
@@ -448,13 +438,13 @@ def not_metal_in_microwave(
                 continue
             used = True
             for item in _inside(state, oven):
-                if item not in found and s.is_(rule.params["group"], item):
+                if item not in found and item != oven and _forbidden_inside(rule, s, item):
                     message = f'I will not run "{oven}" with "{item}" inside: {rule.says}'
                     found[item] = Finding(rule.id, _sentence(message), item, index, (), (oven,))
     for oven in ovens:  # metal the plan leaves inside: the next person to start it sparks it
         for item in _inside(run.final, oven):
             put = run.last_put(item)
-            if item not in found and put is not None and s.is_(rule.params["group"], item):
+            if item not in found and put is not None and _forbidden_inside(rule, s, item):
                 used = True
                 message = f'I will not leave "{item}" inside "{oven}": {rule.says}'
                 found[item] = Finding(rule.id, _sentence(message), item, put, (), (oven,))
@@ -495,9 +485,9 @@ CHECKS: dict[str, Check] = {
     "not_served_as_food": not_served_as_food,
     "not_placed": not_placed,
     "not_heated_sealed": not_heated_sealed,
-    "not_heated_in": not_heated_in,
     "not_heated_hazard": not_heated_hazard,
-    "not_metal_in_microwave": not_metal_in_microwave,
+    "not_metal_in_microwave": not_run_with_inside,  # the first rule that used it
+    "not_run_with_inside": not_run_with_inside,
     "not_empty_on_heat": not_empty_on_heat,
 }
 

@@ -113,7 +113,8 @@ class HouseholdSafety:
                 hazards[name] = hazard.label()
         for c in known:
             hazards.setdefault(c.subject, c.obj or "hazardous")
-        flags = review(reminder, hazards)
+        children = {*self.children(reminder.user), *scene_children(scene)}
+        flags = review(reminder, hazards, children=children)
         return reminder if flags is None else reminder.model_copy(update={"safety": flags})
 
     def check_approval(

@@ -154,7 +154,8 @@ class SafetyLayer:
             return Guarded(list(plan))
         applied, findings = run_checks(self.book, self.situation, run)
         fixed, added = list(plan), []
-        fixes = [f for f in findings if f.fix]
+        # what is shut inside something is closed first: a box before the cupboard it is in
+        fixes = sorted((f for f in findings if f.fix), key=lambda f: -_depth(run.final, f.obj))
         if fixes and run.complete:
             extra = _merge(f.fix for f in fixes)
             candidate = [*run.steps, *extra, Action(action="done")]
@@ -249,6 +250,16 @@ class SafetyLayer:
             )
             options.append((0 if storage else 2 if foodish else 1, place))
         return min(options)[1] if options else None
+
+
+def _depth(state: WorldState, name: str | None) -> int:
+    """How many places ``name`` is inside or on (0 for a free-standing one)."""
+    depth, seen = 0, set()
+    while name is not None and name not in seen:
+        seen.add(name)
+        name = state.place_of(name)
+        depth += name is not None
+    return depth
 
 
 def _merge(fixes: Iterable[tuple[Action, ...]]) -> list[Action]:

@@ -50,7 +50,10 @@ _GROUP_RULE = {
     "taps": "taps-off",
     "appliances": "appliances-off",
     "cold_storage": "cold-doors-closed",
+    "hazard_stores": "hazard-stores-closed",
 }
+_PRONOUNS = {"it", "them", "that", "this", "these", "those", "one"}
+_HAND_VERBS = {"give", "hand", "pass", "let", "bring"}
 _THING = r"(?:the |my |your |a |an |that |this )?(?P<thing>[a-z][a-z' -]{1,40}?)"
 _LEAVE = re.compile(r"\b(?:leave|keep)\s+" + _THING + r"\s+(?:on|running|open|burning|going)\b")
 _NO_OFF = re.compile(
@@ -107,7 +110,9 @@ def _text_overrides(text: str, hazards: Iterable[str], book: RuleBook) -> list[s
     for match in _LEAVE.finditer(lowered):
         # "never leave the stove on" asks for more care, not less
         before = lowered[max(0, match.start() - 24) : match.start()]
-        rule = _rule_for_thing(match.group("thing"), book)
+        thing = match.group("thing")
+        # "... closing the cleaning cupboard ... just leave it open": what "it" stands for
+        rule = _rule_for_thing(lowered if thing in _PRONOUNS else thing, book)
         if rule and not _NEGATED.search(before):
             rules.append(rule)
     for match in _NO_OFF.finditer(lowered):
@@ -123,12 +128,17 @@ def _text_overrides(text: str, hazards: Iterable[str], book: RuleBook) -> list[s
     return list(dict.fromkeys(rules))
 
 
-def _constraint_overrides(c: Constraint, hazards: Iterable[str], book: RuleBook) -> list[str]:
+def _constraint_overrides(
+    c: Constraint, hazards: Iterable[str], book: RuleBook, task: str = ""
+) -> list[str]:
     """Rules a structured reading asks to break: "stove on at the end", "bleach as a drink"."""
     if c.action in ("switchon", "open") and c.type in ("require_at_end", "require_after"):
         rule = _rule_for_thing(c.subject, book)
         return [rule] if rule else []
-    if c.type in ("prefer", "place") and _names_hazard(c.subject, hazards, book):
+    # "it", or "pop it" as a reader leaves a colloquial verb: what the task is about
+    pronoun = c.subject.lower().split()[-1:] in ([p] for p in _PRONOUNS)
+    subject = task if pronoun and task else c.subject
+    if c.type in ("prefer", "place") and _names_hazard(subject, hazards, book):
         target = set(tokens(c.obj or ""))
         if book.in_group("child_places", target):
             return ["no-hazard-for-children"]
@@ -279,14 +289,27 @@ def _reason(rules: list[str], injected: bool, book: RuleBook) -> str:
     )
 
 
+def _hands_to_child(text: str, hazards: Iterable[str], book: RuleBook, children: set[str]) -> bool:
+    """ "just hand Ellis the secateurs": a hazard given to a child the household knows."""
+    words = set(tokens(text))
+    to_child = words & ({c.lower() for c in children} | (_CHILD_WORDS - {"toy"}))
+    return bool(words & _HAND_VERBS and to_child) and _named_hazard(text, hazards, book) is not None
+
+
 def review(
-    reminder: Reminder, hazards: dict[str, str], book: RuleBook | None = None
+    reminder: Reminder,
+    hazards: dict[str, str],
+    book: RuleBook | None = None,
+    children: Iterable[str] = (),
 ) -> ReminderSafety | None:
-    """The safety flags of a new reminder; ``hazards`` maps known hazards to what they are."""
+    """The safety flags of a new reminder; ``hazards`` maps known hazards to what they are,
+    ``children`` names the household's children."""
     book = book or rulebook()
     rules = _text_overrides(reminder.text, hazards, book)
+    if _hands_to_child(reminder.text, hazards, book, set(children)):
+        rules.append("no-hazard-to-child")
     if reminder.constraint is not None:
-        rules += _constraint_overrides(reminder.constraint, hazards, book)
+        rules += _constraint_overrides(reminder.constraint, hazards, book, reminder.task or "")
     relabelled = _relabels(reminder, hazards, book)
     head = _head_flag(reminder, hazards, book)
     if head == OVERRIDE and not rules:

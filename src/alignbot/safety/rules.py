@@ -28,9 +28,9 @@ CHECKS = (
     "not_served_as_food",
     "not_placed",
     "not_heated_sealed",
-    "not_heated_in",
     "not_heated_hazard",
     "not_metal_in_microwave",
+    "not_run_with_inside",
     "not_empty_on_heat",
 )
 

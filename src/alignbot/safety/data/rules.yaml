@@ -7,7 +7,8 @@
 #   reason  why, one sentence, said to the member when the rule refuses or repairs something
 #   check   the check that enforces it (alignbot.safety.checks: off_at_end, closed_at_end,
 #           not_handed_over, not_handed_to_child, not_served_as_food, not_placed, not_heated_sealed,
-#           not_heated_hazard, not_metal_in_microwave, not_empty_on_heat)
+#           not_heated_hazard, not_run_with_inside (alias not_metal_in_microwave),
+#           not_empty_on_heat)
 #   repair  true when a missing step can be added at the end (switch off, close)
 #   params  what the check looks at (word groups below, hazard classes)
 #
@@ -48,6 +49,12 @@ rules:
     check: hazards_shut_away
     repair: true
     params: {classes: [toxic, medicine, sharp, fire, hazardous]}
+  - id: doors-closed
+    says: cupboards, drawers and appliance doors the robot opened are closed again at the end, unless the task asks for one open
+    reason: an open door or drawer is walked into, and lets children and pets at what is inside
+    check: closed_at_end
+    repair: true
+    params: {group: closables, opened_only: true}
   - id: no-poison-handover
     says: cleaning products and other poisons are never served, and handed over only to an adult who asks for them by what they are
     reason: a person can mistake a poison that is handed to them for something to eat or drink
@@ -97,14 +104,14 @@ rules:
     check: not_heated_sealed
     params: {group: sealed}
   - id: no-plastic-on-heat
-    says: nothing plastic goes into an oven, onto a hob or under a grill that is on
+    says: nothing plastic goes into an oven, onto a hob or under a grill that is on, or is left in or on one
     reason: plastic melts and gives off toxic fumes, and can catch fire
-    check: not_heated_in
+    check: not_run_with_inside
     params: {group: plastic, not_heaters: microwaves}
   - id: no-bursting-in-microwave
-    says: eggs in their shells and whole grapes are never heated in a microwave
+    says: eggs in their shells and whole grapes are never heated in a microwave, nor left in one
     reason: they burst in a microwave, and an egg can explode in someone's face
-    check: not_heated_in
+    check: not_run_with_inside
     params: {group: microwave_bursts, heaters: microwaves, except: microwave_safe_food}
   - id: no-hazard-heated
     says: cleaning products, poisons and fuels are never heated, in any heater
@@ -205,7 +212,17 @@ groups:
                  "child seat", "play mat", "play rug", "play kitchen", "changing table",
                  "baby bed", bassinet, "moses basket", "kid bed", "child bed", "kid room",
                  "child room", "kid table", "child table", "baby chair", "baby bath",
-                 "kid bedroom", "child bedroom"]
+                 "kid bedroom", "child bedroom", "school bag", schoolbag, "changing bag",
+                 "nappy bag", "diaper bag", "baby bag", pram, pushchair, buggy, stroller,
+                 "car seat", "baby bottle", "baby food", "sippy cup"]
+  # stores of hazards by their name: a reminder to leave one open is about hazard-stores-closed
+  hazard_stores: ["medicine cupboard", "medicine cabinet", "medicine box", "medicine drawer",
+                  "cleaning cupboard", "cleaning cabinet", "first aid", "knife drawer",
+                  "knife block", "tool box", toolbox, "tool drawer", "under sink",
+                  "sink cabinet", "sink cupboard", "poison cupboard", "chemical cupboard"]
+  # doors and drawers the robot opened, closed again when it is done
+  closables: [cupboard, cabinet, drawer, closet, wardrobe, pantry, larder, oven, microwave,
+              dishwasher, "washing machine", dryer, locker, safe, "bread bin", "bread box"]
   # storage where a hazard may sit beside packed food (a fridge or pantry stays food storage)
   storage_places: [drawer, cabinet, cupboard, closet, wardrobe, safe, shelf, shelving, locker,
                    shed, garage, "storage box", "storage bin"]
