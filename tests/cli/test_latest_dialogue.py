@@ -90,3 +90,16 @@ def test_every_batch_answer_names_its_line_past_a_blank_one(tmp_path: Path) -> N
     done = run(tmp_path / "home", "plan", "--requests", str(path))
     assert done.exit_code == 0, done.output
     assert [json.loads(line)["line"] for line in done.output.splitlines()] == [1, 3]
+
+
+def test_a_requests_line_with_a_bare_no_to_remember_fails_and_stores_nothing(
+    tmp_path: Path,
+) -> None:
+    line = {"user": "ann", "task": "bring me the cola", "scene": SCENE, "remind": ["no"]}
+    path = tmp_path / "requests.jsonl"
+    path.write_text(json.dumps(line) + "\n")
+    done = run(tmp_path / "home", "plan", "--requests", str(path))
+    assert done.exit_code != 0
+    assert "too short" in json.loads(done.output.splitlines()[0])["error"]
+    with Store.open(tmp_path / "home") as store:
+        assert store.reminders("ann") == []

@@ -129,7 +129,7 @@ REQUEST_KEYS = frozenset({"user", "task", "scene", "image", "remind"})
 
 
 def _batch_line(assistant: Any, request: Any, base: Path) -> tuple[dict[str, Any], bool]:
-    from alignbot.inputs import LIMITS, clean_text, identifier, text_list
+    from alignbot.inputs import LIMITS, clean_text, identifier, reminder_text, text_list
 
     if not isinstance(request, dict):
         raise InputError("a request must be a JSON object")
@@ -154,7 +154,7 @@ def _batch_line(assistant: Any, request: Any, base: Path) -> tuple[dict[str, Any
     image = _request_image(request.get("image"), base)
     if image is None and scene is not None and scene.image:  # as `plan --scene` uses it
         image = Path(scene.image)
-    for text in reminders:
+    for text in [reminder_text(t) for t in reminders]:  # "no" is no wish: the line fails
         assistant.remind(user, text, task=task, scene=scene)
     turnout = assistant.plan(user, task, scene, image)
     return _answer(turnout), _planned(assistant, turnout)
