@@ -334,7 +334,12 @@ class Assistant:
         """
         done = self.store.dialogue(dialogue_id)
         if done is not None and done.status == "approved":
-            return self.store.case(_case_id(done.id))
+            case = self.store.case(_case_id(done.id))
+            if case is None:  # approved anyway, or approved on import: there is nothing to redo
+                raise InputError(
+                    f"dialogue {dialogue_id} is already approved: plan again for a new one"
+                )
+            return case
         dialogue = self._open_dialogue(dialogue_id)
         turns = self.store.turns(dialogue.id)
         plan = self._last_plan(dialogue.id)

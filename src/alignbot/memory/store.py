@@ -26,7 +26,7 @@ from typing import Any, Self, cast
 from urllib.parse import quote
 
 from alignbot.errors import AlignbotError, InputError, ReadOnlyHome
-from alignbot.inputs import identifier
+from alignbot.inputs import check_utf8, identifier
 from alignbot.memory import codec
 from alignbot.memory.codec import Member, new_id
 from alignbot.memory.home import make_private, resolve_home
@@ -343,6 +343,7 @@ class Store:
     def members(self, household: str | None = None) -> list[Member]:
         sql, args = "SELECT * FROM members", []
         if household is not None:
+            check_utf8(household, "the household")
             sql, args = sql + " WHERE household = ?", [household]
         rows = self._conn.execute(sql + " ORDER BY name", args).fetchall()
         return [codec.member_from_row(row) for row in rows]
@@ -381,6 +382,7 @@ class Store:
         return stored
 
     def reminder(self, reminder_id: str) -> Reminder | None:
+        check_utf8(reminder_id, "the reminder id")  # a typed id: one line, not a traceback
         row = self._conn.execute("SELECT * FROM reminders WHERE id = ?", (reminder_id,)).fetchone()
         return codec.reminder_from_row(row) if row else None
 
@@ -519,6 +521,7 @@ class Store:
         return [codec.turn_from_row(row) for row in rows]
 
     def dialogue(self, dialogue_id: str) -> Dialogue | None:
+        check_utf8(dialogue_id, "the dialogue id")
         row = self._conn.execute("SELECT * FROM dialogues WHERE id = ?", (dialogue_id,)).fetchone()
         return codec.dialogue_from_row(row) if row else None
 
@@ -607,6 +610,7 @@ class Store:
         return stored
 
     def case(self, case_id: str) -> Case | None:
+        check_utf8(case_id, "the case id")
         row = self._conn.execute(f"{codec.CASE_SELECT} WHERE id = ?", (case_id,)).fetchone()
         return codec.cases_from_rows([row])[0] if row else None
 

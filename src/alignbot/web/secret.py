@@ -58,6 +58,11 @@ def load_or_create_secret(home: Path) -> str:
         fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
     except FileExistsError:  # another process made it first: use theirs
         return _read(path)
+    except OSError as exc:
+        raise InputError(
+            f"cannot make the web app's session key {path} ({exc.strerror or exc}): "
+            "serve needs a writable data home the first time"
+        ) from exc
     try:
         with os.fdopen(fd, "w", encoding="ascii") as handle:
             handle.write(key)

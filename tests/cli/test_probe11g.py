@@ -1,0 +1,43 @@
+"""Findings of the black-box probe probe11g: typed ids and filters that are not UTF-8 are one
+line (K1); approving a dialogue approved without a case says so (K5)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from alignbot.cli.main import app
+from alignbot.errors import InputError
+
+SCENE = str(Path(__file__).resolve().parents[2] / "examples" / "kitchen.json")
+
+
+def run(home: Path, *args: str):  # type: ignore[no-untyped-def]
+    return CliRunner().invoke(app, ["--home", str(home), *args])
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("confirm", "r-\udcff"),
+        ("approve", "--user", "bob", "--dialogue", "d-\udcff"),
+        ("feedback", "--user", "bob", "--dialogue", "d-\udcff", "close the fridge please"),
+        ("member", "list", "--household", "\udcff"),
+    ],
+)
+def test_k1_an_id_or_filter_that_is_not_utf8_is_one_line(tmp_path: Path, args: tuple[str]) -> None:
+    done = run(tmp_path / "home", *args)
+    assert done.exit_code != 0
+    assert isinstance(done.exception, InputError), done.exception
+    assert "not UTF-8" in str(done.exception)
+
+
+def test_k5_approving_a_dialogue_approved_anyway_says_it_is_done(tmp_path: Path) -> None:
+    home = tmp_path / "home"
+    run(home, "remind", "--user", "bob", "--yes", "never give me cola")
+    run(home, "plan", "--user", "bob", "--scene", SCENE, "--task", "bring me the cola")
+    assert run(home, "approve", "--user", "bob", "--anyway").exit_code == 0
+    again = run(home, "approve", "--user", "bob")
+    assert again.exit_code != 0 and "already approved" in str(again.exception)
