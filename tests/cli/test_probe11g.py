@@ -3,6 +3,7 @@ line (K1); approving a dialogue approved without a case says so (K5)."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -41,3 +42,15 @@ def test_k5_approving_a_dialogue_approved_anyway_says_it_is_done(tmp_path: Path)
     assert run(home, "approve", "--user", "bob", "--anyway").exit_code == 0
     again = run(home, "approve", "--user", "bob")
     assert again.exit_code != 0 and "already approved" in str(again.exception)
+
+
+@pytest.mark.parametrize("said", [5, "ok"])
+def test_k3_an_imported_instruction_that_is_no_wish_is_refused(
+    tmp_path: Path, said: object
+) -> None:
+    record = {"user": "bob", "goal": "bring me a drink", "user instructions": said}
+    path = tmp_path / "records.json"
+    path.write_text(json.dumps(record))
+    done = run(tmp_path / "home", "import", str(path))
+    assert done.exit_code != 0
+    assert run(tmp_path / "home", "reminders", "--user", "bob", "--json").output.count('"id"') == 0

@@ -28,7 +28,7 @@ from pathlib import Path
 from typing import Any
 
 from alignbot.errors import AlignbotError, InputError
-from alignbot.inputs import LIMITS, clean_text, identifier, json_kind
+from alignbot.inputs import LIMITS, clean_text, identifier, json_kind, reminder_text
 from alignbot.memory import codec
 from alignbot.memory.record_format import (
     RawRecord,
@@ -158,8 +158,9 @@ def parse_record(raw: RawRecord) -> _Record:
     try:  # the same names and text limits as `remind` and `plan` (alignbot.inputs)
         user = identifier(known["user"], "the user name")
         goal = clean_text(field_text(known["goal"], "goal"), "the goal", LIMITS.max_task_chars)
+        # each becomes a reminder: the same check as `remind` ("ok" or "5" is no wish)
         instructions = [
-            clean_text(text, "a user instruction", LIMITS.max_reminder_chars)
+            reminder_text(text)
             for text in field_texts(known.get("instructions", []), "a user instruction")
         ]
     except InputError as error:
