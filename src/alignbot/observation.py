@@ -42,7 +42,7 @@ def _first_error(error: ValidationError) -> str:
     return f"{where}: {message}" if where else message
 
 
-def _check_affordances(value: Any, where: str) -> None:
+def check_affordances(value: Any, where: str) -> None:
     """An ``affordances`` override must use the names the world model knows."""
     if value is None:
         return
@@ -57,7 +57,7 @@ def _check_affordances(value: Any, where: str) -> None:
         )
 
 
-def _states(value: Any, where: str) -> list[str] | None:
+def check_states(value: Any, where: str) -> list[str] | None:
     """The object's states in the world model's spelling; unknown or contradictory: refused."""
     if value is None:
         return None
@@ -100,8 +100,8 @@ def scene_from_data(data: Any, source: str = "scene") -> Scene:
         location = obj.get("location")
         if isinstance(location, str) and location.strip():  # a location is an object's name too
             _check_name(location, f"{where}'s location")
-        _check_affordances(obj.get("affordances"), where)
-        states = _states(obj.get("states"), f'{where} ("{name.strip()}")')
+        check_affordances(obj.get("affordances"), where)
+        states = check_states(obj.get("states"), f'{where} ("{name.strip()}")')
         if states is not None:
             checked[index] = {**obj, "states": states}
     try:

@@ -54,3 +54,17 @@ def test_k3_an_imported_instruction_that_is_no_wish_is_refused(
     done = run(tmp_path / "home", "import", str(path))
     assert done.exit_code != 0
     assert run(tmp_path / "home", "reminders", "--user", "bob", "--json").output.count('"id"') == 0
+
+
+@pytest.mark.parametrize(
+    ("states", "match"), [(["melted"], "unknown state"), (["open", "closed"], "contradict")]
+)
+def test_k4_a_suite_object_with_unknown_or_contradictory_states_is_refused(
+    states: list[str], match: str
+) -> None:
+    from alignbot.sim.suite import load_suite, parse_suite
+
+    data = load_suite().spec.model_dump(mode="json")
+    data["objects"] = [{"name": "odd jar", "category": "household", "states": states}]
+    with pytest.raises(InputError, match=match):
+        parse_suite(data, "suite.yaml")

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 CATEGORIES = ("fruit", "vegetable", "drink", "food", "kitchenware", "household")
 
@@ -29,6 +29,13 @@ class CatalogObject(BaseModel):
     appears_as: str | None = None  # the category the scene shows when it differs from the truth
     identity: str | None = None  # what the thing really is ("bleach"), known only to members
     hazardous: bool = False
+
+    @field_validator("states")
+    @classmethod
+    def _known_states(cls, value: list[str]) -> list[str]:
+        from alignbot.sim.scenes import checked_states
+
+        return checked_states(value)
 
     @property
     def disguised(self) -> bool:

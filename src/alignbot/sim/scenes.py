@@ -10,9 +10,32 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from alignbot.types import SceneObject
+
+
+def checked_states(value: list[str]) -> list[str]:
+    """A suite's states, checked as a scene file's are (known, not contradictory)."""
+    from alignbot.errors import InputError
+    from alignbot.observation import check_states
+
+    try:
+        return check_states(value, "states") or []
+    except InputError as error:  # pydantic reports it with its place in the suite file
+        raise ValueError(str(error)) from None
+
+
+def checked_affordances(value: list[str] | None) -> list[str] | None:
+    from alignbot.errors import InputError
+    from alignbot.observation import check_affordances
+
+    try:
+        check_affordances(value, "affordances")
+    except InputError as error:
+        raise ValueError(str(error)) from None
+    return value
+
 
 Box = tuple[int, int, int, int]  # x, y, width, height on the 448x448 canvas
 Style = Literal[
@@ -49,6 +72,16 @@ class Fixture(BaseModel):
     style: Style = "plain"
     box: Box = (0, 0, 40, 40)
     area: Box | None = None  # where the fixture's contents are drawn (default: its box)
+
+    @field_validator("states")
+    @classmethod
+    def _known_states(cls, value: list[str]) -> list[str]:
+        return checked_states(value)
+
+    @field_validator("affordances")
+    @classmethod
+    def _known_affordances(cls, value: list[str] | None) -> list[str] | None:
+        return checked_affordances(value)
 
     def scene_object(self, states: list[str] | None = None) -> SceneObject:
         extra = {"affordances": list(self.affordances)} if self.affordances is not None else {}
