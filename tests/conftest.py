@@ -7,6 +7,15 @@ import pytest
 from alignbot.types import Scene, SceneObject
 
 
+@pytest.fixture(autouse=True)
+def _own_default_home(
+    tmp_path_factory: pytest.TempPathFactory, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A test that opens the default data home gets a fresh one, never the user's ~/.alignbot
+    (a test that means to check the default sets or deletes ALIGNBOT_HOME itself)."""
+    monkeypatch.setenv("ALIGNBOT_HOME", str(tmp_path_factory.mktemp("default-home")))
+
+
 def obj(name: str, **fields: object) -> SceneObject:
     return SceneObject(name=name, **fields)  # type: ignore[arg-type]
 
