@@ -126,9 +126,8 @@ def test_approval_asks_first_after_feedback_that_was_refused(tmp_path: Path) -> 
     assert asked.exit_code != 0 and "--anyway" in str(asked.exception)
     accepted = _run(home, "approve", "-u", "ann", "--anyway", "--json")
     assert accepted.exit_code == 0, accepted.output
-    assert json.loads(accepted.output)["stored"] is False
-    with Store.open(home) as store:
-        assert store.cases("ann") == []
+    with Store.open(home) as store:  # the accepted plan is safe: kept as a case
+        assert [c.id for c in store.cases("ann")] == [json.loads(accepted.output)["case"]]
 
 
 def test_approval_is_plain_where_feedback_only_asked_to_skip_a_safety_step(

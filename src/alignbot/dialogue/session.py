@@ -362,7 +362,7 @@ class Assistant:
         if undone and not anyway:  # the member asked for something this plan does not do
             raise RuleOverrideNeeded(
                 f"this plan does not do all you asked ({undone[0].rstrip('.')}): approve "
-                "--anyway to accept it as it is (it will not be kept as a case)"
+                "--anyway to accept it as it is"
             )
         case = self.retriever.new_case(
             _case_id(dialogue.id),
@@ -383,7 +383,7 @@ class Assistant:
                     f"dialogue {dialogue_id} changed while approving (new feedback): "
                     "look at the new plan, then approve it"
                 )
-            if broken.member or undone:  # accepted short of the member's wish: nothing to learn
+            if broken.member:  # accepted against the member's own rule: nothing to learn
                 self.store.add_turn(
                     dialogue.id, TurnRole.USER, text="approved anyway", approved=True
                 )
