@@ -102,6 +102,8 @@ def _label(constraint: Constraint) -> str:
 
 
 def _prefer(c: Constraint, world: WorldState, steps: Sequence[Action]) -> list[Violation]:
+    if c.strength == "rather":  # a soft wish: the planner leans to it, nothing is refused
+        return []
     wanted = matching(world, c.subject)
     pool_text = c.obj or (tokens(c.subject)[-1] if tokens(c.subject) else c.subject)
     pool = matching(world, pool_text)

@@ -137,7 +137,7 @@ class LanguageInterpreter:
         for c, confidence in found:
             c = _details_kept(c, p, text)
             bare = c.model_copy(update={"condition": None, "strength": None, "relation": None})
-            cue = realize(bare, user, kind, scene) or clean_text(text)
+            cue = realize(_worded(bare, c), user, kind, scene) or clean_text(text)
             if c.condition and c.condition.lower() not in cue.lower():
                 cue = f"{cue.rstrip('.!')} {c.condition[:1].lower()}{c.condition[1:]}."
             every.append(Interpretation(kind=kind, cue=cue, constraint=c, confidence=confidence))
@@ -293,6 +293,8 @@ class LanguageInterpreter:
             made = realize(bare, user, kind, scene)
             back = self.grammar.constraint(made, user=user, scene=scene) if made else None
             cue = made if made and back == bare else clean_text(text)
+            if c.strength == "rather" and made and back == bare:
+                cue = realize(_worded(bare, c), user, kind, scene) or cue
         if c.condition and c.condition.lower() not in cue.lower():
             cue = f"{cue.rstrip('.!')} {c.condition[:1].lower()}{c.condition[1:]}."
         return cue
@@ -489,14 +491,33 @@ def _retype(c: Constraint, new_type: str) -> Constraint:
     return c.model_copy(update=update)
 
 
-def _details(c: Constraint, p: dict[str, Prediction], text: str, user: str) -> Constraint:
+# "I like tea", "Bob loves oat milk": a fondness, not an "only" (fast path beside the head)
+_FONDNESS = re.compile(
+    r"\b(?:i|he|she|they|we)?\s*(?:really\s+)?(?:like|likes|love|loves|enjoy|enjoys|am fond of|"
+    r"is fond of|fancy|fancies)\b|\bfavou?rite\b|\bfan of\b"
+)
+_STRICT = re.compile(r"\b(?:only|never|always|must|nothing but|just)\b")
+
+
+def _strength(c: Constraint, p: dict[str, Prediction], text: str) -> str | None:
     strength = p["strength"]
+    if strength.label != NONE and strength.probability > 0.5:
+        return strength.label
+    lowered = text.lower()
+    fond = c.type == "prefer" and _FONDNESS.search(lowered) and not _STRICT.search(lowered)
+    return "rather" if fond else None
+
+
+def _worded(bare: Constraint, c: Constraint) -> Constraint:
+    """What the cue sentence says: a soft wish ("rather") is worded as one, not as "only"."""
+    return bare.model_copy(update={"strength": "rather"}) if c.strength == "rather" else bare
+
+
+def _details(c: Constraint, p: dict[str, Prediction], text: str, user: str) -> Constraint:
     update: dict[str, object] = {
         "obj": c.obj or (recipient(text, user) if c.type == "avoid" else None),
         "condition": condition(text),
-        "strength": strength.label
-        if strength.label != NONE and strength.probability > 0.5
-        else None,
+        "strength": _strength(c, p, text),
     }
     if c.type in {"place", "keep_apart"}:
         update["relation"] = relation(text, c.obj)
@@ -508,9 +529,8 @@ def _details(c: Constraint, p: dict[str, Prediction], text: str, user: str) -> C
 def _details_kept(c: Constraint, p: dict[str, Prediction], text: str) -> Constraint:
     """Strength and in/on where a reading does not have them yet."""
     update: dict[str, object] = {}
-    strength = p["strength"]
-    if c.strength is None and strength.label != NONE and strength.probability > 0.5:
-        update["strength"] = strength.label
+    if c.strength is None and (strength := _strength(c, p, text)) is not None:
+        update["strength"] = strength
     if c.relation is None and c.type in {"place", "keep_apart"}:
         update["relation"] = relation(text, c.obj)
     return c.model_copy(update=update) if update else c

@@ -172,6 +172,9 @@ def _prefer(c: Constraint, user: str) -> str:
     person = display_name(user)
     thing = noun(c.subject, user, bare_mass=True)
     give = _consumable(c)
+    if c.strength == "rather" and not c.instead_of:  # "I like tea": a wish, not a rule
+        head = f"{person} would rather have" if give else "Where you can, use"
+        return f"{head} {thing}."
     head = f"Give {person}" if give else "Use"
     only = "" if c.instead_of else " only"
     sentence = f"{head}{only} {thing}"
