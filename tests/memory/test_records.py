@@ -156,8 +156,8 @@ def test_missing_or_invalid_local_image_is_kept_as_text(store: Store, tmp_path: 
     (tmp_path / "bad.png").write_bytes(b"not an image")
     record = tmp_path / "r.json"
     record.write_text(
-        '[{"user": "bob", "goal": "a", "image": "bad.png", "reminder": "x"},'
-        ' {"user": "bob", "goal": "b", "image_path": "gone.png", "reminder": "y"}]'
+        '[{"user": "bob", "goal": "a", "image": "bad.png", "reminder": "close the fridge"},'
+        ' {"user": "bob", "goal": "b", "image_path": "gone.png", "reminder": "no nuts for me"}]'
     )
     report = import_records(store, record)
     assert report.imported == 2 and len(report.warnings) == 2
