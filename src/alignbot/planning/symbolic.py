@@ -13,7 +13,8 @@ from __future__ import annotations
 
 import logging
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from contextvars import ContextVar
 from typing import ClassVar
 
@@ -284,7 +285,8 @@ class SymbolicPlanner:
                 )
                 result.error = f"cannot plan this: {reason}"
                 return result
-            return self._finish(result, world, [facts], None, constraints, layer)
+            with self._deadline():
+                return self._search(result, world, [facts], None, constraints, layer)
         used = _case_objects(request.cases)
         options = sorted(
             bindings(world, goal), key=lambda b: _binding_cost(b, world, constraints, used)
@@ -292,20 +294,15 @@ class SymbolicPlanner:
         groundings = [ground(world, goal, b) for b in options[:_MAX_BINDINGS]] or [
             ground(world, goal, {})
         ]
-        return self._finish(result, world, groundings, goal, constraints, layer)
+        with self._deadline():
+            return self._search(result, world, groundings, goal, constraints, layer)
 
-    def _finish(
-        self,
-        result: PlanResult,
-        world: WorldState,
-        groundings: list[list[Fact]],
-        goal: Goal | None,
-        constraints: Sequence[Constraint],
-        layer: SafetyLayer,
-    ) -> PlanResult:
+    @contextmanager
+    def _deadline(self) -> Iterator[None]:
+        """The plan's search time starts here: every search of this plan shares it."""
         token = _DEADLINE.set(time.monotonic() + self.timeout_ms / 1000)
         try:
-            return self._search(result, world, groundings, goal, constraints, layer)
+            yield
         finally:
             _DEADLINE.reset(token)
 
