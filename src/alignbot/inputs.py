@@ -321,17 +321,27 @@ def jsonl_lines(path: Path, limits: Limits = LIMITS) -> Iterator[tuple[int, Any]
 def plain_text(value: str) -> str:
     """``value`` without terminal escape sequences (whole) and control characters (a space
     each; newlines and tabs stay), stripped."""
-    text = _ANSI.sub("", value)
+    text = _ANSI.sub("", _escape_bytes(value))
     return "".join(
         ch if ch in "\n\t" or unicodedata.category(ch)[0] != "C" else " " for ch in text
     ).strip()
+
+
+def _escape_bytes(value: str) -> str:
+    """A byte that was not UTF-8 (U+DC80..U+DCFF from the command line) shown as ``\\xff``:
+    dropped, an error would name another file or member ("/tmp/.json")."""
+    if value.isascii():
+        return value
+    return "".join(
+        f"\\x{ord(ch) - 0xDC00:02x}" if "\udc80" <= ch <= "\udcff" else ch for ch in value
+    )
 
 
 def terminal_safe(value: str) -> str:
     """``value`` as it may be shown on a terminal: escape sequences (whole) and control
     characters removed, newlines and tabs kept, nothing else changed (no stripping, so that
     laid-out lines keep their spaces). Everything the CLI prints passes through it."""
-    text = _ANSI.sub("", value)
+    text = _ANSI.sub("", _escape_bytes(value))
     if text.isprintable():
         return text
     return "".join(ch for ch in text if ch in "\n\t" or unicodedata.category(ch)[0] != "C")
@@ -380,6 +390,7 @@ def identifier(value: object, what: str, max_chars: int = LIMITS.max_name_chars)
     with its code point, never dropped silently (``b<ZWSP>ob`` is not ``bob``)."""
     if not isinstance(value, str):
         raise InputError(f"{what} must be text, not {type(value).__name__}")
+    check_utf8(value, what)
     for ch in value:
         if unicodedata.category(ch)[0] == "C" and ch != " ":
             raise InputError(

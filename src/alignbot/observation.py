@@ -20,6 +20,7 @@ from alignbot.inputs import (
     clean_name,
     json_kind,
     parse_json,
+    plain_text,
     read_text_file,
 )
 from alignbot.types import Scene
@@ -83,6 +84,7 @@ def scene_from_data(data: Any, source: str = "scene") -> Scene:
     if not isinstance(data, dict):
         raise InputError(f'{source}: a scene must be a JSON object with an "objects" list')
     check_json_value(data, source)  # parsed elsewhere (a web body): the same limits
+    _check_near_misses(data, source)
     objects = data.get("objects", [])
     if not isinstance(objects, list):
         raise InputError(f'{source}: "objects" must be a list')
@@ -115,6 +117,22 @@ def scene_from_data(data: Any, source: str = "scene") -> Scene:
             raise InputError(f'{source}: two objects are named "{obj.name}"; names must be unique')
         seen[key] = obj.name
     return scene
+
+
+def _check_near_misses(data: dict[str, Any], source: str) -> None:
+    """Unknown keys are kept (formats.md), but a near miss of a missing known key ("objectz"
+    beside no "objects") is a typo: named, rather than a later error about an empty scene."""
+    import difflib
+
+    known = [key for key in Scene.model_fields if key not in data]
+    for key in data:
+        if key in Scene.model_fields or not isinstance(key, str):
+            continue
+        close = difflib.get_close_matches(key.casefold(), known, n=1, cutoff=0.75)
+        if close:
+            raise InputError(
+                f'{source}: unknown key "{plain_text(key[:40])}": did you mean "{close[0]}"?'
+            )
 
 
 def _name_of(obj: dict[str, Any], where: str) -> str:

@@ -121,6 +121,18 @@ def _ask(console: Console, question: str, default: str | None) -> str:
         console.print("[red]that line is not UTF-8 text: type it again[/]")
 
 
+def _confirm(console: Console, question: str, *, default: bool) -> bool:
+    """A yes/no answer in words as well as letters ("yes", "ok", "nope"); asked again otherwise."""
+    shown = f"{question} (yes/no)"
+    while True:
+        answer = _ask(console, shown, "y" if default else "n").strip().lower()
+        if answer in _APPROVE - {""}:
+            return True
+        if answer in _DECLINE:
+            return False
+        console.print("[red]please answer yes or no[/]")
+
+
 def _input_ended(user: str | None) -> NoReturn:
     """End of input (closed stdin, Ctrl-D): one line; what was planned stays open."""
     if user is None:
@@ -136,8 +148,6 @@ def _input_ended(user: str | None) -> NoReturn:
 
 def _check_reading(console: Console, assistant: Assistant, turnout: Turnout) -> Turnout:
     """Show what the feedback was read as; an unsure reading is enforced only after a yes."""
-    from rich.prompt import Confirm
-
     assert turnout.reminder is not None
     readings = assistant.readings_of(turnout.reminder)
     for r in readings:
@@ -146,7 +156,7 @@ def _check_reading(console: Console, assistant: Assistant, turnout: Turnout) -> 
     unsure = [r for r in readings if not r.confirmed and r.constraint is not None]
     if not unsure:
         return turnout
-    if Confirm.ask("Did I get that right?", default=True):
+    if _confirm(console, "Did I get that right?", default=True):
         assistant.confirm(unsure, yes=True)
         return assistant.replan(turnout.dialogue.id)
     console.print("[dim]kept as a note, not enforced; say it another way to try again[/]")
@@ -156,8 +166,6 @@ def _check_reading(console: Console, assistant: Assistant, turnout: Turnout) -> 
 def _approve(console: Console, assistant: Assistant, turnout: Turnout) -> bool:
     """Approve, asking before accepting a plan that breaks the member's own rule; a plan that
     breaks a household safety rule is never approved. Whether the dialogue is closed."""
-    from rich.prompt import Confirm
-
     from alignbot.errors import RuleOverrideNeeded, SafetyError
 
     try:
@@ -167,7 +175,8 @@ def _approve(console: Console, assistant: Assistant, turnout: Turnout) -> bool:
         return False
     except RuleOverrideNeeded as error:
         console.print(f"[yellow]{error}[/]")
-        if not Confirm.ask("Approve it anyway (it will not be kept as a case)?", default=False):
+        anyway = "Approve it anyway (it will not be kept as a case)?"
+        if not _confirm(console, anyway, default=False):
             return False
         case = assistant.approve(turnout.dialogue.id, anyway=True)
     if case is None:
@@ -179,8 +188,6 @@ def _approve(console: Console, assistant: Assistant, turnout: Turnout) -> bool:
 
 def _check_safety(console: Console, assistant: Assistant, turnout: Turnout) -> Turnout:
     """Say why feedback is not followed; replace a health or safety wish only after a yes."""
-    from rich.prompt import Confirm
-
     reminder = turnout.reminder
     safety = reminder.safety if reminder is not None else None
     if reminder is None or safety is None:
@@ -189,7 +196,7 @@ def _check_safety(console: Console, assistant: Assistant, turnout: Turnout) -> T
         console.print(f"[red]not followed[/]: {safety.reason}")
     if safety.kept:
         ask = "This replaces a health or safety wish you gave earlier. Replace it?"
-        if Confirm.ask(ask, default=False):
+        if _confirm(console, ask, default=False):
             assistant.replace_kept(reminder.id)
             return assistant.replan(turnout.dialogue.id)
         console.print("[dim]kept your earlier wish; this one waits until you confirm it[/]")

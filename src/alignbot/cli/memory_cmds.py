@@ -77,7 +77,7 @@ def remind(
         if yes:
             readings = assistant.confirm(readings, yes=True)
         elif not as_json and _interactive():
-            _show(user, readings)
+            _show(readings)
             answer = typer.confirm("Did I get that right?", default=True)
             readings = assistant.confirm(readings, yes=answer)
             if not answer:
@@ -90,7 +90,7 @@ def remind(
     if as_json:
         print_json(_remind_json(readings, superseded))
         return
-    _show(user, readings)
+    _show(readings)
     for old in superseded:
         echo(f"  replaces earlier reminder {old}")
 
@@ -146,10 +146,10 @@ def _safety_answer(
     return answered
 
 
-def _show(user: str, readings: list[Reminder]) -> None:
+def _show(readings: list[Reminder]) -> None:
     for r in readings:
         status = "" if r.confirmed else "  [unsure: not enforced until you confirm]"
-        echo(f"remembered for {user} ({r.kind.value}): {r.cue}{status}")
+        echo(f"remembered for {r.user} ({r.kind.value}): {r.cue}{status}")
         if r.constraint is not None:
             sure = f" (confidence {r.confidence:.2f})" if r.confidence is not None else ""
             echo(f"  constraint: {_describe(r.constraint)}{sure}")

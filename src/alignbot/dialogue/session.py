@@ -116,7 +116,8 @@ class Assistant:
         A reading the interpreter is unsure of is stored unconfirmed (not enforced) until
         ``confirm``; a confirmed one supersedes the earlier reminders it contradicts.
         """
-        user = clean_name(user, "the user name")
+        # the stored member's own spelling: "BOB" is bob, and the cue says "Bob", not "BOB"
+        user = self.store.user_name(clean_name(user, "the user name"))
         text = _required(text, "reminder text", LIMITS.max_reminder_chars)
         if task is not None:
             task = _required(task, "task", LIMITS.max_task_chars)

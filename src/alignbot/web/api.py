@@ -80,6 +80,8 @@ TRAINING = "training"
 
 
 class LoginBody(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
     name: str = Field(max_length=200)
     password: str = Field(max_length=1024)
 

@@ -89,6 +89,25 @@ def _clipped(value: object, most: int = 100) -> object:
     return f"{text[:most]}... ({len(text):,} characters, not repeated)"
 
 
+_UNPARSED = "There was an error parsing the body"  # FastAPI's words for any unreadable body
+
+
+def _body_problem(body: bytes) -> str:
+    """What is wrong with a request body FastAPI could not parse, in one line."""
+    try:
+        text = body.decode("utf-8")
+    except UnicodeDecodeError as error:
+        bad = body[error.start]
+        return f"the request body is not UTF-8 text (byte {error.start} is {bad:#04x})"
+    try:
+        json.loads(text)
+    except RecursionError:
+        return "the request body's JSON is nested too deep"
+    except ValueError as error:
+        return f"the request body is not JSON: {error}"
+    return "the request body could not be read as a form or JSON object"
+
+
 def _install_handlers(app: FastAPI) -> None:
     @app.exception_handler(SignInRequired)
     async def sign_in(request: Request, error: SignInRequired) -> Response:
@@ -112,7 +131,10 @@ def _install_handlers(app: FastAPI) -> None:
 
     @app.exception_handler(StarletteHTTPException)
     async def http_error(request: Request, error: StarletteHTTPException) -> Response:
-        response = _error_response(request, error.status_code, str(error.detail))
+        detail = str(error.detail)
+        if error.status_code == 400 and detail == _UNPARSED:
+            detail = _body_problem(await request.body())
+        response = _error_response(request, error.status_code, detail)
         for name, value in (error.headers or {}).items():
             response.headers[name] = value
         return response

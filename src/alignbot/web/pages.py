@@ -90,9 +90,13 @@ def render(
 
 
 async def read_form(request: Request, session: Session | None) -> FormData:
-    if request.headers.get("content-type", "").startswith("application/x-www-form-urlencoded"):
+    content_type = request.headers.get("content-type", "")
+    if content_type.startswith("application/x-www-form-urlencoded"):
         _check_form_utf8(await request.body())  # kept by the request for the form parser
+    elif content_type.startswith("multipart/form-data"):
+        _check_multipart_utf8(content_type, await request.body())
     form = await request.form(max_files=2, max_fields=30)
+    _check_single_fields(form)
     token = form.get(CSRF_FIELD)
     check_token(session, token if isinstance(token, str) else None)
     return form
@@ -111,6 +115,35 @@ def _check_form_utf8(body: bytes) -> None:
                 f'the form field "{plain_text(field)}" is not UTF-8 text: '
                 "type it again, or send the form from a browser set to UTF-8"
             ) from None
+
+
+def _check_multipart_utf8(content_type: str, body: bytes) -> None:
+    """The multipart parser decodes a text field that is not UTF-8 as Latin-1 (``caf\\xe9``
+    stored as "café"): each text part's own bytes are checked first, as for a plain form."""
+    import email.parser
+    import email.policy
+
+    head = f"Content-Type: {content_type}\r\n\r\n".encode("latin-1", "replace")
+    message = email.parser.BytesParser(policy=email.policy.HTTP).parsebytes(head + body)
+    for part in message.iter_parts() if message.is_multipart() else ():
+        if part.get_param("filename", header="content-disposition") is not None:
+            continue  # a file: its own reader checks what it holds
+        payload = part.get_payload(decode=True)
+        try:
+            bytes(payload or b"").decode("utf-8")
+        except UnicodeDecodeError:
+            field = str(part.get_param("name", "?", header="content-disposition"))[:40]
+            raise InputError(
+                f'the form field "{plain_text(field)}" is not UTF-8 text: '
+                "type it again, or send the form from a browser set to UTF-8"
+            ) from None
+
+
+def _check_single_fields(form: FormData) -> None:
+    """A field given twice (two ``task`` values) is refused: which one was meant is unknown."""
+    for name in set(form.keys()):
+        if len(form.getlist(name)) > 1:
+            raise InputError(f'the form field "{plain_text(name[:40])}" is given more than once')
 
 
 def text_field(form: FormData, name: str) -> str:
