@@ -13,9 +13,18 @@ from alignbot.memory.store import Store
 from alignbot.types import Reminder
 
 
+def test_a_name_with_a_byte_that_is_not_utf8_is_refused_as_such(tmp_path: Path) -> None:
+    with Store.open(tmp_path) as store:
+        with pytest.raises(InputError, match="not UTF-8 text \\(the byte 0x80\\)"):
+            store.add_member("bo\udc80b", "hash")
+        with pytest.raises(InputError, match="not UTF-8"):
+            store.add_reminder(Reminder(id="", user="bo\udc80b", text="no cola"))
+        assert store.members() == []
+
+
 @pytest.mark.parametrize(
     "name",
-    ["b\u200bob", "\ufeffbob", "\u2066bob\u2069", "bo\udc80b", "bob\x1b[31mred", "bo\x00b"],
+    ["b\u200bob", "\ufeffbob", "\u2066bob\u2069", "bob\x1b[31mred", "bo\x00b"],
 )
 def test_names_with_control_or_format_characters_are_refused(tmp_path: Path, name: str) -> None:
     with Store.open(tmp_path) as store:
