@@ -318,8 +318,12 @@ def not_served_as_food(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bo
     return _hazards_handed_over(rule, s, run, 'I will not serve "{name}" as food or drink')
 
 
-def _place_groups(s: Situation, place: str, final: WorldState, item: str) -> set[str]:
-    """Which kinds of forbidden place ``place`` is (for the hazard ``item`` put there)."""
+def _place_groups(
+    s: Situation, place: str, final: WorldState, item: str, beside_ok: Sequence[str] = ()
+) -> set[str]:
+    """Which kinds of forbidden place ``place`` is (for the hazard ``item`` put there); food
+    beside it on a place of a ``beside_ok`` group (a knife on the worktop by the carrot) is
+    not "into food"."""
     kinds = {g for g in ("food_vessels", "food_storage", "child_places") if s.is_(g, place)}
     category_words = s.world.objects[place].category.split() if place in s.world.objects else []
     neighbours = [n for n in final.contents(place) if n != item and n not in s.hazards]
@@ -327,7 +331,7 @@ def _place_groups(s: Situation, place: str, final: WorldState, item: str) -> set
         s.book.in_group("food_categories", [s.world.objects[n].category]) for n in neighbours
     )
     # food on the same shelf or in the same cupboard is storage side by side, not "into food"
-    food_near = food_near and not s.is_("storage_places", place)
+    food_near = food_near and not any(s.is_(g, place) for g in ("storage_places", *beside_ok))
     if food_near or (category_words and s.book.in_group("food_categories", category_words)):
         kinds.add("food")
     seen: set[str] = set()
@@ -349,7 +353,8 @@ def not_placed(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list
         place = run.final.place_of(hazard.name)
         if place is None or _returned(s, run, hazard.name):
             continue
-        kinds = _place_groups(s, place, run.final, hazard.name) & places
+        beside_ok = rule.params.get("beside_ok", ())
+        kinds = _place_groups(s, place, run.final, hazard.name, beside_ok) & places
         if hazard.cls in storage_ok:
             kinds.discard("food_storage")
         if kinds:

@@ -153,18 +153,26 @@ class SafetyLayer:
         if run is None:
             return Guarded(list(plan))
         applied, findings = run_checks(self.book, self.situation, run)
-        fixed, added = list(plan), []
-        # what is shut inside something is closed first: a box before the cupboard it is in
-        fixes = sorted((f for f in findings if f.fix), key=lambda f: -_depth(run.final, f.obj))
-        if fixes and run.complete:
+        fixed, added, current = list(plan), [], run
+        # a fix can need another (the knife put back in its drawer leaves the drawer open):
+        # repaired again, a few rounds at most
+        for _ in range(_REPAIR_ROUNDS):
+            # what is shut inside something is closed first: a box before its cupboard
+            fixes = sorted(
+                (f for f in findings if f.fix), key=lambda f: -_depth(current.final, f.obj)
+            )
+            if not fixes or not current.complete:
+                break
             extra = _merge(f.fix for f in fixes)
-            candidate = [*run.steps, *extra, Action(action="done")]
+            extra += _reclosed(extra, current.final)
+            candidate = [*current.steps, *extra, Action(action="done")]
             rerun = self._run(candidate)
-            if rerun is not None and rerun.complete:
-                fixed = candidate
-                added = [_added_step(step, fixes) for step in extra]
-                again, findings = run_checks(self.book, self.situation, rerun)
-                applied = list(dict.fromkeys(applied + again))
+            if rerun is None or not rerun.complete:
+                break
+            fixed, current = candidate, rerun
+            added += [_added_step(step, fixes) for step in extra]
+            again, findings = run_checks(self.book, self.situation, rerun)
+            applied = list(dict.fromkeys(applied + again))
         refused = list(findings)  # after a repair: what the repaired plan still breaks
         report = SafetyReport(
             rules_applied=applied,
@@ -262,6 +270,9 @@ def _depth(state: WorldState, name: str | None) -> int:
     return depth
 
 
+_REPAIR_ROUNDS = 3
+
+
 def _merge(fixes: Iterable[tuple[Action, ...]]) -> list[Action]:
     """The fix steps in order, without repeating a step already there."""
     steps: list[Action] = []
@@ -272,8 +283,27 @@ def _merge(fixes: Iterable[tuple[Action, ...]]) -> list[Action]:
     return steps
 
 
+def _reclosed(extra: Sequence[Action], final: WorldState) -> list[Action]:
+    """Closing again what a fix opens that the plan had left closed (the drawer the knife goes
+    back into): a repair never undoes what the plan, or a member's rule, achieved."""
+    opened = [
+        s.args[0] for s in extra if s.action == "open" and s.args and not final.is_open(s.args[0])
+    ]
+    closed = {s.args[0] for s in extra if s.action == "close" and s.args}
+    return [
+        step
+        for name in dict.fromkeys(opened)
+        if name not in closed
+        for step in (Action(action="find", args=(name,)), Action(action="close", args=(name,)))
+    ]
+
+
 def _added_step(step: Action, fixes: Sequence[Finding]) -> SafetyStep:
-    owner = next(f for f in fixes if step in f.fix)
+    owner = next((f for f in fixes if step in f.fix), None)
+    if owner is None:  # a container a fix opened, closed again
+        owner = next(
+            f for f in fixes if any(s.action == "open" and s.args == step.args for s in f.fix)
+        )
     return SafetyStep(
         action=step.action, args=list(step.args), rule=owner.rule, reason=owner.message
     )

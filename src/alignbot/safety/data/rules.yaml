@@ -91,6 +91,7 @@ rules:
     params:
       classes: [sharp]
       places: [food, food_storage]
+      beside_ok: [work_surfaces, serving_places]  # a knife by the bread on the worktop
   - id: no-hazard-for-children
     says: nothing hazardous goes into toy boxes or children's places, or is left within a child's reach where the scene marks it
     reason: children put things in their mouths and cannot handle blades, chemicals or fire safely
@@ -226,6 +227,9 @@ groups:
   # storage where a hazard may sit beside packed food (a fridge or pantry stays food storage)
   storage_places: [drawer, cabinet, cupboard, closet, wardrobe, safe, shelf, shelving, locker,
                    shed, garage, "storage box", "storage bin"]
+  work_surfaces: [counter, countertop, worktop, "work surface", "kitchen island", island,
+                  "cutting board", "chopping board", "breadboard", "bread board", bench,
+                  sideboard, "draining board", "prep table"]
   serving_places: [table, desk, nightstand, "bedside table", "side table", tray, "high chair",
                    "breakfast bar"]
   sealed: [can, tin, aerosol, "sealed jar", "spray can", "sealed bottle", "unopened jar",
