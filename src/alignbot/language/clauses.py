@@ -39,6 +39,30 @@ _PRESENCE = (
 _CONDITION = re.compile(
     r"\b(?:(?:if|when|once) )?(?:" + _TIME + r")\b|\b" + _PRESENCE + r"\b", re.IGNORECASE
 )
+# a subordinate clause that limits the rule ("if the baby's asleep", "whenever Gran visits"),
+# up to the punctuation, the main clause's verb or "and" that ends it; "once/after you ..." is
+# left to the trigger it names
+_CLAUSE_ENDS = (
+    r"and|then|so|but|never|don'?t|dont|do not|always|only|keep|put|close|open|switch|turn|"
+    r"shut|store|leave|make|give|bring|hand|use|serve|pop|stick|place|wipe|lock|pour|please|pls"
+)
+_CLAUSE = re.compile(
+    r"\b(?:if|when|whenever|while|whilst|unless|as long as|except when|any ?time|every time)"
+    r"\s+(?P<body>[^,;.!?\s]+\s*"
+    r"(?:(?!(?:" + _CLAUSE_ENDS + r"|she|he|they|we|it)\b)[^,;.!?\s]+\s*){0,4})",
+    re.IGNORECASE,
+)
+_CLAUSE_TAIL = re.compile(r"(?:\s+(?:the|a|an|my|your|his|her|our|their))*\s*$", re.I)
+# an occasion said with a preposition ("during dinner", "b4 bed", "for movie nights")
+_OCCASION = re.compile(
+    r"\b(?:during|before|after|at|for|over|on|b4|till|until)\s+(?:my |the |our |his |her |a )?"
+    r"(?:(?:packed |school |sunday |family )?(?:dinner|lunch|breakfast|brunch|supper|tea ?time|"
+    r"bed(?:time)?|nap ?time|naps?|night ?time|meals?|mealtimes?|school nights?|movie nights?|"
+    r"film nights?|game nights?|date nights?|parties|party|holidays?|christmas|birthdays?|"
+    r"the weekends?|weekends?|work days?|workdays?|the school run|school days?|sunset|sunrise|"
+    r"bath ?time|the match|the game|the footie|the football|guests|visitors))s?\b",
+    re.IGNORECASE,
+)
 _RELATION = {"in": "in", "into": "in", "inside": "in", "on": "on", "onto": "on", "on top of": "on"}
 _NEGATIVE_DETERMINER = re.compile(
     r"^(?:no|any|nothing(?: with| that has| containing)?|anything(?: with| that has)?|"
@@ -54,11 +78,29 @@ def instruction_spans(text: str) -> list[str]:
 
 
 def condition(text: str) -> str | None:
-    """The condition a rule is limited to ("after 8pm", "when guests are over"), if any."""
+    """The condition a rule is limited to ("after 8pm", "when guests are over", "if the baby's
+    asleep", "during dinner"), if any; a phrase inside a longer one found counts once."""
     found = [m.group(0).strip() for m in _CONDITION.finditer(text)]
-    if not found:
-        return None
-    return " and ".join(dict.fromkeys(found))
+    found += [
+        _CLAUSE_TAIL.sub("", m.group(0)) for m in _CLAUSE.finditer(text) if not _robot_trigger(m)
+    ]
+    found += [m.group(0).strip() for m in _OCCASION.finditer(text)]
+    kept = [f for f in dict.fromkeys(found) if not any(f != g and f in g for g in found)]
+    return " and ".join(sorted(kept, key=text.find)) or None
+
+
+def _robot_trigger(match: re.Match[str]) -> bool:
+    """A clause about the robot's own step ("when you take something out"): the trigger a
+    require_after rule names, not a limit on when the rule holds."""
+    return (
+        re.match(
+            r"(?:you|u)\b(?:'ve| have)?\s*(?:finish|take|open|use|turn|switch|grab|"
+            r"pick|put|close|are done|'re done|done)",
+            match.group("body"),
+            re.I,
+        )
+        is not None
+    )
 
 
 def relation(text: str, obj: str | None) -> str | None:

@@ -17,7 +17,10 @@ from alignbot.reminders.morph import singular_word
 from alignbot.types import Constraint
 
 _NP = r"(?P<np>[a-z][\w'-]*(?:\s+[a-z][\w'-]*){0,4}?)"
-_END = r"(?=\s*(?:$|[,.;!?]|\b(?:please|pls|thanks|for|when|if|because|unless|though)\b))"
+_END = (
+    r"(?=\s*(?:$|[,.;!?]|\b(?:please|pls|plz|thanks|thx|ta|cheers|mate|love|for|when|if|because|"
+    r"unless|though)\b))"
+)
 _AUX = (
     r"(?<!\bdo )(?<!\bdoes )(?<!\bdid )(?<!\bis )(?<!\bare )(?<!\bwas )(?<!\bwill )(?<!\bcan )"
     r"(?<!\bshould )(?<!\bmust )(?<!\bwould )(?<!\bcould )(?<!\bi )(?<!\byou )(?<!\bwhy )"
@@ -27,7 +30,8 @@ _NOT_THING = re.compile(
 )
 _NOT_PLACE = re.compile(
     _AUX
-    + r"\b(?:not|never|but not)\s+(?:ever\s+)?(?P<rel>in|on|into|onto|inside)\s+"
+    + r"\b(?:not|never|but not)\s+(?:ever\s+)?(?:(?:just|left|kept|stored|put|folded|shoved|"
+    + r"thrown|stuck|out|loose|lying|sat|sitting)\s+){0,2}(?P<rel>in|on|into|onto|inside)\s+"
     + r"(?:the|my|a|an|our)?\s*"
     + _NP
     + _END,
@@ -120,9 +124,19 @@ def contrasted(text: str, c: Constraint) -> Constraint | None:
     if c.type == "place":
         found = _NOT_PLACE.search(text)
         if found and not _shares_head(found.group("np"), c.obj or ""):
-            return Constraint(
-                type="keep_apart", subject=c.subject, obj=_complete(found.group("np"), c.obj or "")
-            )
+            place = found.group("np").lower()
+            if _ONES.search(place):  # "not in the big one": the wished place's kind
+                place = _complete(place, c.obj or "")
+            return Constraint(type="keep_apart", subject=c.subject, obj=place)
+        other = _NOT_THING.search(text)  # "goes in the garage not the pantry"
+        if (
+            other
+            and re.match(r"not\b", other.group(0), re.I)  # "never the metal tins": a thing
+            and not _ONES.search(other.group("np").lower())  # "not the blue one": a thing
+            and not _shares_head(other.group("np"), c.obj or "")
+            and not _shares_head(other.group("np"), c.subject)
+        ):
+            return Constraint(type="keep_apart", subject=c.subject, obj=other.group("np").lower())
         reported = _REPORTED_PLACE.search(text)
         if (
             reported

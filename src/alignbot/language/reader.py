@@ -41,6 +41,7 @@ from alignbot.language.links import coordinated, kept_from, repeated, resolved
 from alignbot.language.polarity import stated_polarity
 from alignbot.language.slot_heads import load_slot_heads
 from alignbot.language.slots import described_first, recipient, subject_doubt, trim
+from alignbot.language.spelling import household_words, spelled_out
 from alignbot.reminders.base import Interpretation
 from alignbot.reminders.lexicon import KNOWN_NOUNS
 from alignbot.reminders.offline import OfflineInterpreter, clean_text
@@ -113,15 +114,13 @@ class LanguageInterpreter:
     ) -> Interpretation:
         if not isinstance(text, str) or not text.strip():
             raise InputError("the reminder text is empty; say what the robot should remember")
+        text = spelled_out(text, household_words(scene))  # "u forgot", "the skimed milk"
         tagger = load_frame_tagger(self.heads_dir)
         frames = read_frames(tagger, text, user) if tagger else None  # first: one encoder pass
         spanned = self.read_spans(text, user=user, task=task, scene=scene)
-        if frames is None:
-            return spanned
-        combined = combine(spanned.every(), frames, text)
-        if not combined:
-            return spanned
-        return self._combined(combined, spanned.kind, text, user, scene)
+        combined = combine(spanned.every(), frames, text) if frames is not None else []
+        read = self._combined(combined, spanned.kind, text, user, scene) if combined else spanned
+        return _as_feedback(read) if task is not None else read
 
     def _combined(
         self,
@@ -406,6 +405,14 @@ def _with_kind_of(
     return {**part, "kind": kind}
 
 
+def _as_feedback(read: Interpretation) -> Interpretation:
+    """Said during a task, on the plan the robot just made, a reminder is feedback on that
+    plan: a correction (the paper's kind), whatever its words would make it alone."""
+    kind = ReminderKind.CORRECTION
+    readings = [r.model_copy(update={"kind": kind}) for r in read.readings]
+    return read.model_copy(update={"kind": kind, "readings": readings})
+
+
 def _kind(prediction: Prediction, structured: bool) -> ReminderKind:
     label = prediction.label
     if label == ReminderKind.UNKNOWN.value and structured:  # a rule is never mere chatter
@@ -527,8 +534,10 @@ def _details(c: Constraint, p: dict[str, Prediction], text: str, user: str) -> C
 
 
 def _details_kept(c: Constraint, p: dict[str, Prediction], text: str) -> Constraint:
-    """Strength and in/on where a reading does not have them yet."""
+    """Strength, in/on and the sentence's condition where a reading does not have them yet."""
     update: dict[str, object] = {}
+    if c.condition is None and c.scope is None and (limit := condition(text)) is not None:
+        update["condition"] = limit
     if c.strength is None and (strength := _strength(c, p, text)) is not None:
         update["strength"] = strength
     if c.relation is None and c.type in {"place", "keep_apart"}:
