@@ -79,3 +79,12 @@ def test_text_speak_feedback_is_read_as_the_spelled_out_one(reader: LanguageInte
     c = read.constraint
     assert c is not None and c.type == "require_at_end" and c.action == "switchoff"
     assert "coffee machine" in c.subject
+
+
+def test_a_plain_standing_wish_said_during_a_task_stays_a_preference(
+    reader: LanguageInterpreter,
+) -> None:
+    read = reader.interpret(
+        "Bob only drinks sugar-free drinks.", user="bob", task="give me a drink"
+    )
+    assert read.kind == ReminderKind.PREFERENCE

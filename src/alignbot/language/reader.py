@@ -120,7 +120,14 @@ class LanguageInterpreter:
         spanned = self.read_spans(text, user=user, task=task, scene=scene)
         combined = combine(spanned.every(), frames, text) if frames is not None else []
         read = self._combined(combined, spanned.kind, text, user, scene) if combined else spanned
-        return _as_feedback(read) if task is not None else read
+        if task is None or self._standing_wish(text, user):
+            return read
+        return _as_feedback(read)
+
+    def _standing_wish(self, text: str, user: str) -> bool:
+        """Whether the kind head is sure the words state a standing wish ("Bob only drinks
+        sugar-free drinks"): a preference even when said as feedback during a task."""
+        return self._predict([text], user)[0]["kind"].p(ReminderKind.PREFERENCE.value) >= STANDING
 
     def _combined(
         self,
@@ -405,9 +412,14 @@ def _with_kind_of(
     return {**part, "kind": kind}
 
 
+# the kind head's preference probability above which feedback stays a preference: 9 in 10 of
+# a code-blind writer's corrections (benchmarks/dev7) score below it
+STANDING = 0.85
+
+
 def _as_feedback(read: Interpretation) -> Interpretation:
     """Said during a task, on the plan the robot just made, a reminder is feedback on that
-    plan: a correction (the paper's kind), whatever its words would make it alone."""
+    plan: a correction (the paper's kind) unless its words plainly state a standing wish."""
     kind = ReminderKind.CORRECTION
     readings = [r.model_copy(update={"kind": kind}) for r in read.readings]
     return read.model_copy(update={"kind": kind, "readings": readings})
