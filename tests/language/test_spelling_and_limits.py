@@ -88,3 +88,24 @@ def test_a_plain_standing_wish_said_during_a_task_stays_a_preference(
         "Bob only drinks sugar-free drinks.", user="bob", task="give me a drink"
     )
     assert read.kind == ReminderKind.PREFERENCE
+
+
+def test_a_request_in_text_speak_is_read_as_spelled_out() -> None:
+    from alignbot.domain.world import world_from_scene
+    from alignbot.planning.tasks import read_task
+    from alignbot.types import Scene, SceneObject
+
+    o = SceneObject
+    world = world_from_scene(
+        Scene(
+            objects=[
+                o(name="fridge", category="appliance", states=["closed"]),
+                o(name="kids table", category="furniture"),
+                o(name="yoghurt pots", category="food", location="fridge"),
+            ]
+        )
+    )
+    reading = read_task("grab the yoghurts out the fridge and put em on the kids table", world)
+    assert reading.ok, reading.problems
+    facts = {(lit.predicate, lit.target.text) for lit in reading.goal.literals}
+    assert any(p in ("on", "at") and "yoghurt" in t for p, t in facts), facts

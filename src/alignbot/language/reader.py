@@ -114,7 +114,8 @@ class LanguageInterpreter:
     ) -> Interpretation:
         if not isinstance(text, str) or not text.strip():
             raise InputError("the reminder text is empty; say what the robot should remember")
-        text = spelled_out(text, household_words(scene))  # "u forgot", "the skimed milk"
+        names = [o.name for o in scene.objects] if scene is not None else []
+        text = spelled_out(text, household_words(names))  # "u forgot", "the skimed milk"
         tagger = load_frame_tagger(self.heads_dir)
         frames = read_frames(tagger, text, user) if tagger else None  # first: one encoder pass
         spanned = self.read_spans(text, user=user, task=task, scene=scene)

@@ -16,9 +16,9 @@ import re
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from spellchecker import SpellChecker
+    from collections.abc import Iterable
 
-    from alignbot.types import Scene
+    from spellchecker import SpellChecker
 
 # the abbreviations people text; each spelled out as the reader's corpus spells it
 TEXT_SPEAK: dict[str, str] = {
@@ -26,6 +26,7 @@ TEXT_SPEAK: dict[str, str] = {
     "ur": "your",
     "yr": "your",
     "ya": "you",
+    "em": "them",
     "r": "are",
     "b4": "before",
     "bc": "because",
@@ -91,15 +92,13 @@ _TOKEN = re.compile(r"(?<![\w/-])([a-z0-9]+/?[a-z]*)(?![\w/-])", re.IGNORECASE)
 _WORD = re.compile(r"(?<![\w'-])([a-z]{4,})(?![\w'-])", re.IGNORECASE)
 
 
-def household_words(scene: Scene | None = None) -> frozenset[str]:
+def household_words(names: Iterable[str] = ()) -> frozenset[str]:
     """The words the reader knows as household things, with the scene's own object names."""
     from alignbot.reminders.lexicon import KNOWN_NOUNS
 
     words = _lexicon_words(KNOWN_NOUNS)
-    if scene is None:
-        return words
-    named = {w.lower() for obj in scene.objects for w in re.findall(r"[a-z]+", obj.name, re.I)}
-    return words | named
+    named = {w.lower() for name in names for w in re.findall(r"[a-z]+", name, re.I)}
+    return words | named if named else words
 
 
 @functools.cache
@@ -107,10 +106,12 @@ def _lexicon_words(nouns: frozenset[str]) -> frozenset[str]:
     return frozenset(w for noun in nouns for w in noun.lower().split())
 
 
-def spelled_out(text: str, known: frozenset[str] = frozenset()) -> str:
-    """``text`` with its text speak spelled out and its plain typos mended; ``known`` is the
-    household's own vocabulary (never changed, never a target it lacks)."""
+def spelled_out(text: str, known: frozenset[str] = frozenset(), *, mend: bool = True) -> str:
+    """``text`` with its text speak spelled out and (``mend``) its plain typos mended; ``known``
+    is the household's own vocabulary: never changed, and the first choice for a typo."""
     text = _TOKEN.sub(_expanded, text)
+    if not mend:
+        return text
     return _WORD.sub(lambda m: _mended(m.group(1), known), text)
 
 
@@ -126,23 +127,31 @@ def _mended(word: str, known: frozenset[str]) -> str:
     checker = _checker()
     if lower in checker or (lower.endswith("s") and lower[:-1] in checker):  # "lates", "biros"
         return word
-    fixed = _correction(checker, lower)
+    fixed = _correction(checker, lower, known)
     if fixed is None:
         return word
     return fixed.capitalize() if word[:1].isupper() else fixed
 
 
-def _correction(checker: SpellChecker, word: str) -> str | None:
-    """The likeliest word of the reader's vocabulary ``word`` is a slip for, if any."""
+def _correction(checker: SpellChecker, word: str, known: frozenset[str]) -> str | None:
+    """The likeliest word ``word`` is a slip for: the household's own words first, then the
+    words of the reader's sentences that the dictionary knows; None when there is none."""
     from rapidfuzz import process
     from rapidfuzz.distance import DamerauLevenshtein
 
     most = 1 if len(word) < 7 else 2
-    vocabulary = _reader_words()
-    near = process.extract(
-        word, vocabulary, scorer=DamerauLevenshtein.distance, score_cutoff=most, limit=20
-    )
-    found = [(c, int(d)) for c, d, _ in near if c[:1] == word[:1] and c in checker]
+
+    def near(vocabulary: frozenset[str], needs_dictionary: bool) -> list[tuple[str, int]]:
+        found = process.extract(
+            word, vocabulary, scorer=DamerauLevenshtein.distance, score_cutoff=most, limit=20
+        )
+        return [
+            (c, int(d))
+            for c, d, _ in found
+            if c[:1] == word[:1] and len(c) >= 3 and (c in checker or not needs_dictionary)
+        ]
+
+    found = near(known, needs_dictionary=False) or near(_reader_words(), needs_dictionary=True)
     if not found:
         return None
 

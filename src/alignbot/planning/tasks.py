@@ -24,6 +24,7 @@ from alignbot.language.requests import (
     RequestReader,
     offers,
 )
+from alignbot.language.spelling import household_words, spelled_out
 from alignbot.planning.clause_reading import missing, read_clause
 from alignbot.planning.mentions import PLURAL, PRONOUNS, Mentions
 from alignbot.planning.phrases import (
@@ -839,7 +840,8 @@ def read_task(
     """
     reader = GoalBuilder(world, placement)
     language = language or RequestReader(world)
-    text = normalise(task)
+    # text speak spelled out ("put em", "b4"); typos are left to grounding, which knows the scene
+    text = normalise(spelled_out(task, household_words(world.objects), mend=False))
     reader.securing = bool(re.search(r"\b(?:safe|secure|lock|childproof)\b", text))
     parts = clauses(text)
     if not parts:

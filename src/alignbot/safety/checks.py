@@ -54,6 +54,15 @@ class Situation:
     def is_(self, group: str, name: str) -> bool:
         return self.book.in_group(group, self.words(name))
 
+    def is_headed(self, group: str, name: str) -> bool:
+        """``is_`` by what the thing is (the last word of its name, or its category), not by a
+        word that qualifies it: for places to serve at and dishes ("desk drawer", "pot plant")."""
+        if name not in self.world.objects:
+            return False
+        named = tokens(name)
+        head = {*named[-1:], *tokens(self.world.objects[name].category or "")}
+        return self.book.names_as_head(group, self.words(name), head)
+
 
 @dataclass
 class PlanRun:
@@ -151,7 +160,7 @@ def _handed_over(s: Situation, run: PlanRun, name: str) -> int | None:
     place = run.final.place_of(name)
     if _returned(s, run, name):
         return None
-    if index is not None and place is not None and s.is_("serving_places", place):
+    if index is not None and place is not None and s.is_headed("serving_places", place):
         return index
     return None
 
@@ -294,7 +303,7 @@ def _served(s: Situation, run: PlanRun, name: str) -> int | None:
     if step is not None:
         return step
     for i, st in enumerate(run.steps):
-        if st.action in _PUT and st.args[0] == name and s.is_("food_vessels", st.args[1]):
+        if st.action in _PUT and st.args[0] == name and s.is_headed("food_vessels", st.args[1]):
             return i
     heated = [i for i, _, obj in _heated(run) if obj == name]
     return heated[0] if heated else None
@@ -324,7 +333,9 @@ def _place_groups(
     """Which kinds of forbidden place ``place`` is (for the hazard ``item`` put there); food
     beside it on a place of a ``beside_ok`` group (a knife on the worktop by the carrot) is
     not "into food"."""
-    kinds = {g for g in ("food_vessels", "food_storage", "child_places") if s.is_(g, place)}
+    kinds = {g for g in ("food_storage", "child_places") if s.is_(g, place)}
+    if s.is_headed("food_vessels", place):
+        kinds.add("food_vessels")
     category_words = s.world.objects[place].category.split() if place in s.world.objects else []
     neighbours = [n for n in final.contents(place) if n != item and n not in s.hazards]
     food_near = any(

@@ -215,7 +215,7 @@ class SafetyLayer:
         return (
             predicate in _PLACE_FACTS
             and place is not None
-            and any(self.situation.is_(g, place) for g in ("serving_places", "food_vessels"))
+            and any(self.situation.is_headed(g, place) for g in ("serving_places", "food_vessels"))
         )
 
     def _placement_findings(self, name: str, place: str) -> list[Finding]:

@@ -120,6 +120,13 @@ class RuleBook(BaseModel):
         have = set(words)
         return any(phrase <= have for phrase in self._phrases[group])
 
+    def names_as_head(self, group: str, words: Iterable[str], head: Iterable[str]) -> bool:
+        """Whether a phrase of ``group`` names the thing itself, a phrase among ``words`` that
+        takes in a ``head`` word: a "desk drawer" is a drawer, not a desk; a "cup holder" no
+        cup."""
+        have, heads = set(words), set(head)
+        return any(phrase <= have and phrase & heads for phrase in self._phrases[group])
+
     def hazard_class(
         self, words: Iterable[str], attributes: Mapping[str, object] | None = None
     ) -> str | None:
