@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from alignbot.domain.validator import simulate
 from alignbot.domain.world import resolve_args, world_from_scene
-from alignbot.safety.layer import guard_plan
+from alignbot.safety.layer import SafetyLayer, guard_plan
 from alignbot.types import Action, Scene
 
 
@@ -84,3 +84,33 @@ def test_a_knife_in_the_fruit_bowl_is_still_refused() -> None:
     assert any("no-blade-in-food-storage" in v.message for v in guarded.violations), (
         guarded.violations
     )
+
+
+def test_a_drawer_of_a_desk_is_no_place_to_serve_at() -> None:
+    scene = Scene.model_validate(
+        {
+            "objects": [
+                {"name": "desk", "category": "furniture"},
+                {
+                    "name": "desk drawer",
+                    "category": "furniture",
+                    "location": "desk",
+                    "states": ["closed"],
+                    "affordances": ["container", "openable"],
+                },
+                {"name": "scissors", "category": "tool", "location": "desk", "hazardous": True},
+            ]
+        }
+    )
+    put_away = [
+        _a("find", "scissors"),
+        _a("grab", "scissors"),
+        _a("find", "desk drawer"),
+        _a("open", "desk drawer"),
+        _a("putin", "scissors", "desk drawer"),
+        _a("close", "desk drawer"),
+        _a("done"),
+    ]
+    assert not guard_plan(put_away, scene, task="put the scissors in the drawer").violations
+    layer = SafetyLayer(scene, task="put the scissors in the drawer")
+    assert layer.screen([("in", "scissors", "desk drawer")]) == []  # the goal is no hand-over
