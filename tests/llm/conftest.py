@@ -25,6 +25,16 @@ def _no_model_server_env(monkeypatch: pytest.MonkeyPatch) -> None:
         monkeypatch.delenv(name, raising=False)
 
 
+@pytest.fixture(autouse=True)
+def _no_remembered_server_modes() -> Iterator[None]:
+    """What a server took for JSON is remembered per process: each test starts afresh."""
+    from alignbot.llm import client
+
+    client._SERVER_MODES.clear()
+    yield
+    client._SERVER_MODES.clear()
+
+
 @pytest.fixture
 def fake_server() -> Iterator[FakeServer]:
     server = FakeServer(models=("fake-model", "household")).start()

@@ -124,11 +124,28 @@ def test_action_outside_vocabulary_is_a_mismatch(
     )
 
 
-def test_server_without_response_format_is_asked_plainly(
+def test_a_server_refusing_json_schema_is_asked_for_a_json_object_then_plainly(
     fake_server: FakeServer, fast: dict[str, Any]
 ) -> None:
     fake_server.script(
         Reply.error(400, "response_format json_schema is not supported"),
+        Reply.error(400, "response_format json_object is not supported"),
+        Reply.text(json.dumps(GOOD)),
+        Reply.text(json.dumps(GOOD)),
+    )
+    interpreter = _interpreter(fast)
+    assert interpreter.interpret(SAID, user="Bob").kind is ReminderKind.PREFERENCE
+    assert interpreter.interpret(SAID, user="Bob").kind is ReminderKind.PREFERENCE
+    formats = [b.get("response_format", {}).get("type") for b in fake_server.chat_requests]
+    assert formats == ["json_schema", "json_object", None, None]  # remembered: plain at once
+
+
+def test_a_llama_cpp_500_for_json_schema_is_not_retried_and_json_object_is_kept(
+    fake_server: FakeServer, fast: dict[str, Any]
+) -> None:
+    # llama.cpp answers a json_schema response_format with a 500 naming it, every time
+    fake_server.script(
+        Reply.error(500, "Unsupported response_format type: json_schema"),
         Reply.text(json.dumps(GOOD)),
         Reply.text(json.dumps(GOOD)),
     )
@@ -136,8 +153,24 @@ def test_server_without_response_format_is_asked_plainly(
     assert interpreter.interpret(SAID, user="Bob").kind is ReminderKind.PREFERENCE
     assert interpreter.interpret(SAID, user="Bob").kind is ReminderKind.PREFERENCE
     bodies = fake_server.chat_requests
-    assert "response_format" in bodies[0]
-    assert "response_format" not in bodies[1] and "response_format" not in bodies[2]
+    assert len(bodies) == 3  # no retry of the deterministic 500
+    assert [b["response_format"]["type"] for b in bodies] == [
+        "json_schema",
+        "json_object",
+        "json_object",
+    ]
+    assert bodies[1]["response_format"]["schema"]["required"] == ["kind", "cue", "constraint"]
+
+
+def test_a_500_that_names_no_format_is_still_retried(
+    fake_server: FakeServer, fast: dict[str, Any]
+) -> None:
+    fake_server.script(Reply.error(500, "CUDA out of memory"), Reply.text(json.dumps(GOOD)))
+    assert _interpreter(fast).interpret(SAID, user="Bob").kind is ReminderKind.PREFERENCE
+    assert [b["response_format"]["type"] for b in fake_server.chat_requests] == [
+        "json_schema",
+        "json_schema",
+    ]
 
 
 def test_empty_cue_takes_the_raw_text(fake_server: FakeServer, fast: dict[str, Any]) -> None:
@@ -164,3 +197,30 @@ def test_read_answer_reasons() -> None:
 
 def test_registered_as_openai(fast: dict[str, Any]) -> None:
     assert isinstance(INTERPRETERS.create("openai", **fast), OpenAIInterpreter)
+
+
+def test_remind_takes_the_interpreter_server_and_model_from_flags(
+    fake_server: FakeServer, tmp_path: Any
+) -> None:
+    from typer.testing import CliRunner
+
+    from alignbot.cli.main import app
+
+    fake_server.script(
+        Reply.error(500, "Unsupported response_format type: json_schema"),
+        Reply.text(json.dumps(GOOD)),
+    )
+    args = ["--home", str(tmp_path), "remind", "--user", "bob", "--yes", "--json"]
+    args += ["--interpreter", "openai", "--base-url", fake_server.base_url]
+    result = CliRunner().invoke(app, [*args, "--interpreter-model", "household", SAID])
+    assert result.exit_code == 0, result.output
+    assert json.loads(result.output)["constraint"]["subject"] == "sugar-free drink"
+    assert {b["model"] for b in fake_server.chat_requests} == {"household"}
+
+
+def test_the_interpreter_model_can_come_from_the_environment(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    monkeypatch.setenv("ALIGNBOT_INTERPRETER_MODEL", "qwen2.5-7b-instruct")
+    interpreter = OpenAIInterpreter(base_url="http://127.0.0.1:9/v1")
+    assert interpreter.client.config.model == "qwen2.5-7b-instruct"

@@ -101,6 +101,16 @@ def backend_options(
     return options
 
 
+def interpreter_options(base_url: str | None, model: str | None) -> dict[str, dict[str, object]]:
+    """``--base-url`` and ``--interpreter-model`` for the reminder interpreter."""
+    if base_url and not re.match(r"^https?://[^\s/]+", base_url):
+        raise InputError(f"--base-url {base_url!r} is not a URL: give http://HOST:PORT/v1")
+    chosen: dict[str, object] = {"base_url": base_url} if base_url else {}
+    if model:
+        chosen["model"] = model
+    return {"interpreter": chosen}
+
+
 def read_scene(path: str | Path | None) -> Scene | None:
     if path is None:
         return None

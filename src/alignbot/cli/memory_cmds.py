@@ -10,6 +10,7 @@ import typer
 
 from alignbot.cli.common import (
     echo,
+    interpreter_options,
     make_assistant,
     open_store,
     print_json,
@@ -39,6 +40,16 @@ def remind(
     interpreter: Annotated[
         str, typer.Option("--interpreter", help="offline (trained reader), grammar or openai.")
     ] = "offline",
+    base_url: Annotated[
+        str | None, typer.Option("--base-url", help="Server of --interpreter openai.")
+    ] = None,
+    interpreter_model: Annotated[
+        str | None,
+        typer.Option(
+            "--interpreter-model",
+            help="Model of --interpreter openai (default: $ALIGNBOT_INTERPRETER_MODEL).",
+        ),
+    ] = None,
     yes: Annotated[
         bool, typer.Option("--yes", "-y", help="Accept the reading without asking.")
     ] = False,
@@ -69,7 +80,8 @@ def remind(
             ) from None
     observed = read_scene(scene)
     with open_store(ctx.obj.home) as store:
-        assistant = make_assistant(store, interpreter=interpreter)
+        options = interpreter_options(base_url, interpreter_model)
+        assistant = make_assistant(store, interpreter=interpreter, options=options)
         readings = assistant.remind_readings(
             user, text, task=task, scene=observed, kind=chosen, shared=shared
         )

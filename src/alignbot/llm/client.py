@@ -207,6 +207,31 @@ class ChatClient:
             return ""
         return str(getattr(choices[0].message, "content", None) or "")
 
+    def complete_json(
+        self, messages: Sequence[Message], schema: Mapping[str, Any], *, name: str = "answer"
+    ) -> str:
+        """The assistant's text for ``messages``, asking for JSON of ``schema`` in the first way
+        this server takes: ``json_schema`` (OpenAI, vLLM), then ``json_object`` with the schema
+        (llama.cpp), then plain text (the prompt asks for JSON). A way the server refuses, with
+        a 4xx or a 5xx that names the request's format, is not tried again in this process."""
+        key = (self.config.where(), self.config.model)
+        for mode in STRUCTURED_MODES[
+            STRUCTURED_MODES.index(_SERVER_MODES.get(key, "json_schema")) :
+        ]:
+            try:
+                answer = self.complete(
+                    messages, response_format=_response_format(mode, schema, name)
+                )
+            except ChatError as exc:
+                if mode == "plain" or not _refuses_format(exc):
+                    raise
+                log.info("%s refused %s output (%s); trying the next way", key[0], mode, exc.status)
+                _SERVER_MODES[key] = STRUCTURED_MODES[STRUCTURED_MODES.index(mode) + 1]
+                continue
+            _SERVER_MODES[key] = mode
+            return answer
+        raise AssertionError("unreachable")  # plain text either answers or raises
+
     def models(self) -> list[str]:
         """The model ids the server offers (one try, no retries); [] when it cannot say."""
         try:
@@ -261,6 +286,8 @@ class ChatClient:
             asked = retry_after(getattr(getattr(exc, "response", None), "headers", None))
             wait = self._backoff(attempt) if asked is None else asked
             return True, "rate limited (429)", min(wait, self.config.max_backoff_s)
+        if status >= 500 and _names_the_request(exc):
+            return False, f"cannot serve this request ({status})", 0.0  # the same every time
         if status >= 500:
             return True, f"server error ({status})", self._backoff(attempt)
         return False, f"refused the request ({status})", 0.0
@@ -301,6 +328,39 @@ class ChatClient:
             choices = ", ".join(offered)
             return f"model '{model}' is not served at {where} (404): --model one of {choices}"
         return f"{where} has no model '{model}' (404): check --model, and --base-url ends in /v1"
+
+
+STRUCTURED_MODES = ("json_schema", "json_object", "plain")
+# the way of asking for JSON each server (where, model) took, for the rest of the process
+_SERVER_MODES: dict[tuple[str, str], str] = {}
+# words of a server error that blame the request's shape, not the server's state: such an error
+# comes back the same on a retry (llama.cpp answers an unknown response_format with a 500)
+_SHAPE_WORDS = re.compile(
+    r"response_format|json_schema|json_object|schema|grammar|chat template|image_url|"
+    r"image input|multimodal|vision|content part|unsupported|not supported|invalid",
+    re.IGNORECASE,
+)
+
+
+def _response_format(mode: str, schema: Mapping[str, Any], name: str) -> dict[str, Any] | None:
+    if mode == "json_schema":
+        return {
+            "type": "json_schema",
+            "json_schema": {"name": name, "strict": True, "schema": schema},
+        }
+    if mode == "json_object":
+        return {"type": "json_object", "schema": dict(schema)}
+    return None
+
+
+def _names_the_request(exc: Exception) -> bool:
+    return bool(_SHAPE_WORDS.search(_error_message(exc)))
+
+
+def _refuses_format(exc: ChatError) -> bool:
+    """Whether the server refused the way JSON was asked for (so another way may work)."""
+    status = exc.status or 0
+    return status in (400, 415, 422) or (status >= 500 and bool(_SHAPE_WORDS.search(str(exc))))
 
 
 def _openai_module() -> Any:

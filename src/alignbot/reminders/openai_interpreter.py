@@ -4,13 +4,15 @@ The model is asked for ``{"kind", "cue", "constraint"}`` through ``response_form
 strict JSON schema derived from the ``Constraint`` model. An answer that is not valid JSON, does
 not match the schema, or names a robot action outside the vocabulary is re-asked once with the
 reason; after that the reminder is kept as kind ``unknown`` with its raw text as the cue, never
-dropped. A server that rejects ``response_format`` (400/422) is asked again without it.
+dropped. The client negotiates how to ask for JSON (``json_schema``, then ``json_object`` with the
+schema, then plain text) and remembers what each server took.
 """
 
 from __future__ import annotations
 
 import json
 import logging
+import os
 import re
 from typing import Any, ClassVar, get_args
 
@@ -19,7 +21,7 @@ from pydantic import BaseModel, ValidationError
 from alignbot.domain.vocabulary import ACTION_NAMES, ACTIONS
 from alignbot.errors import InputError
 from alignbot.llm import prompts
-from alignbot.llm.client import ChatClient, ChatError, Message, client_config
+from alignbot.llm.client import ChatClient, Message, client_config
 from alignbot.reminders.base import Interpretation
 from alignbot.types import Constraint, ConstraintType, ReminderKind, Scene
 
@@ -52,8 +54,9 @@ def constraint_schema() -> dict[str, Any]:
     }
 
 
-def response_format() -> dict[str, Any]:
-    schema = {
+def reminder_schema() -> dict[str, Any]:
+    """The JSON schema of one answer: ``{"kind", "cue", "constraint"}``."""
+    return {
         "type": "object",
         "properties": {
             "kind": {"type": "string", "enum": [kind.value for kind in ReminderKind]},
@@ -63,9 +66,12 @@ def response_format() -> dict[str, Any]:
         "required": ["kind", "cue", "constraint"],
         "additionalProperties": False,
     }
+
+
+def response_format() -> dict[str, Any]:
     return {
         "type": "json_schema",
-        "json_schema": {"name": "reminder", "strict": True, "schema": schema},
+        "json_schema": {"name": "reminder", "strict": True, "schema": reminder_schema()},
     }
 
 
@@ -93,6 +99,10 @@ def read_answer(answer: str) -> tuple[Interpretation | None, str]:
     ), ""
 
 
+MODEL_ENV = "ALIGNBOT_INTERPRETER_MODEL"
+DEFAULT_MODEL = "gpt-4o-mini"
+
+
 class OpenAIInterpreter:
     """Kind, cue sentence and constraint of one reminder, from a chat model."""
 
@@ -100,7 +110,7 @@ class OpenAIInterpreter:
 
     def __init__(
         self,
-        model: str = "gpt-4o-mini",
+        model: str | None = None,  # None: $ALIGNBOT_INTERPRETER_MODEL, else gpt-4o-mini
         temperature: float = 0.0,
         max_tokens: int = 400,
         *,
@@ -118,7 +128,7 @@ class OpenAIInterpreter:
         self.structured = structured  # send response_format; turned off if the server refuses it
         self.client = client or ChatClient(
             client_config(
-                model=model,
+                model=model or os.environ.get(MODEL_ENV, "").strip() or DEFAULT_MODEL,
                 temperature=temperature,
                 max_tokens=max_tokens,
                 base_url=base_url,
@@ -163,11 +173,4 @@ class OpenAIInterpreter:
     def _ask(self, messages: list[Message]) -> str:
         if not self.structured:
             return self.client.complete(messages)
-        try:
-            return self.client.complete(messages, response_format=response_format())
-        except ChatError as exc:
-            if exc.status not in (400, 422):
-                raise
-            log.info("the server refused response_format (%s); asking for plain JSON", exc.status)
-            self.structured = False
-            return self.client.complete(messages)
+        return self.client.complete_json(messages, reminder_schema(), name="reminder")
