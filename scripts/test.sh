@@ -4,4 +4,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-.venv/bin/python -m pytest -m "not slow and not gpu and not network" -q "$@"
+.venv/bin/python -m pytest -m "not slow and not gpu and not network and not llm" -q "$@"
