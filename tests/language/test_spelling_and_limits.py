@@ -109,3 +109,36 @@ def test_a_request_in_text_speak_is_read_as_spelled_out() -> None:
     assert reading.ok, reading.problems
     facts = {(lit.predicate, lit.target.text) for lit in reading.goal.literals}
     assert any(p in ("on", "at") and "yoghurt" in t for p, t in facts), facts
+
+
+@pytest.mark.parametrize(
+    ("said", "fix"),
+    [
+        ("bit stuffy in here isnt it", ("open", "window")),
+        ("I can barely see, it's so dim in here", ("switched_on", "lamp")),
+    ],
+)
+def test_a_complaint_about_the_room_is_the_request_that_fixes_it(
+    said: str, fix: tuple[str, str]
+) -> None:
+    from alignbot.domain.world import world_from_scene
+    from alignbot.language.encoder import shared_encoder
+    from alignbot.planning.tasks import read_task
+    from alignbot.types import Scene, SceneObject
+
+    if not shared_encoder().available:
+        pytest.skip("the sentence encoder package is not installed")
+    o = SceneObject
+    world = world_from_scene(
+        Scene(
+            objects=[
+                o(name="desk", category="furniture"),
+                o(name="sash window", category="window", states=["closed"]),
+                o(name="desk lamp", category="light", states=["off"], location="desk"),
+            ]
+        )
+    )
+    reading = read_task(said, world)
+    assert reading.ok, reading.problems
+    facts = {(lit.predicate, lit.target.text) for lit in reading.goal.literals}
+    assert any(p == fix[0] and fix[1] in t for p, t in facts), facts

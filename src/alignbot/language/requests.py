@@ -449,19 +449,34 @@ class RequestReader:
 
 
 # complaints about the room, in plain words; a clause is matched to them by the encoder
-_COMPLAINTS = {
+_COMPLAINTS = {  # a few ways each is said: the encoder's nearest one decides
     "dark": (
         "it is too dark in here",
         "i can not see anything, it is dark",
         "it is gloomy in here",
         "it's pitch black",
+        "it's so dim in here",
+        "i can barely read in this light",
+        "it's getting dark in here",
     ),
-    "cold": ("it is cold in here", "i am freezing", "it's chilly in here", "there's a draught"),
+    "cold": (
+        "it is cold in here",
+        "i am freezing",
+        "it's chilly in here",
+        "there's a draught",
+        "it's nippy in here",
+        "i'm frozen stiff",
+        "it's perishing in here",
+    ),
     "hot": (
         "it is too hot in here",
         "i am boiling hot, it is stuffy",
         "it's roasting in here",
         "it's sweltering",
+        "it's stuffy in here",
+        "it's like a sauna in here",
+        "it's all steamed up and muggy",
+        "i'm melting",
     ),
 }
 COMPLAINT_SIMILARITY = 0.58  # cosine to the nearest complaint (all-MiniLM-L6-v2)
