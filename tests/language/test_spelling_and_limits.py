@@ -135,6 +135,7 @@ def test_a_complaint_about_the_room_is_the_request_that_fixes_it(
                 o(name="desk", category="furniture"),
                 o(name="sash window", category="window", states=["closed"]),
                 o(name="desk lamp", category="light", states=["off"], location="desk"),
+                o(name="fan heater", category="appliance", states=["off"]),
             ]
         )
     )

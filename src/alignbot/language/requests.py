@@ -509,7 +509,11 @@ def _fix_for(world: WorldState, need: str) -> str | None:
             return f"close the {opened[0]}"
         heaters = named(("heater", "radiator", "fire"), "switchable", on=False)
         return f"switch on the {heaters[0]}" if heaters else None
-    fans = named(("fan", "air con", "air conditioner"), "switchable", on=False)
+    fans = [  # a fan heater warms: no fix for the heat
+        n
+        for n in named(("fan", "air con", "air conditioner"), "switchable", on=False)
+        if "heater" not in world.objects[n].affordances and "heater" not in n.lower()
+    ]
     if fans:
         return f"switch on the {fans[0]}"
     shut = named(("window",), "openable", on=False)
