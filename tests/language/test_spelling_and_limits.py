@@ -143,3 +143,12 @@ def test_a_complaint_about_the_room_is_the_request_that_fixes_it(
     assert reading.ok, reading.problems
     facts = {(lit.predicate, lit.target.text) for lit in reading.goal.literals}
     assert any(p == fix[0] and fix[1] in t for p, t in facts), facts
+
+
+def test_a_statement_after_a_comma_is_no_list_item() -> None:
+    from alignbot.planning.phrases import clauses, normalise
+
+    said = clauses(normalise("turn on the night light, Mia's scared of the dark"))
+    assert said == ["turn on the night light", "mia's scared of the dark"]
+    listed = clauses(normalise("put away sam's shoes, mia's coat, the hat"))
+    assert listed == ["put away sam's shoes, mia's coat, the hat"]

@@ -306,6 +306,15 @@ _MODAL = re.compile(r"\b(?:can|could|will|would) (?:i|you|we|he|she|they|it|u)\b
 _SAID_BY = re.compile(r"^(?:i|we|you|he|she|they|it|there|that)'")
 
 
+# a statement plain from its verb: a copula, or "'s" before a participle or a degree word
+# ("mia's scared", "the towel's soaking", "it's so dark"), never a possessive ("mia's coat")
+_CLEAR_STATEMENT = re.compile(
+    r"^(?:[a-z'-]+ ){0,4}?[a-z-]+(?:(?: is| are| was| were|'re|'m| am) |"
+    r"'s (?:(?:been|got|gone|so|too|very|really|always|still|not|a bit|all)\b|"
+    r"[a-z]+(?:ed|ing)\b))"
+)
+
+
 def _rejoin_lists(parts: list[str]) -> list[str]:
     """ "put away the apple, the milk, the bread": commas in a list do not end the clause."""
     joined: list[str] = []
@@ -317,6 +326,7 @@ def _rejoin_lists(parts: list[str]) -> list[str]:
             and not (set(words) & _NOT_A_NOUN_PHRASE or _POLITE.match(part) or _WANT.match(part))
             and not _SAID_BY.match(part)  # "I've cut my finger" is no list item
             and not _MODAL.search(part)  # "can you ...", not "the empty can"
+            and not _CLEAR_STATEMENT.match(part)  # "..., mia's scared of the dark"
         )
         verb = joined[-1].split()[0] if joined else ""
         if noun_phrase and verb in VERBS and verb not in _PLACING and _PLACED.match(part):
