@@ -152,3 +152,15 @@ def test_a_statement_after_a_comma_is_no_list_item() -> None:
     assert said == ["turn on the night light", "mia's scared of the dark"]
     listed = clauses(normalise("put away sam's shoes, mia's coat, the hat"))
     assert listed == ["put away sam's shoes, mia's coat, the hat"]
+
+
+def test_a_verbless_list_of_placements_is_one_placement_each() -> None:
+    from alignbot.planning.phrases import clauses, normalise
+
+    said = "red shirt on the airer, blue towel on the rail and the socks in the sink"
+    assert clauses(normalise(said)) == [
+        "put red shirt on the airer",
+        "put blue towel on the rail",
+        "put the socks in the sink",
+    ]
+    assert clauses(normalise("tunr on the washing mashine")) == ["tunr on the washing mashine"]

@@ -318,7 +318,8 @@ _CLEAR_STATEMENT = re.compile(
 def _rejoin_lists(parts: list[str]) -> list[str]:
     """ "put away the apple, the milk, the bread": commas in a list do not end the clause."""
     joined: list[str] = []
-    for part in parts:
+    made: set[int] = set()  # clauses given a "put" here ("shirt on the airer, towel on the rail")
+    for index, part in enumerate(parts):
         words = part.split()
         noun_phrase = (
             bool(words)
@@ -329,8 +330,14 @@ def _rejoin_lists(parts: list[str]) -> list[str]:
             and not _CLEAR_STATEMENT.match(part)  # "..., mia's scared of the dark"
         )
         verb = joined[-1].split()[0] if joined else ""
-        if noun_phrase and verb in VERBS and verb not in _PLACING and _PLACED.match(part):
-            joined.append(f"put {part}")  # "tidy the workbench, tools in a cabinet"
+        placed = noun_phrase and _PLACED.match(part) and not is_statement(part)
+        # a verbless list of placements: this part and the next are both "X on Y"
+        listed = index + 1 < len(parts) and bool(_PLACED.match(parts[index + 1]))
+        after_placed = (not joined and listed) or (bool(joined) and len(joined) - 1 in made)
+        if placed and ((verb in VERBS and verb not in _PLACING) or after_placed):
+            # "tidy the workbench, tools in a cabinet"; "shirt on the airer, towel on the rail"
+            made.add(len(joined))
+            joined.append(f"put {part}")
         elif joined and noun_phrase and verb in VERBS:
             joined[-1] = f"{joined[-1]}, {part}"
         else:
