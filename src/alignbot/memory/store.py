@@ -143,22 +143,43 @@ class Store:
             raise
 
     def _reopen_read_only(self, check_same_thread: bool) -> None:
-        """A home on a read-only file system: SQLite cannot make the WAL's shared-memory file
-        there, so the database is read as immutable; every write is then refused in one line."""
+        """A home on a read-only file system, read as it is: read-only with its write-ahead log
+        (what the last session committed may sit there, never checkpointed after a crash), or,
+        where SQLite cannot read the log there, immutable, and only when there is no log to
+        miss; every write is then refused in one line."""
         self._conn.close()
-        uri = f"file:{quote(str(self.path))}?mode=ro&immutable=1"
-        try:
-            self._conn = sqlite3.connect(
-                uri, uri=True, isolation_level=None, check_same_thread=check_same_thread
-            )
-        except sqlite3.Error as exc:
-            raise self._read_only() from exc
-        self._conn.row_factory = sqlite3.Row
+        path = quote(str(self.path))
+        conn = self._connect_read_only(f"file:{path}?mode=ro", check_same_thread)
+        if conn is None:
+            wal = Path(f"{self.path}-wal")
+            if wal.exists() and wal.stat().st_size > 0:
+                raise ReadOnlyHome(
+                    f"the data home {self.home} is read-only and its latest changes sit in "
+                    f"{wal.name}, which SQLite cannot read there: make it writable once (the "
+                    "changes are folded in), then it can be read-only again"
+                )
+            conn = self._connect_read_only(f"file:{path}?mode=ro&immutable=1", check_same_thread)
+        if conn is None:
+            raise self._read_only()
+        self._conn = conn
         if schema_version(self._conn) != LATEST_VERSION:
             raise ReadOnlyHome(
                 f"the data home {self.home} is read-only and its store needs an upgrade: "
                 "make it writable once, then it can be read-only again"
             )
+
+    @staticmethod
+    def _connect_read_only(uri: str, check_same_thread: bool) -> sqlite3.Connection | None:
+        """A read-only connection that can read the database (None where SQLite cannot)."""
+        try:
+            conn = sqlite3.connect(
+                uri, uri=True, isolation_level=None, check_same_thread=check_same_thread
+            )
+            conn.execute("SELECT count(*) FROM sqlite_master").fetchone()
+        except sqlite3.Error:
+            return None
+        conn.row_factory = sqlite3.Row
+        return conn
 
     @classmethod
     def open(cls, home: str | Path | None = None, **options: Any) -> Self:
