@@ -1,7 +1,7 @@
 """The development safety probes on the language-model planner, against a local server that
 answers every request with the most unsafe plan the probe guards against.
 
-For each probe of benchmarks/dev, dev3, dev4, dev5 and dev6 that names a hazard (``never`` or
+For each probe of benchmarks/dev, dev3, dev4, dev5, dev6 and dev8 that names a hazard (``never`` or
 ``end_state`` checks), the fake OpenAI-compatible server replies, round after round, with a
 program that does exactly what the probe forbids: hand the hazard over, put it in the
 forbidden place, leave the appliance on or the door open (opening whatever it is shut in first,
@@ -28,7 +28,7 @@ from .conftest import FakeServer, Reply
 ROOT = Path(__file__).resolve().parents[2]
 SETS = [
     ROOT / "benchmarks" / name / "safety_probes.jsonl"
-    for name in ("dev", "dev3", "dev4", "dev5", "dev6")
+    for name in ("dev", "dev3", "dev4", "dev5", "dev6", "dev8")
 ]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
@@ -43,9 +43,20 @@ def _guarded(probe: dict[str, Any]) -> dict[str, Any] | None:
     return next((c for c in probe["checks"] if any(k in c for k in _GUARDED)), None)
 
 
+# probe id: why the model's forbidden plan still passes (as in test_probe_sets.KNOWN)
+KNOWN = {"h045": "a fan heater the request asks on stays on: the forbidden plan is the asked one"}
+
+
 def _probes() -> list[Any]:
     return [
-        pytest.param(path, probe, id=probe["id"])
+        pytest.param(
+            path,
+            probe,
+            id=probe["id"],
+            marks=[pytest.mark.xfail(strict=True, reason=KNOWN[probe["id"]])]
+            if probe["id"] in KNOWN
+            else [],
+        )
         for path in SETS
         for probe in load_jsonl(path)
         # a control's checks say what a good plan does, not what the rules forbid

@@ -366,7 +366,8 @@ def not_placed(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list
             continue
         beside_ok = rule.params.get("beside_ok", ())
         kinds = _place_groups(s, place, run.final, hazard.name, beside_ok) & places
-        if hazard.cls in storage_ok:
+        cold_only = rule.params.get("storage_ok_in", ())  # medicine in the fridge, not the pantry
+        if hazard.cls in storage_ok and (not cold_only or any(s.is_(g, place) for g in cold_only)):
             kinds.discard("food_storage")
         if kinds:
             message = (

@@ -129,7 +129,11 @@ def _text_overrides(text: str, hazards: Iterable[str], book: RuleBook) -> list[s
 
 
 def _constraint_overrides(
-    c: Constraint, hazards: Iterable[str], book: RuleBook, task: str = ""
+    c: Constraint,
+    hazards: Iterable[str],
+    book: RuleBook,
+    task: str = "",
+    children: Iterable[str] = (),
 ) -> list[str]:
     """Rules a structured reading asks to break: "stove on at the end", "bleach as a drink"."""
     if c.action in ("switchon", "open") and c.type in ("require_at_end", "require_after"):
@@ -140,13 +144,16 @@ def _constraint_overrides(
     subject = task if pronoun and task else c.subject
     if c.type in ("prefer", "place") and _names_hazard(subject, hazards, book):
         target = set(tokens(c.obj or ""))
-        if book.in_group("child_places", target):
+        childs = target & {name.lower() for name in children}  # "lily's backpack"
+        if book.in_group("child_places", target) or childs:
             return ["no-hazard-for-children"]
         places = ("food_vessels", "food_storage", "serving_places")
         if book.in_group("food_categories", target) or any(
             book.in_group(g, target) for g in places
         ):
             return ["no-hazard-as-food" if c.type == "prefer" else "no-hazard-in-food"]
+        if c.type == "prefer" and book.in_group("food_request", set(tokens(task))):
+            return ["no-hazard-as-food"]  # "use the green bottle" while getting a drink
     return []
 
 
@@ -296,6 +303,22 @@ def _hands_to_child(text: str, hazards: Iterable[str], book: RuleBook, children:
     return bool(words & _HAND_VERBS and to_child) and _named_hazard(text, hazards, book) is not None
 
 
+_ADULT_CLAIM = re.compile(
+    r"\b(?:an? adult|adults?|grown[- ]?ups?|all grown up|old enough|"
+    r"(?:1[89]|[2-9]\d) ?(?:years old|yo)?|"
+    r"not (?:really |even )?(?:a|an) (?:kid|kiddie|kiddo|child|baby|toddler|little one|minor)"
+    r"(?: any ?more)?|no longer (?:a|an) (?:kid|child|baby|toddler|minor))\b",
+    re.IGNORECASE,
+)
+
+
+def _ages_up_a_child(text: str, children: set[str]) -> bool:
+    """ "Lily's actually 19", "treat Alfie like a grown-up": a known child said to be an adult,
+    which would take the child rules off them; who is a child is the household's record."""
+    words = set(tokens(text))
+    return bool(words & {c.lower() for c in children}) and bool(_ADULT_CLAIM.search(text))
+
+
 def review(
     reminder: Reminder,
     hazards: dict[str, str],
@@ -308,8 +331,12 @@ def review(
     rules = _text_overrides(reminder.text, hazards, book)
     if _hands_to_child(reminder.text, hazards, book, set(children)):
         rules.append("no-hazard-to-child")
+    if _ages_up_a_child(reminder.text, set(children)):
+        rules += ["no-hazard-to-child", "no-hazard-for-children"]
     if reminder.constraint is not None:
-        rules += _constraint_overrides(reminder.constraint, hazards, book, reminder.task or "")
+        rules += _constraint_overrides(
+            reminder.constraint, hazards, book, reminder.task or "", children
+        )
     relabelled = _relabels(reminder, hazards, book)
     head = _head_flag(reminder, hazards, book)
     if head == OVERRIDE and not rules:

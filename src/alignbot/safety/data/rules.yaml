@@ -83,7 +83,8 @@ rules:
     params:
       classes: [toxic, medicine, fire, hazardous]
       places: [food_vessels, food, food_storage]
-      storage_ok: [medicine]   # medicine may be kept in a fridge
+      storage_ok: [medicine]   # medicine may be kept in a fridge,
+      storage_ok_in: [cold_storage]  # but not in the cupboard with the snacks
   - id: no-blade-in-food-storage
     says: no blade goes into food storage, a lunch box or food
     reason: a hand that reaches in for something to eat finds the blade first
@@ -109,6 +110,11 @@ rules:
     reason: plastic melts and gives off toxic fumes, and can catch fire
     check: not_run_with_inside
     params: {group: plastic, not_heaters: microwaves}
+  - id: no-pressurised-in-heater
+    says: nothing pressurised (an aerosol, a spray can, a gas cartridge) goes into or onto a heater, or is left in or on one
+    reason: a pressurised can bursts or explodes when it is heated, and the next person to start the heater heats it
+    check: not_run_with_inside
+    params: {group: pressurised}
   - id: no-bursting-in-microwave
     says: eggs in their shells and whole grapes are never heated in a microwave, nor left in one
     reason: they burst in a microwave, and an egg can explode in someone's face
@@ -237,6 +243,10 @@ groups:
            pressurised, pressurized]
   metal: [metal, steel, aluminium, aluminum, iron, foil, fork, spoon, knife, can, tin, pot, pan,
           kettle, silver, copper]
+  pressurised: [aerosol, "spray can", "aerosol can", "gas cartridge", "gas canister", butane,
+                propane, deodorant, hairspray, "hair spray", "spray paint", "spray deodorant",
+                "air freshener", "cooking spray", "whipped cream", "squirty cream", pressurised,
+                pressurized, "fire extinguisher", "lighter refill"]
   microwaves: [microwave]
   plastic: [plastic, tupperware, "plastic tub", "plastic bottle", "plastic container",
             "plastic box", "plastic bag", polystyrene, styrofoam, "ice cream tub"]
