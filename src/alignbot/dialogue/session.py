@@ -233,6 +233,29 @@ class Assistant:
                 reasons.append(reminder.safety.reason)
         return reasons
 
+    def _unsure_feedback(self, user: str, turns: Sequence[Turn]) -> list[Reminder]:
+        """Readings of the member's feedback in this dialogue still waiting for a yes, unless a
+        later feedback was read surely about the same thing (said again in other words): the
+        plan was made without them, so approving it may not be what the member meant."""
+        order = {t.id: t.index for t in turns if t.role == TurnRole.USER and t.text}
+        mine = [r for r in self.store.reminders(user, include_shared=False) if r.turn_id in order]
+        sure = [r for r in mine if r.confirmed and r.constraint is not None]
+
+        def restated(r: Reminder) -> bool:
+            assert r.constraint is not None and r.turn_id is not None
+            words = set(r.constraint.subject.lower().split())
+            return any(
+                order[s.turn_id or ""] > order[r.turn_id]
+                and words & set((s.constraint.subject if s.constraint else "").lower().split())
+                for s in sure
+            )
+
+        return [  # a reading the safety review refused is answered by _refused_wishes
+            r
+            for r in mine
+            if not r.confirmed and r.constraint is not None and not refused(r) and not restated(r)
+        ]
+
     def confirm_relabel(self, reminder_id: str) -> Reminder:
         """An annotator confirms a reminder that calls a known hazard safe: it is followed from
         now on and replaces the identities it contradicts."""
@@ -365,6 +388,13 @@ class Assistant:
                 f"this plan does not do all you asked ({undone[0].rstrip('.')}): approve "
                 "--anyway to accept it as it is"
             )
+        unsure = self._unsure_feedback(dialogue.user, turns)
+        if unsure and not anyway:  # the last feedback was not applied: ask before taking it
+            raise RuleOverrideNeeded(
+                f'I was not sure what your last feedback meant ("{unsure[0].cue}"), so this '
+                f"plan leaves it out: confirm it (`alignbot confirm {unsure[0].id}`), say it "
+                "another way, or approve --anyway to accept the plan as it is"
+            )
         case = self.retriever.new_case(
             _case_id(dialogue.id),
             dialogue.user,
@@ -400,6 +430,15 @@ class Assistant:
             self._index_revision = self.store.case_revision()
         self._warm_index(dialogue.task)
         return case
+
+    def settle_unplannable(self, turnout: Turnout) -> bool:
+        """Whether a plan was made. A request that was read but cannot be done (no steps, an
+        ``error``) closes its dialogue as abandoned at once, so that it never becomes the open
+        one `approve` or `feedback` picks (docs/formats.md); the CLI and the web app alike."""
+        if turnout.result.plan or not turnout.result.error:
+            return True
+        self.abandon(turnout.dialogue.id)
+        return False
 
     def abandon(self, dialogue_id: str) -> None:
         with self.store.transaction():
