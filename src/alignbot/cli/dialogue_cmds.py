@@ -76,14 +76,9 @@ def _answer(turnout: Any) -> dict[str, Any]:
 
 
 def _planned(assistant: Any, turnout: Any) -> bool:
-    """Whether a plan was made. A request that was read but cannot be done (nothing in the
-    scene fits it: the answer carries ``error`` and no steps) is a failure: its dialogue is
-    closed as abandoned at once, so that it never becomes the open one `approve` or `feedback`
-    would pick, and the command exits 1 (docs/formats.md)."""
-    if turnout.result.plan or not turnout.result.error:
-        return True
-    assistant.abandon(turnout.dialogue.id)
-    return False
+    """Whether a plan was made; an unplannable request's dialogue is closed as abandoned and
+    the command exits 1 (``Assistant.settle_unplannable``)."""
+    return bool(assistant.settle_unplannable(turnout))
 
 
 def _show(as_json: bool, turnout: Any) -> None:

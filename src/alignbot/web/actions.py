@@ -51,7 +51,9 @@ def start_plan(
 ) -> Turnout:
     _limit(task, MAX_TASK, "task")
     image_path = b.store.image_path(b.store.put_image(image)) if image else None
-    return b.assistant.plan(member.name, task, scene, image_path)
+    turnout = b.assistant.plan(member.name, task, scene, image_path)
+    b.assistant.settle_unplannable(turnout)  # no plan: closed, never left open for approve
+    return turnout
 
 
 def give_feedback(b: Backend, member: Member, dialogue_id: str, text: str) -> Turnout:
