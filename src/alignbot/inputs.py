@@ -377,10 +377,12 @@ def clean_text(value: object, what: str, max_chars: int) -> str:
 
 def clean_name(value: object, what: str, max_chars: int = LIMITS.max_name_chars) -> str:
     """A name (member, object): ``clean_text`` on one line, inner spaces collapsed."""
-    if isinstance(value, str) and any(ch in value for ch in "\n\r\t\v\f\x85\u2028\u2029"):
+    if isinstance(value, str) and any(ch in value for ch in "\n\r\v\f\x85\u2028\u2029"):
         first = plain_text((value.splitlines() or [""])[0])
         shown = first if len(first) <= 40 else first[:37] + "..."
         raise InputError(f'{what} must be one line: "{shown}" is followed by a line break')
+    if isinstance(value, str) and "\t" in value:
+        raise InputError(f"{what} contains the control character U+0009 (a tab): type it without")
     return " ".join(clean_text(value, what, max_chars).split())
 
 
@@ -481,8 +483,8 @@ def feedback_text(value: str) -> str:
     if any("\udc80" <= ch <= "\udcff" for ch in value):
         raise InputError("the feedback is not UTF-8 text: type it again")
     text = plain_text(value)
-    if not re.search(r"\w", text):
-        raise InputError("the feedback is empty: say what is wrong with the plan")
+    if not any(ch.isalpha() for ch in text):  # empty, or no word in it ("12345", "!!!")
+        raise InputError("the feedback has no words in it: say what is wrong with the plan")
     if _too_short(text):
         raise InputError(
             f'the feedback "{text[:40]}" is too short to act on: '
@@ -495,6 +497,11 @@ def reminder_text(value: object) -> str:
     """A reminder's text: ``clean_text`` within the reminder limit, and, like feedback, a bare
     one-word answer or a word under three letters is refused, never stored as a wish."""
     text = clean_text(value, "the reminder text", LIMITS.max_reminder_chars)
+    if not any(ch.isalpha() for ch in text):  # "-", "!!!!", "12345678", emoji only
+        raise InputError(
+            f'the reminder "{text[:40]}" has no words in it: say the wish itself (for example '
+            "'never give me peanuts')"
+        )
     if _too_short(text):
         raise InputError(
             f'the reminder "{text[:40]}" is too short to remember: '

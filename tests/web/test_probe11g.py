@@ -74,3 +74,23 @@ def test_k10_an_unreadable_json_body_says_why(client: TestClient) -> None:
     answer = client.post("/api/feedback", content=deep, headers=headers)
     assert answer.status_code in (400, 422), answer.text
     assert "There was an error parsing the body" not in answer.text
+
+
+def test_l9_a_utf16_json_body_is_refused(client: TestClient) -> None:
+    headers = {"content-type": "application/json", "X-CSRF-Token": api_login(client, "bob")}
+    body = '{"task": "give me a drink", "scene": {"objects": [{"name": "cola"}]}}'
+    answer = client.post("/api/plan", content=body.encode("utf-16"), headers=headers)
+    assert answer.status_code == 400 and "UTF-8" in answer.text
+    assert _history(client) == []
+
+
+def test_l8_a_request_that_cannot_be_done_leaves_no_open_dialogue(
+    client: TestClient, home: Path
+) -> None:
+    headers = {"content-type": "application/json", "X-CSRF-Token": api_login(client, "bob")}
+    body = {"task": "give me a drink", "scene": {"objects": [{"name": "wooden chair"}]}}
+    answer = client.post("/api/plan", json=body, headers=headers)
+    assert answer.status_code == 200, answer.text
+    assert answer.json()["plan"] == [] and answer.json()["error"]
+    dialogues = _history(client)
+    assert dialogues and all(d["status"] == "abandoned" for d in dialogues)  # type: ignore[index]

@@ -72,12 +72,9 @@ def remind(
     text = reminder_text(text)  # "no" or "ok" alone is no wish; not UTF-8: refused
     chosen = None
     if kind is not None:
-        try:
-            chosen = ReminderKind(kind.lower())
-        except ValueError:
-            raise InputError(
-                f"--kind must be preference, correction or context, not {kind!r}"
-            ) from None
+        chosen = next((k for k in ReminderKind if k.value == kind.lower()), None)
+        if chosen is None or chosen is ReminderKind.UNKNOWN:
+            raise InputError(f"--kind must be preference, correction or context, not {kind!r}")
     observed = read_scene(scene)
     with open_store(ctx.obj.home) as store:
         options = interpreter_options(base_url, interpreter_model)
@@ -158,9 +155,14 @@ def _safety_answer(
     return answered
 
 
+UNSURE_BELOW = 0.6  # the offline reader's threshold for asking back (language.reader.CONFIDENT)
+
+
 def _show(readings: list[Reminder]) -> None:
     for r in readings:
         status = "" if r.confirmed else "  [unsure: not enforced until you confirm]"
+        if r.confirmed and r.confidence is not None and r.confidence < UNSURE_BELOW:
+            status = "  [accepted with --yes, though I was unsure of this reading]"
         echo(f"remembered for {r.user} ({r.kind.value}): {r.cue}{status}")
         if r.constraint is not None:
             sure = f" (confidence {r.confidence:.2f})" if r.confidence is not None else ""

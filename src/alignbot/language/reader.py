@@ -115,6 +115,7 @@ class LanguageInterpreter:
         if not isinstance(text, str) or not text.strip():
             raise InputError("the reminder text is empty; say what the robot should remember")
         names = [o.name for o in scene.objects] if scene is not None else []
+        text = _lines_as_sentences(text)  # a reminder typed on two lines is two sentences
         text = spelled_out(text, household_words(names))  # "u forgot", "the skimed milk"
         tagger = load_frame_tagger(self.heads_dir)
         frames = read_frames(tagger, text, user) if tagger else None  # first: one encoder pass
@@ -416,6 +417,14 @@ def _with_kind_of(
 # the kind head's preference probability above which feedback stays a preference: 9 in 10 of
 # a code-blind writer's corrections (benchmarks/dev7) score below it
 STANDING = 0.85
+
+
+def _lines_as_sentences(text: str) -> str:
+    """Each line break a sentence's end: "never give me cola\nalso close the fridge"."""
+    if "\n" not in text and "\r" not in text:
+        return text
+    text = re.sub(r"(?<=[^\s.!?;:,])[ \t]*[\r\n]+\s*", ". ", text.strip())
+    return re.sub(r"\s*[\r\n]+\s*", " ", text)
 
 
 def _as_feedback(read: Interpretation) -> Interpretation:

@@ -14,7 +14,7 @@ import json
 import re
 from collections.abc import Iterator
 from dataclasses import dataclass, replace
-from datetime import UTC, datetime
+from datetime import UTC, datetime, timedelta
 from pathlib import Path
 from typing import Any
 
@@ -266,10 +266,14 @@ _EARLIEST = datetime(2000, 1, 1, tzinfo=UTC)
 def _after_2000(moment: datetime, shown: str, warnings: list[str]) -> datetime:
     """A time before 2000 (-1, a zero date) is a placeholder or a mistake, not when a household
     member said something: the import time is used, with a warning."""
-    if moment >= _EARLIEST:
-        return moment
-    warnings.append(f"time {shown} is before 2000; the import time was used")
-    return utc_now()
+    if moment < _EARLIEST:
+        warnings.append(f"time {shown} is before 2000; the import time was used")
+        return utc_now()
+    now = utc_now()
+    if moment > now + timedelta(days=1):  # 9999-12-31 would sort as the newest for good
+        warnings.append(f"time {shown} is in the future; the import time was used")
+        return now
+    return moment
 
 
 def check_plan_size(value: Any, what: str) -> None:
@@ -343,8 +347,18 @@ def _pairs(value: Any, names: list[str]) -> tuple[list[tuple[str, str]], list[st
     """(object, value) pairs from a dict, a list parallel to the items, or "x is y" phrases;
     and the phrases that named no object."""
     if isinstance(value, dict):
+        known = {n.casefold() for n in names}
+        stray = [str(k) for k in value if str(k).casefold() not in known]
+        if stray:  # its keys would become objects the record never listed
+            raise ValueError(f'"{stray[0][:40]}" is not one of the items: name items as keys')
         return [(str(k), v) for k, vs in value.items() for v in field_texts(vs)], []
     phrases = _phrases(value)
+    # counted as given: an empty value still holds another item's place ("", "open")
+    many = isinstance(value, list) and names and len(value) > len(names)
+    if many and not any(_RELATION.match(p) for p in phrases):  # which value goes with which?
+        raise ValueError(
+            f"{len(value)} values for {len(names)} item(s): give one per item, in order"
+        )
     if (
         isinstance(value, list)
         and len(phrases) == len(names)

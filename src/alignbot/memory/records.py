@@ -153,8 +153,9 @@ def parse_record(raw: RawRecord) -> _Record:
     failure_text = known.get("failure", "")
     if isinstance(failure_text, list) and all(isinstance(line, str) for line in failure_text):
         failure_text = "\n".join(failure_text)
-    if not isinstance(known["user"], str):
-        raise ValueError(f"the user name must be text, not {json_kind(known['user'])}")
+    for key, what in (("user", "the user name"), ("goal", "the goal")):
+        if not isinstance(known[key], str):  # a number as the goal is no task ("7")
+            raise ValueError(f"{what} must be text, not {json_kind(known[key])}")
     try:  # the same names and text limits as `remind` and `plan` (alignbot.inputs)
         user = identifier(known["user"], "the user name")
         goal = clean_text(field_text(known["goal"], "goal"), "the goal", LIMITS.max_task_chars)

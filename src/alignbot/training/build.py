@@ -15,6 +15,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
+from alignbot.memory.home import make_private
 from alignbot.memory.store import Store
 from alignbot.training.bank import ImageBank
 from alignbot.training.conversation import cue_prompt
@@ -151,5 +152,14 @@ def build_datasets(store: Store, out: Path, config: BuildConfig | None = None) -
         "splits": list(SPLITS),
     }
     (out / MANIFEST).write_text(json.dumps(manifest, indent=2), encoding="utf-8")
+    _keep_private(out)
     log.info("dataset written to %s: %s", out, counts)
     return report
+
+
+def _keep_private(out: Path) -> None:
+    """The dataset holds what members said and their photos: private like the data home
+    (folders 0700, files 0600), whatever the umask."""
+    make_private(out, 0o700)
+    for path in out.rglob("*"):
+        make_private(path, 0o700 if path.is_dir() else 0o600)

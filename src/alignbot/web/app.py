@@ -30,7 +30,7 @@ from alignbot.web import api, pages
 from alignbot.web.access import Forbidden, NotFound
 from alignbot.web.auth import LoginThrottle, SignInRequired
 from alignbot.web.config import WebConfig
-from alignbot.web.middleware import BodyLimit, SameOriginAndHeaders
+from alignbot.web.middleware import BodyLimit, SameOriginAndHeaders, Utf8Json
 from alignbot.web.secret import load_or_create_secret
 from alignbot.web.services import Busy, Services
 from alignbot.web.sessions import SessionCodec
@@ -181,6 +181,7 @@ def create_app(home: str | Path | None = None, config: WebConfig | None = None) 
     app.include_router(pages.router)
     app.mount("/static", StaticFiles(directory=PACKAGE / "static"), name="static")
     _install_handlers(app)
+    app.add_middleware(Utf8Json)
     app.add_middleware(BodyLimit, limit=config.max_body_bytes)
     app.add_middleware(SameOriginAndHeaders)
     return app

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import codecs
 from urllib.parse import urlsplit
 
 from starlette.datastructures import Headers
@@ -50,6 +51,34 @@ class BodyLimit:
             return message
 
         await self.app(scope, limited, send)
+
+
+class Utf8Json:
+    """Refuse a JSON body that is not UTF-8 with 400, as the CLI refuses such a file: the JSON
+    reader would take UTF-16 or UTF-32 as well, and one input path has one rule."""
+
+    def __init__(self, app: ASGIApp) -> None:
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        content_type = (
+            Headers(scope=scope).get("content-type", "") if scope["type"] == "http" else ""
+        )
+        if not content_type.startswith("application/json"):
+            await self.app(scope, receive, send)
+            return
+        decoder = codecs.getincrementaldecoder("utf-8")()
+
+        async def checked() -> Message:
+            message = await receive()
+            if message["type"] == "http.request":
+                try:
+                    decoder.decode(message.get("body", b""), final=not message.get("more_body"))
+                except UnicodeDecodeError:
+                    raise HTTPException(400, "the request body is not UTF-8 text") from None
+            return message
+
+        await self.app(scope, checked, send)
 
 
 def _limit_text(limit: int) -> str:
