@@ -129,24 +129,28 @@ def test_success_sends_key_and_returns_text(fake_server: FakeServer, fast: dict[
     assert waits == []
 
 
-def test_timeout_then_success(
-    fake_server: FakeServer, fast: dict[str, Any], caplog: pytest.LogCaptureFixture
+def test_an_answer_that_takes_too_long_is_not_asked_for_again(
+    fake_server: FakeServer, fast: dict[str, Any]
 ) -> None:
+    # the server took the request and is still writing: sent again, its work would start over
     fake_server.script(Reply.text("late", delay_s=0.8), Reply.text("on time"))
     client, waits = _client(fast, timeout_s=0.3)
-    with caplog.at_level(logging.WARNING, logger="alignbot.llm.client"):
-        assert client.complete(HELLO) == "on time"
-    assert len(fake_server.chat_requests) == 2
-    assert waits == [0.01]
-    assert "gave no answer within 0.3s; retry 1 of 3" in caplog.text
-
-
-def test_timeouts_exhausted(fake_server: FakeServer, fast: dict[str, Any]) -> None:
-    fake_server.script(*[Reply.text("late", delay_s=0.5)] * 2)
-    client, waits = _client(fast, timeout_s=0.2, max_retries=1)
-    with pytest.raises(ChatError, match=r"no answer from 127\.0\.0\.1:\d+/v1 within 0.2s after 2"):
+    with pytest.raises(ChatError, match=r"no answer from 127\.0\.0\.1:\d+/v1 within 0.3s after 1"):
         client.complete(HELLO)
-    assert len(waits) == 1
+    assert len(fake_server.chat_requests) == 1 and waits == []
+
+
+def test_a_local_server_gets_a_longer_wait_than_a_remote_one(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from alignbot.llm.client import ClientConfig
+
+    monkeypatch.delenv("ALIGNBOT_LLM_TIMEOUT_S", raising=False)
+    assert ClientConfig(model="m", base_url="http://127.0.0.1:8080/v1").resolved_timeout_s() == 600
+    assert ClientConfig(model="m", base_url="https://api.example.com/v1").resolved_timeout_s() == 60
+    monkeypatch.setenv("ALIGNBOT_LLM_TIMEOUT_S", "1200")
+    assert ClientConfig(model="m", base_url="http://localhost:8080/v1").resolved_timeout_s() == 1200
+    assert ClientConfig(model="m", timeout_s=5).resolved_timeout_s() == 5
 
 
 def test_rate_limit_honours_retry_after(fake_server: FakeServer, fast: dict[str, Any]) -> None:

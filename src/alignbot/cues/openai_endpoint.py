@@ -42,7 +42,7 @@ class OpenAICueGenerator:
         *,
         base_url: str | None = None,
         api_key: str | None = None,
-        timeout_s: float = 60.0,
+        timeout_s: float | None = None,  # None: ClientConfig.resolved_timeout_s
         max_retries: int = 3,
         backoff_s: float = 1.0,
         think: bool = True,

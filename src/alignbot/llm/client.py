@@ -28,6 +28,9 @@ log = logging.getLogger(__name__)
 
 BASE_URL_ENV = ("ALIGNBOT_OPENAI_BASE_URL", "OPENAI_BASE_URL")
 API_KEY_ENV = "OPENAI_API_KEY"
+TIMEOUT_ENV = "ALIGNBOT_LLM_TIMEOUT_S"
+REMOTE_TIMEOUT_S, LOCAL_TIMEOUT_S = 60.0, 600.0
+_LOOPBACK = {"localhost", "127.0.0.1", "::1", "0.0.0.0"}
 LOCAL_API_KEY = "not-needed"  # local servers (vLLM, LLaMA-Factory) accept any key
 _KEY_PATTERN = re.compile(r"\b(sk-[A-Za-z0-9_*\-]{3,}|Bearer\s+\S+)")
 _IMAGE_TYPES = {
@@ -51,7 +54,7 @@ class ClientConfig(BaseModel):
     api_key: SecretStr | None = None  # None: OPENAI_API_KEY, or a placeholder for a local server
     temperature: float = Field(default=0.5, ge=0.0, le=2.0)
     max_tokens: int = Field(default=1000, gt=0)
-    timeout_s: float = Field(default=60.0, gt=0)
+    timeout_s: float | None = Field(default=None, gt=0)  # None: see resolved_timeout_s
     max_retries: int = Field(default=3, ge=0, le=20)
     backoff_s: float = Field(default=1.0, ge=0)  # first wait; doubles each retry
     max_backoff_s: float = Field(default=30.0, ge=0)  # cap, also for Retry-After
@@ -64,6 +67,23 @@ class ClientConfig(BaseModel):
             if value := os.environ.get(name, "").strip():
                 return value.rstrip("/")
         return None
+
+    def resolved_timeout_s(self) -> float:
+        """Seconds to wait for one answer: as given, else ``ALIGNBOT_LLM_TIMEOUT_S``, else 60 s
+        for a remote service and 600 s for a server on this machine (a CPU llama.cpp writes a
+        few tokens a second, and a request sent again only starts the work over)."""
+        if self.timeout_s is not None:
+            return self.timeout_s
+        if value := os.environ.get(TIMEOUT_ENV, "").strip():
+            try:
+                seconds = float(value)
+            except ValueError:
+                raise InputError(f"{TIMEOUT_ENV}={value!r} is not a number of seconds") from None
+            if seconds > 0:
+                return seconds
+            raise InputError(f"{TIMEOUT_ENV} must be more than 0 seconds")
+        host = urlsplit(self.resolved_base_url() or "").hostname or ""
+        return LOCAL_TIMEOUT_S if host in _LOOPBACK else REMOTE_TIMEOUT_S
 
     def resolved_api_key(self) -> str:
         if self.api_key is not None and self.api_key.get_secret_value():
@@ -179,7 +199,7 @@ class ChatClient:
             self._client = openai.OpenAI(
                 api_key=self._key,
                 base_url=self.config.resolved_base_url(),
-                timeout=self.config.timeout_s,
+                timeout=self.config.resolved_timeout_s(),
                 max_retries=0,
             )
         return self._client
@@ -278,7 +298,10 @@ class ChatClient:
         """(retriable, reason for the log, seconds to wait)."""
         openai = _openai_module()
         if isinstance(exc, openai.APITimeoutError):
-            return True, f"gave no answer within {self.config.timeout_s:g}s", self._backoff(attempt)
+            seconds = self.config.resolved_timeout_s()
+            if _read_timeout(exc):  # the server took it and is still writing: sent again, the
+                return False, f"gave no answer within {seconds:g}s", 0.0  # work starts over
+            return True, f"gave no answer within {seconds:g}s", self._backoff(attempt)
         status = int(getattr(exc, "status_code", 0) or 0)
         if status == 429:
             if _error_code(exc) == "insufficient_quota":
@@ -299,8 +322,8 @@ class ChatClient:
         detail = redact(_error_message(exc), self._key)
         if isinstance(exc, openai.APITimeoutError):
             text = (
-                f"no answer from {where} within {self.config.timeout_s:g}s after {tries} "
-                "tries: check that the server is up, or raise timeout_s"
+                f"no answer from {where} within {self.config.resolved_timeout_s():g}s after "
+                f"{tries} tries: check that the server is up, or raise {TIMEOUT_ENV}"
             )
         elif status == 429 and reason == "quota exhausted":
             text = f"quota exhausted at {where} (429): check the account's plan and billing"
@@ -361,6 +384,13 @@ def _refuses_format(exc: ChatError) -> bool:
     """Whether the server refused the way JSON was asked for (so another way may work)."""
     status = exc.status or 0
     return status in (400, 415, 422) or (status >= 500 and bool(_SHAPE_WORDS.search(str(exc))))
+
+
+def _read_timeout(exc: Exception) -> bool:
+    """Whether the time ran out while waiting for the answer, not for the connection (by the
+    HTTP library's class name: the openai package may ship its own copy of httpx)."""
+    cause = exc.__cause__ or exc.__context__
+    return type(cause).__name__ == "ReadTimeout"
 
 
 def _openai_module() -> Any:

@@ -79,7 +79,7 @@ class OpenAIPlanner:
         *,
         base_url: str | None = None,
         api_key: str | None = None,
-        timeout_s: float = 60.0,
+        timeout_s: float | None = None,  # None: ClientConfig.resolved_timeout_s
         max_retries: int = 3,
         backoff_s: float = 1.0,
         goal: GoalHook | None = None,
