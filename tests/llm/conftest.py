@@ -31,8 +31,10 @@ def _no_remembered_server_modes() -> Iterator[None]:
     from alignbot.llm import client
 
     client._SERVER_MODES.clear()
+    client._TEXT_ONLY.clear()
     yield
     client._SERVER_MODES.clear()
+    client._TEXT_ONLY.clear()
 
 
 @pytest.fixture

@@ -290,3 +290,25 @@ def test_missing_openai_package_is_a_backend_error(
     client, _ = _client(fast)
     with pytest.raises(BackendError, match="pip install openai"):
         client.complete(HELLO)
+
+
+def test_a_text_only_model_is_asked_again_without_the_image(
+    fake_server: FakeServer, fast: dict[str, Any], tmp_path: Path
+) -> None:
+    from PIL import Image
+
+    photo = tmp_path / "kitchen.png"
+    Image.new("RGB", (4, 4), "red").save(photo)
+    fake_server.script(
+        Reply.error(500, "this chat template cannot take image parts (no mmproj loaded)"),
+        Reply.text("plan one"),
+        Reply.text("plan two"),
+    )
+    client, waits = _client(fast)
+    message = user_message("plan this; the scene in words: a cup on the table", photo)
+    assert client.complete([message]) == "plan one"
+    assert client.complete([message]) == "plan two"
+    sent = [b["messages"][0]["content"] for b in fake_server.chat_requests]
+    assert isinstance(sent[0], list)  # first with the picture
+    assert sent[1] == sent[2] == "plan this; the scene in words: a cup on the table"
+    assert waits == []  # the deterministic 500 was not retried

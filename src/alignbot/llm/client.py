@@ -221,7 +221,20 @@ class ChatClient:
         }
         if response_format is not None:
             body["response_format"] = dict(response_format)
-        response = self._with_retries(lambda: self._openai().chat.completions.create(**body))
+        key = (self.config.where(), self.config.model)
+        if key in _TEXT_ONLY:
+            body["messages"] = without_images(body["messages"])
+        try:
+            response = self._with_retries(lambda: self._openai().chat.completions.create(**body))
+        except ChatError as exc:
+            if not (_has_images(body["messages"]) and _refuses_images(exc)):
+                raise
+            # a text-only model (its chat template takes no image parts): the prompt gives the
+            # scene in words as well, so it is asked again without the picture
+            log.info("%s takes no images (%s); asking with the scene in words", key[0], exc.status)
+            _TEXT_ONLY.add(key)
+            body["messages"] = without_images(body["messages"])
+            response = self._with_retries(lambda: self._openai().chat.completions.create(**body))
         choices = getattr(response, "choices", None) or []
         if not choices:
             return ""
@@ -363,6 +376,42 @@ _SHAPE_WORDS = re.compile(
     r"image input|multimodal|vision|content part|unsupported|not supported|invalid",
     re.IGNORECASE,
 )
+
+
+# servers (where, model) that refused image parts: asked without them for the rest of the process
+_TEXT_ONLY: set[tuple[str, str]] = set()
+_IMAGE_WORDS = re.compile(
+    r"image|multimodal|multi-modal|vision|content part|chat template|mmproj", re.IGNORECASE
+)
+
+
+def _has_images(messages: Sequence[Message]) -> bool:
+    return any(
+        isinstance(m.get("content"), list)
+        and any(isinstance(p, dict) and p.get("type") == "image_url" for p in m["content"])
+        for m in messages
+    )
+
+
+def _refuses_images(exc: ChatError) -> bool:
+    status = exc.status or 0
+    return (status in (400, 415, 422) or status >= 500) and bool(_IMAGE_WORDS.search(str(exc)))
+
+
+def without_images(messages: Sequence[Message]) -> list[Message]:
+    """The messages with their image parts dropped (text parts joined into one string)."""
+    plain: list[Message] = []
+    for message in messages:
+        content = message.get("content")
+        if isinstance(content, list):
+            texts = [
+                p.get("text", "")
+                for p in content
+                if isinstance(p, dict) and p.get("type") == "text"
+            ]
+            message = {**message, "content": "\n\n".join(t for t in texts if t)}
+        plain.append(message)
+    return plain
 
 
 def _response_format(mode: str, schema: Mapping[str, Any], name: str) -> dict[str, Any] | None:
