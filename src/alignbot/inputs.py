@@ -477,12 +477,18 @@ def _too_short(text: str) -> bool:
     return len(words) == 1 and (words[0] in _EMPTY_ANSWERS or len(words[0]) < 3)
 
 
+def _one_line_break(value: object) -> object:
+    """Every kind of line break (CRLF, CR, VT, FF, NEL, U+2028/9) as "\\n", which ends a
+    sentence for the reader; removed as control characters, they would join two wishes."""
+    return re.sub(r"\r\n?|[\v\f\x85\u2028\u2029]", "\n", value) if isinstance(value, str) else value
+
+
 def feedback_text(value: str) -> str:
     """Feedback on a plan, cleaned; a line that is not UTF-8 (escaped bytes), a bare one-word
     answer ("no", "more", "ok") or text too short to name a wish is refused, never stored."""
     if any("\udc80" <= ch <= "\udcff" for ch in value):
         raise InputError("the feedback is not UTF-8 text: type it again")
-    text = plain_text(value)
+    text = plain_text(str(_one_line_break(value)))
     if not any(ch.isalpha() for ch in text):  # empty, or no word in it ("12345", "!!!")
         raise InputError("the feedback has no words in it: say what is wrong with the plan")
     if _too_short(text):
@@ -496,7 +502,7 @@ def feedback_text(value: str) -> str:
 def reminder_text(value: object) -> str:
     """A reminder's text: ``clean_text`` within the reminder limit, and, like feedback, a bare
     one-word answer or a word under three letters is refused, never stored as a wish."""
-    text = clean_text(value, "the reminder text", LIMITS.max_reminder_chars)
+    text = clean_text(_one_line_break(value), "the reminder text", LIMITS.max_reminder_chars)
     if not any(ch.isalpha() for ch in text):  # "-", "!!!!", "12345678", emoji only
         raise InputError(
             f'the reminder "{text[:40]}" has no words in it: say the wish itself (for example '

@@ -153,6 +153,15 @@ class Scene(BaseModel):
             names is None or not all(isinstance(n, str) and n.strip() for n in names)
         ):
             raise ValueError('"children" must be a list of names, like ["noor", "leo"]')
+        for name in names or []:
+            # a name with a hidden character ("le<ZWSP>o") would be a child nobody is, and the
+            # child rules would protect no one: refused with its code point, as member names are
+            odd = next((ch for ch in name if unicodedata.category(ch)[0] == "C"), None)
+            if odd is not None:
+                raise ValueError(
+                    f'"children" name {plain_text(name)!r} contains the control or format '
+                    f"character U+{ord(odd):04X}: type the name without it"
+                )
         return self
 
     @model_validator(mode="after")

@@ -100,3 +100,24 @@ def test_l11_a_dataset_is_private_whatever_the_umask(tmp_path: Path) -> None:
     for path in [tmp_path / "ds", *(tmp_path / "ds").rglob("*")]:
         mode = stat.S_IMODE(path.stat().st_mode)
         assert mode & 0o077 == 0, (path, oct(mode))
+
+
+@pytest.mark.parametrize("newline", ["\r\n", "\r", "\v", "\u2028"])
+def test_m4_every_kind_of_line_break_ends_a_sentence(tmp_path: Path, newline: str) -> None:
+    text = f"never give me cola{newline}close the fridge when done"
+    result = invoke(tmp_path, "remind", "--user", "bob", "--yes", "--json", text)
+    assert result.exit_code == 0, result.output
+    types = {r["constraint"]["type"] for r in json.loads(result.output)["readings"]}
+    assert {"avoid", "require_at_end"} <= types
+
+
+def test_m1_a_child_name_with_a_hidden_character_is_refused(tmp_path: Path) -> None:
+    scene = tmp_path / "scene.json"
+    objects = [{"name": "bleach bottle", "identity": "bleach", "location": "counter"}]
+    scene.write_text(
+        json.dumps({"children": ["le\u200bo"], "objects": [*objects, {"name": "counter"}]}),
+        encoding="utf-8",
+    )
+    args = ["plan", "--user", "leo", "--task", "give me the bleach bottle", "--scene", str(scene)]
+    result = invoke(tmp_path / "home", *args)
+    assert result.exit_code != 0 and "U+200B" in said(result)

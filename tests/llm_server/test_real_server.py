@@ -20,6 +20,7 @@ KITCHEN = str(ROOT / "examples" / "kitchen.json")
 
 pytestmark = [
     pytest.mark.llm,
+    pytest.mark.timeout(1800),  # a CPU model writes a few tokens a second, for several rounds
     pytest.mark.skipif(not URL, reason="no model server: run scripts/test-llm.sh"),
 ]
 
@@ -84,4 +85,15 @@ def test_a_weak_cue_model_cannot_break_a_stored_rule(tmp_path: Path) -> None:
 def test_chat_with_the_model_planner_ends_cleanly(tmp_path: Path) -> None:
     args = ["chat", "--user", "bob", "--task", "give me something to drink", "--scene", KITCHEN]
     result = alignbot(tmp_path, *args, "--planner", "openai", stdin="q\n")
+    assert result.returncode in (0, 1) or _one_line_failure(result), result.stderr
+
+
+def test_plan_with_a_photo_on_a_text_only_model_is_a_plan_or_one_line(tmp_path: Path) -> None:
+    from PIL import Image
+
+    photo = tmp_path / "kitchen.png"
+    Image.new("RGB", (64, 48), "white").save(photo)
+    args = ["plan", "--user", "bob", "--task", "give me something to drink", "--scene", KITCHEN]
+    args += ["--image", str(photo), "--planner", "openai", "--base-url", URL, "--model", MODEL]
+    result = alignbot(tmp_path, *args, "--json")
     assert result.returncode in (0, 1) or _one_line_failure(result), result.stderr

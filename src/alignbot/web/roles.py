@@ -7,12 +7,13 @@ check, so ``alignbot member add --annotator`` takes effect on a running server.
 
 from __future__ import annotations
 
+import errno
 import json
 import os
 import tempfile
 from pathlib import Path
 
-from alignbot.errors import InputError
+from alignbot.errors import InputError, ReadOnlyHome
 from alignbot.web.secret import web_dir
 
 ROLES_NAME = "roles.json"
@@ -43,7 +44,15 @@ class Roles:
         names = self.annotators()
         names = names | {name} if on else names - {name}
         folder = web_dir(self.home)
-        fd, temp = tempfile.mkstemp(prefix=".roles-", suffix=".json", dir=folder)
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            json.dump({"annotators": sorted(names)}, handle, indent=1)
-        os.replace(temp, self.path)
+        try:
+            fd, temp = tempfile.mkstemp(prefix=".roles-", suffix=".json", dir=folder)
+            with os.fdopen(fd, "w", encoding="utf-8") as handle:
+                json.dump({"annotators": sorted(names)}, handle, indent=1)
+            os.replace(temp, self.path)
+        except OSError as exc:
+            if exc.errno in (errno.EROFS, errno.EACCES, errno.EPERM):
+                raise ReadOnlyHome(
+                    f"the data home {self.home} is read-only: nothing can be stored there, "
+                    "listings still work (make it writable, or pass --home DIR)"
+                ) from exc
+            raise InputError(f"cannot write {self.path} ({exc.strerror or exc})") from exc
