@@ -377,13 +377,18 @@ def clean_text(value: object, what: str, max_chars: int) -> str:
 
 def clean_name(value: object, what: str, max_chars: int = LIMITS.max_name_chars) -> str:
     """A name (member, object): ``clean_text`` on one line, inner spaces collapsed."""
+    _one_line_name(value, what)
+    return " ".join(clean_text(value, what, max_chars).split())
+
+
+def _one_line_name(value: object, what: str) -> None:
+    """A name broken over lines, or with a tab in it, refused in words that say which."""
     if isinstance(value, str) and any(ch in value for ch in "\n\r\v\f\x85\u2028\u2029"):
         first = plain_text((value.splitlines() or [""])[0])
         shown = first if len(first) <= 40 else first[:37] + "..."
         raise InputError(f'{what} must be one line: "{shown}" is followed by a line break')
     if isinstance(value, str) and "\t" in value:
         raise InputError(f"{what} contains the control character U+0009 (a tab): type it without")
-    return " ".join(clean_text(value, what, max_chars).split())
 
 
 def identifier(value: object, what: str, max_chars: int = LIMITS.max_name_chars) -> str:
@@ -393,6 +398,7 @@ def identifier(value: object, what: str, max_chars: int = LIMITS.max_name_chars)
     if not isinstance(value, str):
         raise InputError(f"{what} must be text, not {type(value).__name__}")
     check_utf8(value, what)
+    _one_line_name(value, what)
     for ch in value:
         if unicodedata.category(ch)[0] == "C" and ch != " ":
             raise InputError(

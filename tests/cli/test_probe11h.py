@@ -121,3 +121,12 @@ def test_m1_a_child_name_with_a_hidden_character_is_refused(tmp_path: Path) -> N
     args = ["plan", "--user", "leo", "--task", "give me the bleach bottle", "--scene", str(scene)]
     result = invoke(tmp_path / "home", *args)
     assert result.exit_code != 0 and "U+200B" in said(result)
+
+
+@pytest.mark.parametrize("name", ["b\u200bob", "bo\x1b[31mb", "\ufeffbob", "bo\x7fb"])
+def test_m2_a_user_name_with_a_hidden_character_is_refused_not_cleaned(
+    tmp_path: Path, name: str
+) -> None:
+    result = invoke(tmp_path, "remind", "--user", name, "--yes", "never give me cola")
+    assert result.exit_code != 0 and "control or format character" in said(result)
+    assert json.loads(invoke(tmp_path, "reminders", "--user", "bob", "--json").output) == []

@@ -67,7 +67,9 @@ def test_overlong_or_escaped_text_is_cleaned_or_refused(tmp_path: Path) -> None:
 
     with Store.open(tmp_path / "home") as store:
         assistant = Assistant(store)
-        stored = assistant.remind("bob\x1b[31m", "no cola \x1b[0mfor me")
+        stored = assistant.remind("bob", "no cola \x1b[0mfor me")
         assert stored.user == "bob" and "\x1b" not in stored.text
+        with pytest.raises(InputError, match="control or format character U\\+001B"):
+            assistant.remind("bob\x1b[31m", "no cola for me")  # a name is refused, not cleaned
         with pytest.raises(InputError, match="limit is 2000"):
             assistant.remind("bob", "x" * 5000)

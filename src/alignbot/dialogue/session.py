@@ -15,7 +15,7 @@ from pathlib import Path
 
 from alignbot.cues.base import CUE_GENERATORS, CueGenerator, CueRequest, with_member_rules
 from alignbot.errors import InputError, RuleOverrideNeeded, SafetyError
-from alignbot.inputs import LIMITS, clean_name, clean_text
+from alignbot.inputs import LIMITS, clean_text, identifier
 from alignbot.memory.store import Store, new_id
 from alignbot.planning.base import PLANNERS, Attempt, NoteSource, Planner, PlanRequest
 from alignbot.reminders.base import INTERPRETERS, ReminderInterpreter
@@ -117,7 +117,7 @@ class Assistant:
         ``confirm``; a confirmed one supersedes the earlier reminders it contradicts.
         """
         # the stored member's own spelling: "BOB" is bob, and the cue says "Bob", not "BOB"
-        user = self.store.user_name(clean_name(user, "the user name"))
+        user = self.store.user_name(identifier(user, "the user name"))
         text = _required(text, "reminder text", LIMITS.max_reminder_chars)
         if task is not None:
             task = _required(task, "task", LIMITS.max_task_chars)
@@ -292,7 +292,7 @@ class Assistant:
 
     # --- planning --------------------------------------------------------------------------
     def plan(self, user: str, task: str, scene: Scene | None, image: Path | None = None) -> Turnout:
-        user = clean_name(user, "the user name")
+        user = identifier(user, "the user name")
         task = _required(task, "task", LIMITS.max_task_chars)
         cases = self.retrieve(user, task)
         result = self._plan(user, task, scene, image, cases, previous=[])
