@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
 from fastapi.testclient import TestClient
 
 from .helpers import PASSWORDS, api_login, page_login
@@ -94,3 +95,28 @@ def test_l8_a_request_that_cannot_be_done_leaves_no_open_dialogue(
     assert answer.json()["plan"] == [] and answer.json()["error"]
     dialogues = _history(client)
     assert dialogues and all(d["status"] == "abandoned" for d in dialogues)  # type: ignore[index]
+
+
+def test_m10_a_form_field_no_form_sends_is_refused(client: TestClient, home: Path) -> None:
+    token = page_login(client, "bob").encode()
+    fields = [("csrf_token", token), ("task", b"give me a drink"), ("zzz", b"1")]
+    status, text = _post_plan(client, fields)
+    assert status == 400 and "zzz" in text
+    assert _history(client) == []
+
+
+def test_m11_a_read_only_home_is_said_in_a_members_words(
+    client: TestClient, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from alignbot.errors import ReadOnlyHome
+    from alignbot.memory.store import Store
+
+    def read_only(*args: object, **kwargs: object) -> None:
+        raise ReadOnlyHome("the data home /x is read-only (make it writable, or pass --home DIR)")
+
+    headers = {"content-type": "application/json", "X-CSRF-Token": api_login(client, "bob")}
+    monkeypatch.setattr(Store, "start_dialogue", read_only)
+    body = {"task": "give me a drink", "scene": {"objects": [{"name": "cola"}]}}
+    answer = client.post("/api/plan", json=body, headers=headers)
+    assert answer.status_code == 503 and "read-only" in answer.text
+    assert "--home" not in answer.text

@@ -118,7 +118,13 @@ def _install_handlers(app: FastAPI) -> None:
         status = _status(error)
         if status >= 500:
             log.warning("backend failure: %s", error)
-        response = _error_response(request, status, str(error))
+        message = str(error)
+        if isinstance(error, ReadOnlyHome):  # a member can act on this, not on a CLI flag
+            message = (
+                "this server's memory is read-only just now: nothing can be stored, what is "
+                "stored can still be read; ask whoever runs it to make its data home writable"
+            )
+        response = _error_response(request, status, message)
         if isinstance(error, Busy):
             response.headers["Retry-After"] = str(error.retry_after_s)
         return response

@@ -97,6 +97,7 @@ async def read_form(request: Request, session: Session | None) -> FormData:
         _check_multipart_utf8(content_type, await request.body())
     form = await request.form(max_files=2, max_fields=30)
     _check_single_fields(form)
+    _check_known_fields(form)
     token = form.get(CSRF_FIELD)
     check_token(session, token if isinstance(token, str) else None)
     return form
@@ -137,6 +138,31 @@ def _check_multipart_utf8(content_type: str, body: bytes) -> None:
                 f'the form field "{plain_text(field)}" is not UTF-8 text: '
                 "type it again, or send the form from a browser set to UTF-8"
             ) from None
+
+
+# every field a form of the app sends: another is a typo or a forged form, refused by name as
+# the JSON API refuses unknown keys
+FORM_FIELDS = frozenset(
+    {
+        CSRF_FIELD,
+        *("next", "name", "password", "task", "description", "scene_json", "scene_file"),
+        *("image", "text", "kind", "cue", "shared", "anyway", "confirm_relabel"),
+        *(f"c_{name}" for name in ("type", *CONSTRAINT_FIELDS)),
+    }
+)
+_CHECKBOXES = ("shared", "confirm_relabel")  # a ticked box sends "on", else nothing
+
+
+def _check_known_fields(form: FormData) -> None:
+    unknown = sorted(name for name in form if name not in FORM_FIELDS)
+    if unknown:
+        raise InputError(
+            f'the form field "{plain_text(unknown[0][:40])}" is not one this app sends'
+        )
+    for box in _CHECKBOXES:
+        value = form.get(box)
+        if isinstance(value, str) and value not in ("on", "true", "false", ""):
+            raise InputError(f'the form field "{box}" must be ticked or not, not {value[:20]!r}')
 
 
 def _check_single_fields(form: FormData) -> None:
