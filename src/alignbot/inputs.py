@@ -505,6 +505,9 @@ def feedback_text(value: str) -> str:
     return text
 
 
+LONGEST_WORD = 45  # "pneumonoultramicroscopicsilicovolcanoconiosis": longer is no word
+
+
 def reminder_text(value: object) -> str:
     """A reminder's text: ``clean_text`` within the reminder limit, and, like feedback, a bare
     one-word answer or a word under three letters is refused, never stored as a wish."""
@@ -513,6 +516,12 @@ def reminder_text(value: object) -> str:
         raise InputError(
             f'the reminder "{text[:40]}" has no words in it: say the wish itself (for example '
             "'never give me peanuts')"
+        )
+    longest = max((len(w) for w in re.findall(r"\w+", text)), default=0)
+    if longest > LONGEST_WORD:  # a pasted token or a held-down key, no word of a wish
+        raise InputError(
+            f"the reminder has a {longest}-letter word in it, which is no word: say the wish "
+            "itself (for example 'never give me peanuts')"
         )
     if _too_short(text):
         raise InputError(

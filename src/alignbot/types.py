@@ -42,6 +42,7 @@ def _check_object_keys(data: dict[str, Any]) -> None:
     """The keys of a scene object that the world model and the safety layer read, typed."""
     name = data.get("name")
     label = f'object "{name.strip()}"' if isinstance(name, str) else "an object"
+    _check_near_misses(data, label)
     relation = data.get("relation")
     if relation is not None and relation not in RELATIONS:
         raise ValueError(
@@ -64,6 +65,26 @@ def _check_object_keys(data: dict[str, Any]) -> None:
                     f'{label}: "{prefix}{key}" is {_type_name(value)}; write it as text '
                     f'("{key}": "bleach")'
                 )
+
+
+# the keys of an object the model reads: a near miss of a missing one ("locaton", "state",
+# "catgory") is a typo, named, rather than a key kept and never read
+_OBJECT_KEYS = (
+    "name", "category", "attributes", "states", "location", "relation", "affordances",
+    *_FLAGS, *_TEXTS,
+)  # fmt: skip
+
+
+def _check_near_misses(data: dict[str, Any], label: str) -> None:
+    import difflib
+
+    missing = [key for key in _OBJECT_KEYS if key not in data]
+    for key in data:
+        if not isinstance(key, str) or key in _OBJECT_KEYS:
+            continue
+        close = difflib.get_close_matches(key.casefold(), missing, n=1, cutoff=0.8)
+        if close:
+            raise ValueError(f'{label}: unknown key "{key[:40]}": did you mean "{close[0]}"?')
 
 
 def location_target(location: str | None) -> str | None:

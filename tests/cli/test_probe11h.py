@@ -130,3 +130,28 @@ def test_m2_a_user_name_with_a_hidden_character_is_refused_not_cleaned(
     result = invoke(tmp_path, "remind", "--user", name, "--yes", "never give me cola")
     assert result.exit_code != 0 and "control or format character" in said(result)
     assert json.loads(invoke(tmp_path, "reminders", "--user", "bob", "--json").output) == []
+
+
+def test_m8_a_reminder_of_one_endless_word_is_refused(tmp_path: Path) -> None:
+    result = invoke(tmp_path, "remind", "--user", "bob", "--yes", "x" * 1999)
+    assert result.exit_code != 0 and "1999-letter word" in said(result)
+
+
+@pytest.mark.parametrize(("typo", "meant"), [("state", "states"), ("locaton", "location")])
+def test_m6_a_misspelt_key_of_a_scene_object_is_named(
+    tmp_path: Path, typo: str, meant: str
+) -> None:
+    scene = tmp_path / "scene.json"
+    objects = [{"name": "cup", typo: "open"}, {"name": "table"}]
+    scene.write_text(json.dumps({"objects": objects}), encoding="utf-8")
+    result = invoke(
+        tmp_path / "home",
+        "plan",
+        "--user",
+        "bob",
+        "--task",
+        "give me the cup",
+        "--scene",
+        str(scene),
+    )
+    assert result.exit_code != 0 and f'did you mean "{meant}"' in said(result)
