@@ -155,3 +155,15 @@ def test_m6_a_misspelt_key_of_a_scene_object_is_named(
         str(scene),
     )
     assert result.exit_code != 0 and f'did you mean "{meant}"' in said(result)
+
+
+def test_m5_chat_asks_again_after_an_empty_first_line(tmp_path: Path) -> None:
+    kitchen = str(Path(__file__).resolve().parents[2] / "examples" / "kitchen.json")
+    args = ["chat", "--user", "dan", "--scene", kitchen, "--max-rounds", "2"]
+    result = CliRunner().invoke(
+        app, ["--home", str(tmp_path), *args], input="\n\x00\ngive me a drink\nq\n"
+    )
+    assert "say what the robot should do" in result.output
+    assert "task is empty" not in said(result)
+    history = json.loads(invoke(tmp_path, "history", "--user", "dan", "--json").output)
+    assert [d["task"] for d in history] == ["give me a drink"]

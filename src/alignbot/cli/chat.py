@@ -42,7 +42,7 @@ def chat(
     with open_store(ctx.obj.home) as store:
         assistant = make_assistant(store, cues=cues, planner=planner)
         try:
-            task = task or _ask(console, f"[bold]{user}[/], what should the robot do", None)
+            task = task or _ask_task(console, user)
         except EOFError:
             _input_ended(None)
         turnout = assistant.plan(user, task, observed)
@@ -119,6 +119,13 @@ def _ask(console: Console, question: str, default: str | None) -> str:
         if not any("\udc80" <= ch <= "\udcff" for ch in answer):
             return plain_text(answer)  # a line of control characters only (NUL) is blank
         console.print("[red]that line is not UTF-8 text: type it again[/]")
+
+
+def _ask_task(console: Console, user: str) -> str:
+    """The request, asked again while the answer is empty (a bare Enter, a NUL)."""
+    while not (task := _ask(console, f"[bold]{user}[/], what should the robot do", None)):
+        console.print("[red]say what the robot should do[/]")
+    return task
 
 
 def _confirm(console: Console, question: str, *, default: bool) -> bool:
