@@ -1,5 +1,9 @@
 """Errors a user can cause and fix; the CLI prints them as one line and exits non-zero."""
 
+from __future__ import annotations
+
+import errno
+
 
 class AlignbotError(Exception):
     """A problem with the user's input or setup, with a message that says how to fix it."""
@@ -19,6 +23,20 @@ class PlanningError(AlignbotError):
 
 class ReadOnlyHome(AlignbotError):
     """A write to a data home the file system will not let us change (reads still work)."""
+
+    @classmethod
+    def of(cls, home: object) -> ReadOnlyHome:
+        """The one-line refusal every write to the read-only ``home`` gives."""
+        return cls(
+            f"the data home {home} is read-only: nothing can be stored there, listings still "
+            "work (make it writable, or pass --home DIR)"
+        )
+
+
+def refuses_writes(error: OSError) -> bool:
+    """Whether ``error`` says the file system will not let us write there (read-only, no
+    permission), as opposed to another failure."""
+    return error.errno in (errno.EROFS, errno.EACCES, errno.EPERM)
 
 
 class SafetyError(InputError):

@@ -20,10 +20,9 @@ from alignbot.inputs import (
     clean_name,
     json_kind,
     parse_json,
-    plain_text,
     read_text_file,
 )
-from alignbot.types import Scene
+from alignbot.types import Scene, near_miss
 
 # the states the world model reads, and descriptive ones the simulator's scenes carry (it
 # draws dirty spots); anything else would be ignored silently
@@ -120,19 +119,10 @@ def scene_from_data(data: Any, source: str = "scene") -> Scene:
 
 
 def _check_near_misses(data: dict[str, Any], source: str) -> None:
-    """Unknown keys are kept (formats.md), but a near miss of a missing known key ("objectz"
-    beside no "objects") is a typo: named, rather than a later error about an empty scene."""
-    import difflib
-
-    known = [key for key in Scene.model_fields if key not in data]
-    for key in data:
-        if key in Scene.model_fields or not isinstance(key, str):
-            continue
-        close = difflib.get_close_matches(key.casefold(), known, n=1, cutoff=0.75)
-        if close:
-            raise InputError(
-                f'{source}: unknown key "{plain_text(key[:40])}": did you mean "{close[0]}"?'
-            )
+    """A near miss of a missing scene key ("objectz" beside no "objects") is a typo: named,
+    rather than a later error about an empty scene."""
+    if (typo := near_miss(data, Scene.model_fields, cutoff=0.75)) is not None:
+        raise InputError(f"{source}: {typo}")
 
 
 def _name_of(obj: dict[str, Any], where: str) -> str:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import unicodedata
+from collections.abc import Iterable
 from datetime import UTC, datetime
 from enum import StrEnum
 from typing import Any, Literal
@@ -75,16 +76,26 @@ _OBJECT_KEYS = (
 )  # fmt: skip
 
 
-def _check_near_misses(data: dict[str, Any], label: str) -> None:
+def near_miss(data: dict[str, Any], known: Iterable[str], cutoff: float) -> str | None:
+    """ "unknown key "locaton": did you mean "location"?" for the first key of ``data`` close to
+    a ``known`` key that ``data`` lacks (unknown keys are kept; a near miss is a typo); None
+    when there is none."""
     import difflib
 
-    missing = [key for key in _OBJECT_KEYS if key not in data]
+    known = list(known)
+    missing = [key for key in known if key not in data]
     for key in data:
-        if not isinstance(key, str) or key in _OBJECT_KEYS:
+        if not isinstance(key, str) or key in known:
             continue
-        close = difflib.get_close_matches(key.casefold(), missing, n=1, cutoff=0.8)
+        close = difflib.get_close_matches(key.casefold(), missing, n=1, cutoff=cutoff)
         if close:
-            raise ValueError(f'{label}: unknown key "{key[:40]}": did you mean "{close[0]}"?')
+            return f'unknown key "{plain_text(key[:40])}": did you mean "{close[0]}"?'
+    return None
+
+
+def _check_near_misses(data: dict[str, Any], label: str) -> None:
+    if (typo := near_miss(data, _OBJECT_KEYS, cutoff=0.8)) is not None:
+        raise ValueError(f"{label}: {typo}")
 
 
 def location_target(location: str | None) -> str | None:

@@ -24,9 +24,7 @@ def home(tmp_path: Path) -> Path:
     return home
 
 
-def test_a_lock_file_that_cannot_be_written_still_lets_the_home_be_read(
-    home: Path, monkeypatch: pytest.MonkeyPatch
-) -> None:
+def _as_read_only(monkeypatch: pytest.MonkeyPatch) -> None:
     real_open = os.open
 
     def read_only(path: Any, flags: int, mode: int = 0o777) -> int:
@@ -35,6 +33,12 @@ def test_a_lock_file_that_cannot_be_written_still_lets_the_home_be_read(
         return real_open(path, flags, mode)
 
     monkeypatch.setattr(store_module.os, "open", read_only)
+
+
+def test_a_lock_file_that_cannot_be_written_still_lets_the_home_be_read(
+    home: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    _as_read_only(monkeypatch)
     with Store.open(home) as store:
         assert [d.task for d in store.dialogues()] == ["boil water"]
 
@@ -57,17 +61,6 @@ def test_a_write_to_a_read_only_database_is_one_line_and_reads_still_work(home: 
 def test_the_lock_file_and_folders_are_private(home: Path) -> None:
     mode = stat.S_IMODE((home / ".setup.lock").stat().st_mode)
     assert mode == 0o600
-
-
-def _as_read_only(monkeypatch: pytest.MonkeyPatch) -> None:
-    real_open = os.open
-
-    def read_only(path: Any, flags: int, mode: int = 0o777) -> int:
-        if str(path).endswith(".setup.lock"):
-            raise OSError(errno.EROFS, "Read-only file system", str(path))
-        return real_open(path, flags, mode)
-
-    monkeypatch.setattr(store_module.os, "open", read_only)
 
 
 def test_a_read_only_home_shows_what_sits_in_the_write_ahead_log(

@@ -261,10 +261,7 @@ class Store:
             raise
 
     def _read_only(self) -> ReadOnlyHome:
-        return ReadOnlyHome(
-            f"the data home {self.home} is read-only: nothing can be stored there, listings "
-            "still work (make it writable, or pass --home DIR)"
-        )
+        return ReadOnlyHome.of(self.home)
 
     def user_name(self, name: str) -> str:
         """The stored name of the member ``name`` means (see ``_user_name``)."""

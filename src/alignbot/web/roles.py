@@ -7,13 +7,12 @@ check, so ``alignbot member add --annotator`` takes effect on a running server.
 
 from __future__ import annotations
 
-import errno
 import json
 import os
 import tempfile
 from pathlib import Path
 
-from alignbot.errors import InputError, ReadOnlyHome
+from alignbot.errors import InputError, ReadOnlyHome, refuses_writes
 from alignbot.web.secret import web_dir
 
 ROLES_NAME = "roles.json"
@@ -50,9 +49,6 @@ class Roles:
                 json.dump({"annotators": sorted(names)}, handle, indent=1)
             os.replace(temp, self.path)
         except OSError as exc:
-            if exc.errno in (errno.EROFS, errno.EACCES, errno.EPERM):
-                raise ReadOnlyHome(
-                    f"the data home {self.home} is read-only: nothing can be stored there, "
-                    "listings still work (make it writable, or pass --home DIR)"
-                ) from exc
+            if refuses_writes(exc):
+                raise ReadOnlyHome.of(self.home) from exc
             raise InputError(f"cannot write {self.path} ({exc.strerror or exc})") from exc

@@ -8,14 +8,13 @@ leaves this module except to the cookie signer: it is not logged and not shown o
 from __future__ import annotations
 
 import contextlib
-import errno
 import logging
 import os
 import secrets
 import stat
 from pathlib import Path
 
-from alignbot.errors import InputError, ReadOnlyHome
+from alignbot.errors import InputError, ReadOnlyHome, refuses_writes
 
 log = logging.getLogger(__name__)
 
@@ -30,11 +29,8 @@ def web_dir(home: Path) -> Path:
     try:
         folder.mkdir(mode=0o700, parents=True, exist_ok=True)
     except OSError as exc:
-        if exc.errno in (errno.EROFS, errno.EACCES, errno.EPERM):
-            raise ReadOnlyHome(
-                f"the data home {home} is read-only: nothing can be stored there, listings "
-                "still work (make it writable, or pass --home DIR)"
-            ) from exc
+        if refuses_writes(exc):
+            raise ReadOnlyHome.of(home) from exc
         raise InputError(
             f"cannot make {folder} for the web app's session key ({exc.strerror or exc}): "
             "serve needs a writable data home the first time"
