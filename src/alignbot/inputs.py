@@ -232,9 +232,17 @@ def loads_within(text: str | bytes, limits: Limits = LIMITS) -> Any:
     )
 
 
-def parse_json(text: str, source: str, limits: Limits = LIMITS, *, surrogates: bool = False) -> Any:
+def parse_json(
+    text: str,
+    source: str,
+    limits: Limits = LIMITS,
+    *,
+    surrogates: bool = False,
+    one_line: bool = False,
+) -> Any:
     """``text`` as JSON within the limits; InputError naming ``source`` otherwise. A lone
-    surrogate is refused too, unless ``surrogates`` (the caller checks each record itself)."""
+    surrogate is refused too, unless ``surrogates`` (the caller checks each record itself).
+    ``one_line``: the text is one line of a JSONL file, so a problem is placed by column."""
     size = len(text.encode("utf-8", errors="replace"))
     if size > limits.max_json_bytes:
         raise InputError(f"{source} is {over_limit(size, limits.max_json_bytes)}")
@@ -248,7 +256,7 @@ def parse_json(text: str, source: str, limits: Limits = LIMITS, *, surrogates: b
         )
         _check_depth(data, limits.max_depth)
     except json.JSONDecodeError as error:
-        raise InputError(f"{source}: {json_problem(error)}") from None
+        raise InputError(f"{source}: {json_problem(error, one_line)}") from None
     except InputError as error:
         raise InputError(f"{source}: {error}") from None
     except RecursionError:  # the decoder itself recursed too deep
@@ -258,12 +266,15 @@ def parse_json(text: str, source: str, limits: Limits = LIMITS, *, surrogates: b
     return data
 
 
-def json_problem(error: json.JSONDecodeError) -> str:
+def json_problem(error: json.JSONDecodeError, one_line: bool = False) -> str:
     """The decoder's complaint as one whole line: its messages that end in "at" ("Invalid
     control character at") are completed with the place, and a control character is named."""
-    place = f"line {error.lineno} column {error.colno}"
-    message = error.msg[:1].lower() + error.msg[1:]
     doc = error.doc
+    # one line of a JSONL file is its own document: its "line 1" would contradict the line
+    place = f"column {error.colno}" if one_line else f"line {error.lineno} column {error.colno}"
+    message = error.msg[:1].lower() + error.msg[1:]
+    if message.startswith("unexpected utf-8 bom"):  # the decoder's advice names a Python codec
+        return f"bad JSON: a byte-order mark (U+FEFF) at {place}: save the file as UTF-8 without it"
     if (
         message.startswith("invalid control character")
         and isinstance(doc, str)
@@ -305,17 +316,17 @@ def jsonl_lines(path: Path, limits: Limits = LIMITS) -> Iterator[tuple[int, Any]
     with path.open("rb") as lines:
         for number, raw in enumerate(lines, start=1):
             try:
-                # a byte-order mark starts the file only (read_text_file's policy)
-                text = raw.decode("utf-8-sig" if number == 1 else "utf-8")
+                # a byte-order mark starts each file, so files joined by `cat` keep one a part
+                text = raw.decode("utf-8").removeprefix("\ufeff")
             except UnicodeDecodeError:
                 yield number, InputError("not UTF-8 text: save the file as UTF-8")
                 continue
             if not text.strip():
                 continue
             try:
-                yield number, parse_json(text, "the line", limits)
-            except InputError as error:
-                yield number, error
+                yield number, parse_json(text, "the line", limits, one_line=True)
+            except InputError as error:  # the answer names the line already
+                yield number, InputError(str(error).removeprefix("the line: "))
 
 
 def plain_text(value: str) -> str:
@@ -365,7 +376,7 @@ def clean_text(value: object, what: str, max_chars: int) -> str:
     """One piece of free text, stripped of terminal escapes and control characters; text that
     is not UTF-8 is refused (``check_utf8``), never stored damaged."""
     if not isinstance(value, str):
-        raise InputError(f"{what} must be text, not {type(value).__name__}")
+        raise InputError(f"{what} must be text, not {json_kind(value)}")
     check_utf8(value, what)
     text = plain_text(value)
     if not text:
@@ -396,7 +407,7 @@ def identifier(value: object, what: str, max_chars: int = LIMITS.max_name_chars)
     a control or format character (escapes, zero-width, bidi, BOM, a lone surrogate) is refused
     with its code point, never dropped silently (``b<ZWSP>ob`` is not ``bob``)."""
     if not isinstance(value, str):
-        raise InputError(f"{what} must be text, not {type(value).__name__}")
+        raise InputError(f"{what} must be text, not {json_kind(value)}")
     check_utf8(value, what)
     _one_line_name(value, what)
     for ch in value:
@@ -419,7 +430,7 @@ def text_list(value: object, what: str, max_chars: int, max_items: int | None = 
     if value is None:
         return []
     if not isinstance(value, list):
-        raise InputError(f"{what} must be a list of texts, not {type(value).__name__}")
+        raise InputError(f"{what} must be a list of texts, not {json_kind(value)}")
     if max_items is not None and len(value) > max_items:
         raise InputError(f"{what} has {len(value)} entries; at most {max_items} a line")
     texts = [clean_text(item, what, max_chars) for item in value]

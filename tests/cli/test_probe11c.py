@@ -111,7 +111,7 @@ def test_requests_lines_with_unknown_keys_and_a_bom(tmp_path: Path) -> None:
     result = run(tmp_path / "h", "plan", "--requests", str(path), "--json")
     answers = [json.loads(line) for line in result.output.splitlines() if line.startswith("{")]
     assert "error" not in answers[0], answers[0]
-    assert answers[1]["line"] == 2 and "unknown key(s) 'planner', 'usr'" in answers[1]["error"]
+    assert answers[1]["line"] == 2 and 'unknown key(s) "planner", "usr"' in answers[1]["error"]
     assert result.exit_code == 1
 
 

@@ -130,7 +130,7 @@ def _batch_line(assistant: Any, request: Any, base: Path) -> tuple[dict[str, Any
         raise InputError("a request must be a JSON object")
     unknown = sorted(set(request) - REQUEST_KEYS)
     if unknown:  # a typo ("usr", "remnd") would otherwise drop what was meant silently
-        shown = ", ".join(repr(key[:40]) for key in unknown[:5])
+        shown = ", ".join(f'"{key[:40]}"' for key in unknown[:5])
         raise InputError(
             f"unknown key(s) {shown}: a request takes " + ", ".join(sorted(REQUEST_KEYS))
         )

@@ -145,7 +145,9 @@ def _read_json_lines(path: Path, text: str, whole_error: InputError) -> tuple[li
         if not line.strip():
             continue
         try:
-            records.append(parse_json(line, "the line", _import_limits(), surrogates=True))
+            records.append(
+                parse_json(line, "the line", _import_limits(), surrogates=True, one_line=True)
+            )
         except InputError as exc:
             if not records:
                 detail = str(whole_error).split(": ", 1)[-1]
@@ -202,6 +204,20 @@ def _check_spellings(data: dict[str, Any]) -> None:
                 f"the keys {json_shown(first)} and {json_shown(key)} differ only by case or "
                 "spacing: keep one of them"
             )
+
+
+def unknown_fields(other: dict[str, Any]) -> list[str]:
+    """A warning for each key no field is read from (kept with the record, unread); a near miss
+    of a known spelling says which was meant ("colr": did you mean "color"?)."""
+    import difflib
+
+    spellings = list(_KEY_TO_FIELD)
+    warnings = []
+    for key in list(other)[:10]:
+        close = difflib.get_close_matches(key, spellings, n=1, cutoff=0.75)
+        hint = f': did you mean "{close[0]}"?' if close else ""
+        warnings.append(f'unknown field "{key[:40]}" kept unread{hint}')
+    return warnings
 
 
 def _present(value: Any) -> bool:
@@ -318,10 +334,13 @@ def _object(objects: dict[str, SceneObject], name: str) -> SceneObject:
 def _item_names(value: Any) -> list[str]:
     if isinstance(value, str):
         return [part.strip() for part in _SPLIT.split(value) if part.strip()]
-    if isinstance(value, dict):
-        value = list(value)
+    if not isinstance(value, list):  # {"a": 1} or 5: neither a list nor "a, b" text
+        raise ValueError(
+            'the items must be a list of names or one text ("cola, fridge"), '
+            f"not {json_kind(value)}"
+        )
     names = []
-    for item in value if isinstance(value, list) else [value]:
+    for item in value:
         name = item.get("name") if isinstance(item, dict) else item
         if name is not None and not isinstance(name, str):  # ["cola"] is no name, nor 5
             raise ValueError(f"an item must be a name (text), not {json_kind(name)}")
@@ -343,9 +362,11 @@ def _phrases(value: Any) -> list[str]:
     return phrases
 
 
-def _pairs(value: Any, names: list[str]) -> tuple[list[tuple[str, str]], list[str]]:
+def _pairs(value: Any, names: list[str], field: str) -> tuple[list[tuple[str, str]], list[str]]:
     """(object, value) pairs from a dict, a list parallel to the items, or "x is y" phrases;
     and the phrases that named no object."""
+    if not isinstance(value, str | list | dict):  # 5 is no colour and no state
+        raise ValueError(f"the {field} must be text, a list or an object, not {json_kind(value)}")
     if isinstance(value, dict):
         known = {n.casefold() for n in names}
         stray = [str(k) for k in value if str(k).casefold() not in known]
@@ -356,8 +377,10 @@ def _pairs(value: Any, names: list[str]) -> tuple[list[tuple[str, str]], list[st
     # counted as given: an empty value still holds another item's place ("", "open")
     many = isinstance(value, list) and names and len(value) > len(names)
     if many and not any(_RELATION.match(p) for p in phrases):  # which value goes with which?
+        shown = ", ".join(f'"{name[:40]}"' for name in names[:5])
         raise ValueError(
-            f"{len(value)} values for {len(names)} item(s): give one per item, in order"
+            f"the {field} has {len(value)} values for {len(names)} item(s) ({shown}): "
+            "give one per item, in order"
         )
     if (
         isinstance(value, list)
@@ -387,10 +410,10 @@ def build_scene(known: dict[str, Any], image_text: str | None) -> Scene | None:
     objects: dict[str, SceneObject] = {}
     for name in names:
         _object(objects, name)
-    colours, colour_rest = _pairs(known.get("colour", []), names)
+    colours, colour_rest = _pairs(known.get("colour", []), names, "colour")
     for name, colour in colours:
         _object(objects, name).attributes["color"] = colour.strip().lower()
-    states, state_rest = _pairs(known.get("state", []), names)
+    states, state_rest = _pairs(known.get("state", []), names, "state of items")
     for name, state in states:
         value = state.strip().strip(".").lower()
         obj = _object(objects, name)
@@ -415,8 +438,12 @@ def find_image(
     if re.match(r"^[a-z][a-z0-9+.-]*://", text, re.IGNORECASE) or text.startswith("data:"):
         return text, None  # a URL: kept as text, never downloaded
     path = Path(text).expanduser()
-    for candidate in [path] if path.is_absolute() else [base / path, Path.cwd() / path]:
+    candidates = [path] if path.is_absolute() else [base / path, Path.cwd() / path]
+    for candidate in candidates:
         if candidate.is_file():
             return text, candidate
-    warnings.append(f"image {text} not found; kept as text")
+    if any(candidate.is_dir() for candidate in candidates):
+        warnings.append(f"image {text} is a folder, not an image file; kept as text")
+    else:
+        warnings.append(f"image {text} not found; kept as text")
     return text, None

@@ -43,6 +43,7 @@ from alignbot.memory.record_format import (
     parse_time,
     read_records,
     record_hash,
+    unknown_fields,
 )
 from alignbot.memory.store import Store
 from alignbot.reminders.base import Interpretation
@@ -131,7 +132,7 @@ def parse_record(raw: RawRecord) -> _Record:
         raise ValueError(f"a record must be a JSON object, not {json_kind(raw.data)}")
     check_record_text(raw.data)
     known, other = find_fields(raw.data)
-    warnings: list[str] = []
+    warnings = unknown_fields(other)
     required = (("user", "user name (user / user_name)"), ("goal", "goal (goal / task)"))
     for name, what in required:
         if name not in known or not field_text(known[name], name):
