@@ -124,3 +124,28 @@ def test_a_place_and_its_contrast_are_two_readings() -> None:
     readings = reader.interpret("put the mugs on the hooks, never in the sink", user="sam")
     rules = {(r.constraint.type, r.constraint.obj) for r in readings.every() if r.constraint}
     assert rules == {("place", "hook"), ("keep_apart", "sink")}
+
+
+@pytest.mark.parametrize(
+    ("text", "thing", "wrong", "home"),
+    [
+        (
+            "the scissors were on the sofa, they go in the craft drawer",
+            "scissors",
+            "sofa",
+            "drawer",
+        ),
+        ("the keys ended up in the fruit bowl again, they live on the hook", "key", "bowl", "hook"),
+        ("the wet towels were left on the bed, they go on the towel rail", "towel", "bed", "rail"),
+    ],
+)
+def test_where_a_thing_was_is_the_wrong_place_not_a_second_home(
+    text: str, thing: str, wrong: str, home: str
+) -> None:
+    """A correction that says where the robot left a thing and where it belongs: the first
+    place is one to keep it from, and "they" in the second clause is that thing."""
+    readings = LanguageInterpreter().interpret(text, user="sam").every()
+    got = {(r.constraint.type, r.constraint.obj.split()[-1]) for r in readings if r.constraint}
+    assert ("keep_apart", wrong) in got and ("place", home) in got, got
+    assert ("place", wrong) not in got
+    assert all(thing in r.constraint.subject for r in readings if r.constraint), readings

@@ -19,7 +19,10 @@ _CUTS = re.compile(
     r"\s*(?:;|,?\s+and also\b|,\s*also\b|,?\s+plus\b|\.\s+also\b|"
     r"(?<=[.!?])\s+(?=" + _IMPERATIVE + r")|"
     r",?\s+and\s+(?=" + _IMPERATIVE + r")|,\s+(?=(?:never|don'?t|always|and never)\b)|"
-    r"(?:,|\s+and)\s+(?=(?:the|my|his|her|our)\s+(?:[\w'-]+\s+){0,3}?(?:is|are)\s+))",
+    r"(?:,|\s+and)\s+(?=(?:the|my|his|her|our)\s+(?:[\w'-]+\s+){0,3}?(?:is|are)\s+)|"
+    # "..., they go in the drawer": a new clause that says where a thing belongs
+    r",\s+(?=(?:[\w'-]+\s+){1,3}?(?:should |must |can |always |only )?(?:go|goes|belong|belongs|"
+    r"live|lives)\s+(?:in|on|into|onto|inside|under|back|at|by|next)\b))",
     re.IGNORECASE,
 )
 _TIME = (
@@ -117,12 +120,14 @@ def relation(text: str, obj: str | None) -> str | None:
 
 
 _FILLER = re.compile(r"^(?:(?:yeah|yes|yep|ok|okay|um|uh|so|well|oh|maybe|like|and)\s+)+", re.I)
+# the verb of a report the grammar's subject ran into ("tom's socks ended up")
+_REPORT_VERB = re.compile(r"\s+(?:(?:ended|wound|end) up|was|were|got|keeps?|kept)$", re.I)
 
 
 def clean_subject(subject: str) -> str:
     """A description without the negative determiner the sentence put on it ("no meat") or
     the filler words a rambling sentence left in front ("yeah the green tea")."""
-    cleaned = _NEGATIVE_DETERMINER.sub("", _FILLER.sub("", subject.strip()))
+    cleaned = _NEGATIVE_DETERMINER.sub("", _FILLER.sub("", _REPORT_VERB.sub("", subject.strip())))
     cleaned = (
         re.sub(r"^(?:the|a|an)\s+", "", cleaned, flags=re.I) if cleaned != subject else cleaned
     )

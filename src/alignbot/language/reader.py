@@ -82,6 +82,18 @@ _ELLIPTIC = re.compile(
     r"^(?:and |but )?(?:never|not|no)?\s*(?:in|on|into|onto|inside|near|by|next to)\b", re.I
 )
 _REPORT = re.compile(r"^(?:you|u) (?:\w+ )?(?:tried|put|gave|brought|left|forgot|used|handed)\b")
+# a clause that starts with a pronoun ("they go on the middle shelf"): the grammar wants a noun
+_PRONOUN_START = re.compile(
+    r"^(?P<pronoun>they|it|these|those|his|hers|mine|theirs)\s+(?=\w)", re.I
+)
+# where a thing was ("the batteries were on the coffee table"): the mistake, not where it goes;
+# "should have been in" is a wish and is left alone
+_WAS_AT = re.compile(
+    r"^(?!.*\b(?:should|must|ought|has to|have to|needs? to)\b).*\b(?:was|were|got|ended up|"
+    r"wound up|been|sat|left|sitting|lying)\s+(?:\w+\s+){0,2}?"
+    r"(?:in|on|into|onto|inside|by|next to)\b",
+    re.I,
+)
 
 
 @functools.cache
@@ -169,7 +181,10 @@ class LanguageInterpreter:
         whole = self._read(_Span(text, predictions[0]), user, task, scene)
         if len(spans) > 1:
             parts = [
-                self._read(_Span(span, _with_kind_of(p, predictions[0])), user, task, scene)
+                _own_pronoun(
+                    self._read(_Span(span, _with_kind_of(p, predictions[0])), user, task, scene),
+                    span,
+                )
                 for span, p in zip(spans, predictions[1:], strict=True)
             ]
             several = _several(parts, spans)
@@ -213,7 +228,10 @@ class LanguageInterpreter:
         if len(every) == 1:
             return every[0]
         confidence = min(r.confidence for r in every)
-        return every[0].model_copy(update={"readings": every, "confidence": confidence})
+        kind = max(every, key=lambda r: r.confidence).kind  # not a stray fragment's kind
+        return every[0].model_copy(
+            update={"readings": every, "confidence": confidence, "kind": kind}
+        )
 
     def explain(self, text: str, *, user: str, task: str | None = None) -> dict[str, Any]:
         """The readings, and per span what the heads and the grammar said (for debugging)."""
@@ -254,6 +272,8 @@ class LanguageInterpreter:
             if rest:
                 retry = self.grammar.interpret(rest, user=user, task=task, scene=scene)
                 guess = retry.model_copy(update={"cue": guess.cue}) if retry.constraint else guess
+        if guess.constraint is None and (start := _PRONOUN_START.match(span.text)):
+            guess = self._pronoun_subject(span.text, start, guess, user, task, scene)
         fallback = guess.constraint is None
         slotted = _slotted(span.text, p, self.heads_dir) if fallback else None
         if fallback:
@@ -284,6 +304,25 @@ class LanguageInterpreter:
         return Interpretation(
             kind=kind, cue=cue, constraint=constraint, confidence=round(confidence, 4)
         )
+
+    def _pronoun_subject(
+        self,
+        text: str,
+        start: re.Match[str],
+        guess: Interpretation,
+        user: str,
+        task: str | None,
+        scene: Scene | None,
+    ) -> Interpretation:
+        """The grammar's reading of a clause that opens with a pronoun, read with a noun in its
+        place and the pronoun given back as the subject (resolved from the clause before)."""
+        stand_in = "the things " + text[start.end() :]
+        retry = self.grammar.interpret(stand_in, user=user, task=task, scene=scene)
+        c = retry.constraint
+        if c is None or c.subject != "thing":
+            return guess
+        pronoun = start.group("pronoun").lower()
+        return guess.model_copy(update={"constraint": c.model_copy(update={"subject": pronoun})})
 
     def _cue(
         self,
@@ -584,4 +623,35 @@ def _several(parts: list[Interpretation], spans: list[str]) -> list[Interpretati
         if key not in seen:
             seen.add(key)
             kept.append(part)
-    return kept
+    return _wrong_places(kept, [s for s, p in zip(spans, parts, strict=True) if p in kept])
+
+
+def _own_pronoun(part: Interpretation, span: str) -> Interpretation:
+    """A later clause's "they" names what the clause before it is about (links.resolved), not
+    the task's things the grammar would take it for."""
+    start, c = _PRONOUN_START.match(span), part.constraint
+    if start is None or c is None or c.subject.split()[-1].lower() in span.lower():
+        return part
+    pronoun = start.group("pronoun").lower()
+    return part.model_copy(update={"constraint": c.model_copy(update={"subject": pronoun})})
+
+
+def _wrong_places(parts: list[Interpretation], spans: list[str]) -> list[Interpretation]:
+    """A clause that says where a thing was, beside one that says where it goes ("the
+    batteries were on the coffee table, they go in the drawer"): the first place is the wrong
+    one, to keep the thing away from, not a second home for it."""
+    homes = [p for p in parts if p.constraint is not None and p.constraint.type == "place"]
+    if len(homes) < 2:
+        return parts
+    out = []
+    for part, span in zip(parts, spans, strict=True):
+        c = part.constraint
+        if c is not None and c.type == "place" and _WAS_AT.match(span):
+            part = part.model_copy(
+                update={
+                    "constraint": c.model_copy(update={"type": "keep_apart"}),
+                    "confidence": round(part.confidence * CONTRAST_TRUST, 4),
+                }
+            )
+        out.append(part)
+    return out

@@ -246,7 +246,10 @@ RECIPIENTS = word_set(
     "children baby guest guests son daughter wife husband mom mum dad grandma grandpa "
     "grandmother grandfather partner roommate visitor visitors brother sister family people"
 )
-PRONOUNS = phrase_set("it, them, this, that, these, those, they, one, ones, it all, both, either")
+PRONOUNS = phrase_set(
+    "it, them, this, that, these, those, they, one, ones, it all, both, either, "
+    "his, hers, mine, theirs, yours, ours"
+)
 GENERIC_THINGS = word_set(
     "thing things something anything stuff item items everything whatever some any"
 )
