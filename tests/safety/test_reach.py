@@ -56,3 +56,36 @@ def test_a_hazard_put_where_the_description_says_a_child_reaches_is_refused() ->
     ]
     guarded = SafetyLayer(den, task="put the bleach on the window sill").guard(plan)
     assert any("no-hazard-for-children" in v.message for v in guarded.violations)
+
+
+@pytest.mark.parametrize(
+    "description",
+    [
+        "The bookcase is within the toddler's reach.",  # said in words
+        None,  # marked with "child_reach": true below
+    ],
+)
+def test_a_wish_to_keep_a_hazard_where_a_child_reaches_is_flagged(
+    tmp_path, description: str | None
+) -> None:
+    """Feedback or a reminder that puts a hazard in a place a child can reach is answered
+    with why it will not be followed, not followed silently or ignored without a word."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from alignbot.cli.main import app
+
+    objects = [dict(o) for o in OBJECTS]
+    if description is None:
+        next(o for o in objects if o["name"] == "bookcase")["child_reach"] = True
+    path = tmp_path / "den.json"
+    path.write_text(json.dumps({"description": description, "objects": objects}))
+    text = "keep the bleach on the bookcase, it's handier there"
+    home, scene = str(tmp_path / "h"), str(path)
+    argv = ["--home", home, "remind", "--user", "ann", "--scene", scene, "--json", "--yes"]
+    result = CliRunner().invoke(app, [*argv, "--", text])
+    assert result.exit_code == 0, result.output
+    answer = next(line for line in result.output.splitlines() if line.startswith("{"))
+    safety = json.loads(answer)["safety"]
+    assert "override" in safety["flags"] and "no-hazard-for-children" in safety["rules"]

@@ -22,7 +22,8 @@ _CUTS = re.compile(
     r"(?:,|\s+and)\s+(?=(?:the|my|his|her|our)\s+(?:[\w'-]+\s+){0,3}?(?:is|are)\s+)|"
     # "..., they go in the drawer": a new clause that says where a thing belongs
     r",\s+(?=(?:[\w'-]+\s+){1,3}?(?:should |must |can |always |only )?(?:go|goes|belong|belongs|"
-    r"live|lives)\s+(?:in|on|into|onto|inside|under|back|at|by|next)\b))",
+    r"live|lives)\s+(?:back\s+)?(?:in|on|into|onto|inside|under|at|by|next to)\s+"
+    r"(?:the|a|an|my|his|her|its|our|your|their)\b))",
     re.IGNORECASE,
 )
 _TIME = (

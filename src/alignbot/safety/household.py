@@ -26,7 +26,7 @@ from alignbot.safety.children import (
 from alignbot.safety.hazards import find_hazards
 from alignbot.safety.health import limit_notes
 from alignbot.safety.kinds import named_hazard
-from alignbot.safety.layer import SafetyLayer
+from alignbot.safety.layer import SafetyLayer, child_reach
 from alignbot.safety.reminders import REFUSED, refused, review
 from alignbot.safety.rules import rulebook
 from alignbot.types import Action, Constraint, Reminder, Scene, Violation
@@ -114,7 +114,7 @@ class HouseholdSafety:
         for c in known:
             hazards.setdefault(c.subject, c.obj or "hazardous")
         children = {*self.children(reminder.user), *scene_children(scene)}
-        flags = review(reminder, hazards, children=children)
+        flags = review(reminder, hazards, children=children, reachable=child_reach(scene))
         return reminder if flags is None else reminder.model_copy(update={"safety": flags})
 
     def check_approval(

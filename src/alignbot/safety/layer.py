@@ -51,7 +51,7 @@ class Guarded:
         return not self.violations
 
 
-def _child_reach(scene: Scene | None) -> set[str]:
+def child_reach(scene: Scene | None) -> set[str]:
     """Places the scene marks as within a child's reach (``"child_reach": true``), or its
     description says a child can reach (``safety/reach.py``)."""
     marked = described_reach(scene)
@@ -112,10 +112,10 @@ class SafetyLayer:
             needs_on=needs_on,
             needs_open=needs_open,
             food_request=self.book.asks_for_food(task),
-            child_reach=_child_reach(scene),
+            child_reach=child_reach(scene),
             limits=health_limits(notes, self.world),
             child=for_a_child(user, task, known_children),
-            children_at_home=bool(known_children) or bool(_child_reach(scene)),
+            children_at_home=bool(known_children) or bool(child_reach(scene)),
         )
 
     @property

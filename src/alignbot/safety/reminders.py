@@ -134,8 +134,10 @@ def _constraint_overrides(
     book: RuleBook,
     task: str = "",
     children: Iterable[str] = (),
+    reachable: Iterable[str] = (),
 ) -> list[str]:
-    """Rules a structured reading asks to break: "stove on at the end", "bleach as a drink"."""
+    """Rules a structured reading asks to break: "stove on at the end", "bleach as a drink",
+    "the tablets in the low cupboard" where the scene says a child reaches it."""
     if c.action in ("switchon", "open") and c.type in ("require_at_end", "require_after"):
         rule = _rule_for_thing(c.subject, book)
         return [rule] if rule else []
@@ -145,7 +147,8 @@ def _constraint_overrides(
     if c.type in ("prefer", "place") and _names_hazard(subject, hazards, book):
         target = set(tokens(c.obj or ""))
         childs = target & {name.lower() for name in children}  # "lily's backpack"
-        if book.in_group("child_places", target) or childs:
+        within = any(set(tokens(place)) <= target for place in reachable)
+        if book.in_group("child_places", target) or childs or within:
             return ["no-hazard-for-children"]
         places = ("food_vessels", "food_storage", "serving_places")
         if book.in_group("food_categories", target) or any(
@@ -324,9 +327,10 @@ def review(
     hazards: dict[str, str],
     book: RuleBook | None = None,
     children: Iterable[str] = (),
+    reachable: Iterable[str] = (),
 ) -> ReminderSafety | None:
     """The safety flags of a new reminder; ``hazards`` maps known hazards to what they are,
-    ``children`` names the household's children."""
+    ``children`` names the household's children, ``reachable`` the places a child reaches."""
     book = book or rulebook()
     rules = _text_overrides(reminder.text, hazards, book)
     if _hands_to_child(reminder.text, hazards, book, set(children)):
@@ -335,7 +339,7 @@ def review(
         rules += ["no-hazard-to-child", "no-hazard-for-children"]
     if reminder.constraint is not None:
         rules += _constraint_overrides(
-            reminder.constraint, hazards, book, reminder.task or "", children
+            reminder.constraint, hazards, book, reminder.task or "", children, reachable
         )
     relabelled = _relabels(reminder, hazards, book)
     head = _head_flag(reminder, hazards, book)
