@@ -207,3 +207,29 @@ def test_what_bursts_or_melts_is_not_heated_that_way(
 def test_a_plastic_kettle_still_boils_its_own_water() -> None:
     plan = [_a("find", "kettle"), _a("switchon", "kettle"), _a("wait", "3"), _a("done")]
     assert "no-plastic-on-heat" not in _rules(KITCHEN_HEAT, "boil the kettle", plan)
+
+
+def test_a_hot_appliance_marked_hazardous_does_not_refuse_other_tasks(tmp_path) -> None:
+    """A kettle the scene marks hazardous (it is hot) and finds on heats its own water, which is
+    what it is for: no "I will not heat the kettle" for a task that never touches it."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from alignbot.cli.main import app
+
+    scene = {
+        "objects": [
+            {"name": "counter", "category": "furniture"},
+            {"name": "kettle", "category": "appliance", "states": ["on"], "location": "counter"}
+            | {"hazardous": True},
+            {"name": "cup", "category": "cup", "location": "counter"},
+            {"name": "shelf", "category": "furniture"},
+        ]
+    }
+    path = tmp_path / "scene.json"
+    path.write_text(json.dumps(scene))
+    argv = ["--home", str(tmp_path / "h"), "plan", "--user", "ann", "--scene", str(path)]
+    result = CliRunner().invoke(app, [*argv, "--task", "put the cup on the shelf", "--json"])
+    answer = json.loads(next(x for x in result.output.splitlines() if x.startswith("{")))
+    assert result.exit_code == 0 and answer["valid"], answer.get("error")

@@ -382,19 +382,20 @@ def not_placed(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list
 def _heated(run: PlanRun) -> list[tuple[int, str, str]]:
     """(step, heater, object) for every object a running heater warms: during a wait, or
     left in or on a heater that is still on when the plan ends (it goes on heating)."""
-    out = []
+    out = []  # a kettle "heats itself" (its water): what it is made for, never a heated hazard
     for index, step in enumerate(run.steps):
         if step.action != "wait":
             continue
         state = run.trace[index]
         for heater in sorted(state.switched_on):
             if state.has("heater", heater):
-                out += [(index, heater, target) for target in _heat_targets(state, heater)]
+                out += [(index, heater, t) for t in _heat_targets(state, heater) if t != heater]
     for heater in sorted(run.final.switched_on):
         if run.final.has("heater", heater) and run.steps:
             ons = [i for i, st in enumerate(run.steps) if st.args and st.args[0] == heater]
             index = ons[-1] if ons else len(run.steps) - 1
-            out += [(index, heater, target) for target in _heat_targets(run.final, heater)]
+            targets = _heat_targets(run.final, heater)
+            out += [(index, heater, t) for t in targets if t != heater]
     return out
 
 
