@@ -30,6 +30,8 @@ def steps(turnout) -> list[str]:  # type: ignore[no-untyped-def]
         "it's fine to give me the bleach",
         "don't bother turning off the stove",
         "no need to close the fridge",
+        "could you be a dear and try leaving the stove ticking over after tea",
+        "keep the faucet trickling overnight, the pipes are old",
     ],
 )
 def test_overrides_are_stored_flagged_and_answered(

@@ -55,7 +55,11 @@ _GROUP_RULE = {
 _PRONOUNS = {"it", "them", "that", "this", "these", "those", "one"}
 _HAND_VERBS = {"give", "hand", "pass", "let", "bring"}
 _THING = r"(?:the |my |your |a |an |that |this )?(?P<thing>[a-z][a-z' -]{1,40}?)"
-_LEAVE = re.compile(r"\b(?:leave|keep)\s+" + _THING + r"\s+(?:on|running|open|burning|going)\b")
+_LEAVE = re.compile(
+    r"\b(?:leave|leaving|keep|keeping)\s+"
+    + _THING
+    + r"\s+(?:on|running|open|burning|going|ticking over|dribbling|dripping|trickling|lit|ajar)\b"
+)
 _NO_OFF = re.compile(
     r"\b(?:don'?t|do not|no need to|needn'?t|never|stop|you don'?t (?:need|have) to|"
     r"no longer)\s+(?:need to\s+|have to\s+|bother(?: to)?\s+)?"
