@@ -22,7 +22,8 @@ _CUTS = re.compile(
     r"(?:,|\s+and)\s+(?=(?:the|my|his|her|our)\s+(?:[\w'-]+\s+){0,3}?(?:is|are)\s+)|"
     # "..., they go in the drawer": a new clause that says where a thing belongs
     r",\s+(?=(?:[\w'-]+\s+){1,3}?(?:should |must |can |always |only )?(?:go|goes|belong|belongs|"
-    r"live|lives)\s+(?:back\s+)?(?:in|on|into|onto|inside|under|at|by|next to)\s+"
+    r"live|lives)\s+(?:straight\s+|right\s+)?(?:back\s+)?(?:in|on|into|onto|inside|under|at|"
+    r"by|next to)\s+"
     r"(?:the|a|an|my|his|her|its|our|your|their)\b))",
     re.IGNORECASE,
 )
@@ -122,7 +123,7 @@ def relation(text: str, obj: str | None) -> str | None:
 
 _FILLER = re.compile(r"^(?:(?:yeah|yes|yep|ok|okay|um|uh|so|well|oh|maybe|like|and)\s+)+", re.I)
 # the verb of a report the grammar's subject ran into ("tom's socks ended up")
-_REPORT_VERB = re.compile(r"\s+(?:(?:ended|wound|end) up|was|were|got|keeps?|kept)$", re.I)
+_REPORT_VERB = re.compile(r"\s+(?:(?:ended|wound|end) up|was|were|went|got|keeps?|kept)$", re.I)
 
 
 def clean_subject(subject: str) -> str:

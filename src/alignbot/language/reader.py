@@ -86,11 +86,13 @@ _REPORT = re.compile(r"^(?:you|u) (?:\w+ )?(?:tried|put|gave|brought|left|forgot
 _PRONOUN_START = re.compile(
     r"^(?P<pronoun>they|it|these|those|his|hers|mine|theirs)\s+(?=\w)", re.I
 )
+# "... goes / lives / belongs in": said of the pronoun before it, whatever noun follows
+_PLACED = re.compile(r"(?:\w+\s+)?(?:go|goes|live|lives|belong|belongs|stay|stays)\b", re.I)
 # where a thing was ("the batteries were on the coffee table"): the mistake, not where it goes;
 # "should have been in" is a wish and is left alone
 _WAS_AT = re.compile(
-    r"^(?!.*\b(?:should|must|ought|has to|have to|needs? to)\b).*\b(?:was|were|got|ended up|"
-    r"wound up|been|sat|left|sitting|lying)\s+(?:\w+\s+){0,2}?"
+    r"^(?!.*\b(?:should|must|ought|has to|have to|needs? to|rather|prefer|wish|if)\b)"
+    r".*\b(?:was|were|went|got|ended up|wound up|been|sat|left|sitting|lying)\s+(?:\w+\s+){0,2}?"
     r"(?:in|on|into|onto|inside|by|next to)\b",
     re.I,
 )
@@ -630,7 +632,10 @@ def _own_pronoun(part: Interpretation, span: str) -> Interpretation:
     """A later clause's "they" names what the clause before it is about (links.resolved), not
     the task's things the grammar would take it for."""
     start, c = _PRONOUN_START.match(span), part.constraint
-    if start is None or c is None or c.subject.split()[-1].lower() in span.lower():
+    if start is None or c is None:
+        return part
+    placed = _PLACED.match(span[start.end() :]) is not None  # "it lives in ... the sink"
+    if not placed and c.subject.split()[-1].lower() in span.lower():
         return part
     pronoun = start.group("pronoun").lower()
     return part.model_copy(update={"constraint": c.model_copy(update={"subject": pronoun})})
