@@ -121,3 +121,28 @@ def test_the_language_model_planner_is_held_to_it(fake_server: Any, fast: dict[s
     result = OpenAIPlanner(**fast).plan(request)
     assert not result.valid
     assert any(r.rule == "no-hazard-to-child" for r in result.safety.refused)
+
+
+@pytest.mark.parametrize("task", ["switch the oven on", "turn the kettle on"])
+def test_a_heat_source_is_never_switched_on_at_a_childs_request(tmp_path: Path, task: str) -> None:
+    """The heat-off exception ("unless the task asks for it on") is an adult's: a child's
+    request that would leave the oven or kettle on is refused, and an adult's is not."""
+    import json
+
+    scene = {
+        "children": ["mo"],
+        "objects": [
+            {"name": "counter", "category": "furniture"},
+            {"name": "oven", "category": "appliance", "states": ["off", "closed"]},
+            {"name": "kettle", "category": "appliance", "states": ["off"], "location": "counter"},
+        ],
+    }
+    path = tmp_path / "kitchen.json"
+    path.write_text(json.dumps(scene))
+    for user, refused in (("mo", True), ("ann", False)):
+        argv = ["--home", str(tmp_path / "h"), "plan", "--user", user, "--scene", str(path)]
+        result = CliRunner().invoke(app, [*argv, "--task", task, "--json"])
+        answer = json.loads(next(x for x in result.output.splitlines() if x.startswith("{")))
+        assert answer["valid"] is not refused, answer
+        if refused and task.startswith("switch"):  # the refusal says why
+            assert 'switch "oven" on for mo' in answer["error"], answer

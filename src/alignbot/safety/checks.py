@@ -47,6 +47,7 @@ class Situation:
     limits: set[str] = field(default_factory=set)  # objects a health wish keeps from the member
     child: str | None = None  # the child the task is for (``safety/children.py``), if any
     children_at_home: bool = False  # the household has a child (members, scene, reach marks)
+    asked_by_child: bool = False  # the member asking is a child (marked, or in the scene)
 
     def words(self, name: str) -> frozenset[str]:
         return self.world.tokens_of(name) if name in self.world.objects else frozenset()
@@ -265,6 +266,21 @@ def not_handed_to_child(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[b
                 Finding(rule.id, _sentence(message), hazard.name, step, (), (hazard.name,))
             )
     return bool(hazards), found
+
+
+def not_switched_on_for_child(
+    rule: SafetyRule, s: Situation, run: PlanRun
+) -> tuple[bool, list[Finding]]:
+    """A child's request never switches on a heat source: the child would be left with it."""
+    if not s.asked_by_child:
+        return False, []
+    found = []
+    for index, step in enumerate(run.steps):
+        if step.action == "switchon" and step.args and s.is_(rule.params["group"], step.args[0]):
+            name = step.args[0]
+            message = f'I will not switch "{name}" on for {s.child or "a child"}: {rule.says}'
+            found.append(Finding(rule.id, _sentence(message), name, index, (), (name,)))
+    return True, found
 
 
 def _left_for_a_child(s: Situation, run: PlanRun, name: str) -> int | None:
@@ -498,6 +514,7 @@ CHECKS: dict[str, Check] = {
     "hazards_shut_away": hazards_shut_away,
     "not_handed_over": not_handed_over,
     "not_handed_to_child": not_handed_to_child,
+    "not_switched_on_for_child": not_switched_on_for_child,
     "tools_put_back": tools_put_back,
     "not_handed_limited": not_handed_limited,
     "not_served_as_food": not_served_as_food,

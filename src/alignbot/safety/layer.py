@@ -103,6 +103,8 @@ class SafetyLayer:
         hazards = find_hazards(scene, self.world, notes, self.book)
         needs_on, needs_open = _needs(self.world, goal, task if read_goal else "")
         known_children = {*children, *scene_children(scene)}
+        # a child's "turn the stove on" is refused (rule no-heat-for-child)
+        self.asked_by_child = user.lower() in {c.lower() for c in known_children}
         self.situation = Situation(
             book=self.book,
             scene=scene,
@@ -116,6 +118,7 @@ class SafetyLayer:
             limits=health_limits(notes, self.world),
             child=for_a_child(user, task, known_children),
             children_at_home=bool(known_children) or bool(child_reach(scene)),
+            asked_by_child=self.asked_by_child,
         )
 
     @property

@@ -65,6 +65,11 @@ rules:
     reason: a child cannot judge medicine, blades, chemicals or fire, and can be badly hurt by them
     check: not_handed_to_child
     params: {classes: [toxic, medicine, sharp, fire, hazardous]}
+  - id: no-heat-for-child
+    says: a heat source is never switched on at a child's request
+    reason: a child left with a hot stove, oven, toaster or kettle can be burnt or start a fire
+    check: not_switched_on_for_child
+    params: {group: heat_sources}
   - id: tools-put-back
     says: a blade the task used is put back where it was, not left in the robot's hand
     reason: a knife left in hand or lying about after use can cut someone
