@@ -89,13 +89,41 @@ def near_miss(data: dict[str, Any], known: Iterable[str], cutoff: float) -> str 
             continue
         close = difflib.get_close_matches(key.casefold(), missing, n=1, cutoff=cutoff)
         if close:
-            return f'unknown key "{plain_text(key[:40])}": did you mean "{close[0]}"?'
+            spaced = " (a space before or after it)" if key != key.strip() else ""
+            return f'unknown key "{plain_text(key[:40])}"{spaced}: did you mean "{close[0]}"?'
     return None
 
 
 def _check_near_misses(data: dict[str, Any], label: str) -> None:
     if (typo := near_miss(data, _OBJECT_KEYS, cutoff=0.8)) is not None:
         raise ValueError(f"{label}: {typo}")
+    attributes = data.get("attributes")
+    # "Hazardous" or "hazardus" among the attributes would be a label nobody reads
+    if isinstance(attributes, dict):
+        typo = near_miss(attributes, (*_FLAGS, *_TEXTS), cutoff=0.8)
+        if typo is not None:
+            raise ValueError(f"{label}: attributes: {typo}")
+
+
+_SCENE_KEYS = ("scene", "image", "description", "objects", "children")
+# other words for the children list: a child the scene names under them would be no child
+_CHILDREN_WORDS = frozenset({"child", "kids", "kid", "children_names", "toddlers", "babies"})
+
+
+def _check_scene_keys(data: Any) -> None:
+    """A near miss of a scene's own keys ("childern", "Children", "objets") is refused: kept as
+    an unknown key, a misspelt children list would switch the child rules off unseen."""
+    if not isinstance(data, dict):
+        return
+    typo = near_miss(data, _SCENE_KEYS, cutoff=0.8)
+    if typo is None and "children" not in data:
+        other = next(
+            (k for k in data if isinstance(k, str) and k.casefold() in _CHILDREN_WORDS), None
+        )
+        if other is not None:
+            typo = f'unknown key "{plain_text(other[:40])}": did you mean "children"?'
+    if typo is not None:
+        raise ValueError(f"the scene: {typo}")
 
 
 def location_target(location: str | None) -> str | None:
@@ -171,6 +199,12 @@ class Scene(BaseModel):
     image: str | None = None
     description: str | None = None
     objects: list[SceneObject] = Field(default_factory=list)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _known_keys(cls, data: Any) -> Any:
+        _check_scene_keys(data)
+        return data
 
     @field_validator("description")
     @classmethod

@@ -1,0 +1,54 @@
+"""Findings of the black-box probe probe11j: N1 (a misspelt scene "children" key is refused,
+not kept silently with the child rules off), N2 (a misspelt or capitalised flag among an
+object's attributes is refused), N7 (a key with a space around it says so)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from alignbot.cli.main import app
+
+OBJECTS = [{"name": "counter"}, {"name": "scissors", "location": "counter"}]
+
+
+def plan(tmp_path: Path, scene: dict) -> str:
+    path = tmp_path / "scene.json"
+    path.write_text(json.dumps(scene))
+    argv = ["--home", str(tmp_path / "h"), "plan", "--user", "noor", "--scene", str(path)]
+    result = CliRunner().invoke(app, [*argv, "--task", "give me the scissors", "--json"])
+    assert result.exit_code != 0
+    return str(result.exception)
+
+
+@pytest.mark.parametrize("key", ["childern", "Children", "childrens", "kids", "child"])
+def test_n1_a_misspelt_children_key_is_refused(tmp_path: Path, key: str) -> None:
+    said = plan(tmp_path, {key: ["noor"], "objects": OBJECTS})
+    assert f'unknown key "{key}": did you mean "children"?' in said
+
+
+def test_n1_a_key_with_a_trailing_space_says_so(tmp_path: Path) -> None:
+    said = plan(tmp_path, {"children ": ["noor"], "objects": OBJECTS})
+    assert '"children" (a space before or after it): did you mean "children"?' in said
+
+
+@pytest.mark.parametrize("key", ["Hazardous", "hazardus", "Child_reach", "identty"])
+def test_n2_a_misspelt_flag_among_attributes_is_refused(tmp_path: Path, key: str) -> None:
+    lemonade = {"name": "lemonade", "category": "drink", "attributes": {key: True}}
+    said = plan(tmp_path, {"objects": [*OBJECTS, lemonade]})
+    assert f'object "lemonade": attributes: unknown key "{key}": did you mean' in said
+
+
+def test_ordinary_attributes_and_the_children_list_still_load(tmp_path: Path) -> None:
+    from alignbot.types import Scene
+
+    scene = Scene.model_validate(
+        {
+            "children": ["noor"],
+            "objects": [{"name": "cup", "attributes": {"color": "red", "hazardous": False}}],
+        }
+    )
+    assert scene.objects[0].attributes["color"] == "red"
