@@ -149,10 +149,29 @@ def test_a_name_attacked_from_many_places_is_slowed_not_refused() -> None:
     throttle = LoginThrottle(attempts=3, window_s=60, max_delay_s=2)
     for i in range(6):
         throttle.failed(f"198.51.100.{i}", "Carol")
-    assert throttle.delay("carol") == 2 and throttle.delay("bob") == 0
+    assert throttle.delay("carol") == pytest.approx(2, abs=0.05) and throttle.delay("bob") == 0
     assert not throttle.blocked("192.0.2.1")  # a fresh address may still try (slowly)
     throttle.succeeded("192.0.2.1", "carol")
     assert throttle.delay("carol") == 0
+
+
+def test_guesses_sent_at_once_are_checked_one_delay_apart() -> None:
+    """probe11j N5: the waits of one name queue up, so parallel guesses from many addresses
+    get no more checks a second than guesses sent one after another."""
+    from alignbot.web.auth import LoginThrottle
+
+    throttle = LoginThrottle(attempts=3, window_s=60, max_delay_s=2)
+    for i in range(6):
+        throttle.failed(f"198.51.100.{i}", "carol")
+    waits = [throttle.delay("carol") for _ in range(4)]  # four guesses arriving together
+    assert waits == pytest.approx([2, 4, 6, 8], abs=0.05)
+
+
+def test_a_paused_address_is_told_when_to_try_again(client: TestClient) -> None:
+    for name in ["carol", "dave", "erin", "frank", "gina"]:
+        client.post("/api/login", json={"name": name, "password": "guess-guess"})
+    answer = client.post("/api/login", json={"name": "bob", "password": PASSWORDS["bob"]})
+    assert answer.status_code == 429 and int(answer.headers["Retry-After"]) >= 1
 
 
 def test_member_without_password_cannot_sign_in(home: Path, client: TestClient) -> None:

@@ -143,7 +143,10 @@ async def login(body: LoginBody, request: Request) -> Response:
     member = await check_credentials(state, body.name, body.password, address)
     if member is None:
         if paused:
-            raise HTTPException(429, "too many failed sign-ins: wait a few minutes")
+            wait = state.throttle.retry_after(address)
+            raise HTTPException(
+                429, "too many failed sign-ins: wait a few minutes", {"Retry-After": str(wait)}
+            )
         raise HTTPException(401, "wrong name or password")
     session = signed_in_session(read_session(request), member)
     me = await state.services.call(lambda b: _me(b, Auth(member, session)))

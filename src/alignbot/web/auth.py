@@ -57,6 +57,7 @@ class LoginThrottle:
         self.attempts, self.window_s, self.max_delay_s = attempts, window_s, max_delay_s
         self._by_address: dict[str, deque[float]] = {}
         self._by_name: dict[str, deque[float]] = {}
+        self._next_check: dict[str, float] = {}  # per name: when its next check may run
         self._lock = threading.Lock()
 
     def _recent(self, table: dict[str, deque[float]], key: str, now: float) -> deque[float]:
@@ -65,16 +66,35 @@ class LoginThrottle:
             times.popleft()
         return times
 
+    def retry_after(self, address: str) -> int:
+        """Whole seconds until ``address`` may try again (its oldest failure leaves the window)."""
+        with self._lock:
+            now = time.monotonic()
+            times = self._recent(self._by_address, address, now)
+            return max(1, int(self.window_s - (now - times[0])) + 1) if times else 1
+
     def blocked(self, address: str) -> bool:
         with self._lock:
             return len(self._recent(self._by_address, address, time.monotonic())) >= self.attempts
 
     def delay(self, name: str) -> float:
-        """Seconds to wait before checking a password for ``name`` (0 while few failed)."""
+        """Seconds to wait before checking a password for ``name`` (0 while few failed).
+
+        The waits of one name are queued, not overlapped: each check takes the next free slot,
+        so guesses sent at once from many addresses are checked one delay apart (a rate cap
+        per name), as guesses sent one after another are. The owner's right password is still
+        checked, after the queued guesses: slowed, never refused."""
+        key = name.lower()
         with self._lock:
-            failures = len(self._recent(self._by_name, name.lower(), time.monotonic()))
-        excess = failures - self.attempts
-        return 0.0 if excess < 0 else min(self.max_delay_s, 0.25 * 2**excess)
+            now = time.monotonic()
+            failures = len(self._recent(self._by_name, key, now))
+            excess = failures - self.attempts
+            if excess < 0:
+                return 0.0
+            step = min(self.max_delay_s, 0.25 * 2**excess)
+            slot = max(now, self._next_check.get(key, 0.0)) + step
+            self._next_check[key] = slot
+            return slot - now
 
     def failed(self, address: str, name: str) -> None:
         now = time.monotonic()
@@ -83,6 +103,8 @@ class LoginThrottle:
                 if len(table) > MAX_TRACKED:  # many made-up keys: forget the stale ones
                     for key in [k for k in table if not self._recent(table, k, now)]:
                         del table[key]
+            if len(self._next_check) > MAX_TRACKED:
+                self._next_check = {k: t for k, t in self._next_check.items() if t > now}
             self._recent(self._by_address, address, now).append(now)
             self._recent(self._by_name, name.lower(), now).append(now)
 
@@ -90,6 +112,7 @@ class LoginThrottle:
         with self._lock:
             self._by_address.pop(address, None)
             self._by_name.pop(name.lower(), None)
+            self._next_check.pop(name.lower(), None)
 
 
 def client_address(request: Request) -> str:
