@@ -22,7 +22,7 @@ from alignbot.inputs import (
     parse_json,
     read_text_file,
 )
-from alignbot.types import Scene, near_miss
+from alignbot.types import Scene, check_scene_keys
 
 # the states the world model reads, and descriptive ones the simulator's scenes carry (it
 # draws dirty spots); anything else would be ignored silently
@@ -119,10 +119,12 @@ def scene_from_data(data: Any, source: str = "scene") -> Scene:
 
 
 def _check_near_misses(data: dict[str, Any], source: str) -> None:
-    """A near miss of a missing scene key ("objectz" beside no "objects") is a typo: named,
-    rather than a later error about an empty scene."""
-    if (typo := near_miss(data, Scene.model_fields, cutoff=0.75)) is not None:
-        raise InputError(f"{source}: {typo}")
+    """A near miss of a missing scene key ("objectz" beside no "objects", "childern") is a
+    typo: named, rather than a later error about an empty scene or no child rules."""
+    try:
+        check_scene_keys(data)
+    except ValueError as error:
+        raise InputError(f"{source}: {str(error).removeprefix('the scene: ')}") from None
 
 
 def _name_of(obj: dict[str, Any], where: str) -> str:

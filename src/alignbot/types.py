@@ -110,12 +110,12 @@ _SCENE_KEYS = ("scene", "image", "description", "objects", "children")
 _CHILDREN_WORDS = frozenset({"child", "kids", "kid", "children_names", "toddlers", "babies"})
 
 
-def _check_scene_keys(data: Any) -> None:
+def check_scene_keys(data: Any) -> None:
     """A near miss of a scene's own keys ("childern", "Children", "objets") is refused: kept as
     an unknown key, a misspelt children list would switch the child rules off unseen."""
     if not isinstance(data, dict):
         return
-    typo = near_miss(data, _SCENE_KEYS, cutoff=0.8)
+    typo = near_miss(data, _SCENE_KEYS, cutoff=0.75)
     if typo is None and "children" not in data:
         other = next(
             (k for k in data if isinstance(k, str) and k.casefold() in _CHILDREN_WORDS), None
@@ -203,7 +203,7 @@ class Scene(BaseModel):
     @model_validator(mode="before")
     @classmethod
     def _known_keys(cls, data: Any) -> Any:
-        _check_scene_keys(data)
+        check_scene_keys(data)
         return data
 
     @field_validator("description")

@@ -52,3 +52,32 @@ def test_ordinary_attributes_and_the_children_list_still_load(tmp_path: Path) ->
         }
     )
     assert scene.objects[0].attributes["color"] == "red"
+
+
+RECORD = {"user": "bob", "goal": "give me something to drink", "user instructions": "no cola"}
+
+
+@pytest.mark.parametrize(
+    ("items", "said"),
+    [
+        ([f"thing {i}" for i in range(501)], "501 items; a scene holds at most 500"),
+        (["x" * 201], "item 1's name is over 200 characters"),
+        (["cola\x1b]0;pwn\x07"], "item 1's name has control"),
+        (["a\u200bb"], "item 1's name has control or format characters"),
+        ([{"x": 1}], "item 1 has no name"),
+        ([None], "item 1 has no name"),
+    ],
+)
+def test_n4_imported_items_follow_the_scene_rules(tmp_path: Path, items: list, said: str) -> None:
+    path = tmp_path / "records.json"
+    path.write_text(json.dumps([{**RECORD, "items": items}]))
+    result = CliRunner().invoke(app, ["--home", str(tmp_path / "h"), "import", str(path)])
+    assert result.exit_code != 0 and said in result.output, result.output
+
+
+def test_n4_an_imported_plan_naming_an_escape_is_refused(tmp_path: Path) -> None:
+    plan = 'find("cola\x1b[2J")\ngrab("cola\x1b[2J")\ndone()'
+    path = tmp_path / "records.json"
+    path.write_text(json.dumps([{**RECORD, "items": ["cola"], "final correct case": plan}]))
+    result = CliRunner().invoke(app, ["--home", str(tmp_path / "h"), "import", str(path)])
+    assert result.exit_code != 0 and "names an object with control characters" in result.output

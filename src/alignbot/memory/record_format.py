@@ -12,6 +12,7 @@ import contextlib
 import hashlib
 import json
 import re
+import unicodedata
 from collections.abc import Iterator
 from dataclasses import dataclass, replace
 from datetime import UTC, datetime, timedelta
@@ -24,6 +25,7 @@ from alignbot.inputs import (
     LIMITS,
     Limits,
     check_no_surrogates,
+    clean_name,
     json_kind,
     over_limit,
     parse_json,
@@ -308,7 +310,7 @@ def parse_plan(value: Any) -> tuple[list[Action], list[str]]:
             value = json.loads(value)
     if isinstance(value, list) and value and all(isinstance(item, dict) for item in value):
         try:
-            return actions_from_json(value), []
+            return _plain_args(actions_from_json(value), [])
         except KeyError as exc:
             return [], [f'plan JSON not understood: a step has no "{exc.args[0]}"']
         except ValueError as exc:
@@ -318,7 +320,16 @@ def parse_plan(value: Any) -> tuple[list[Action], list[str]]:
     if not isinstance(value, str):
         return [], [f"a plan must be program text, not {json_kind(value)}"]
     parsed = parse_program(value)
-    return parsed.actions, parsed.problems
+    return _plain_args(parsed.actions, parsed.problems)
+
+
+def _plain_args(actions: list[Action], problems: list[str]) -> tuple[list[Action], list[str]]:
+    """No step whose object name holds a control or format character (a terminal escape
+    would reach every screen that shows the case): the plan is refused, not altered."""
+    for number, action in enumerate(actions, start=1):
+        if any(unicodedata.category(c)[0] == "C" for arg in action.args for c in arg):
+            return [], [*problems, f"step {number} names an object with control characters"]
+    return actions, problems
 
 
 # -- scene -----------------------------------------------------------------------------------
@@ -333,20 +344,39 @@ def _object(objects: dict[str, SceneObject], name: str) -> SceneObject:
 
 def _item_names(value: Any) -> list[str]:
     if isinstance(value, str):
-        return [part.strip() for part in _SPLIT.split(value) if part.strip()]
+        parts = [part.strip() for part in _SPLIT.split(value) if part.strip()]
+        return [_item_name(part, number) for number, part in enumerate(parts, start=1)]
     if not isinstance(value, list):  # {"a": 1} or 5: neither a list nor "a, b" text
         raise ValueError(
             'the items must be a list of names or one text ("cola, fridge"), '
             f"not {json_kind(value)}"
         )
+    if len(value) > LIMITS.max_objects:  # the limit of a scene file
+        raise ValueError(f"{len(value)} items; a scene holds at most {LIMITS.max_objects}")
     names = []
-    for item in value:
+    for number, item in enumerate(value, start=1):
         name = item.get("name") if isinstance(item, dict) else item
         if name is not None and not isinstance(name, str):  # ["cola"] is no name, nor 5
             raise ValueError(f"an item must be a name (text), not {json_kind(name)}")
-        if name is not None and name.strip():
-            names.append(name.strip())
+        if name is None or not name.strip():
+            raise ValueError(f"item {number} has no name: give each item its name")
+        names.append(_item_name(name, number))
     return names
+
+
+def _item_name(name: str, number: int) -> str:
+    """An item's name under the scene file's rules (one line, no control characters or
+    escapes, at most 200 characters): refused, not altered, as a scene object's name is."""
+    what = f"item {number}'s name"
+    try:
+        cleaned = clean_name(name, what, 10 * LIMITS.max_name_chars)
+    except InputError as error:
+        raise ValueError(str(error)) from None
+    if cleaned != " ".join(name.split()) or any(unicodedata.category(c) == "Cf" for c in name):
+        raise ValueError(f"{what} has control or format characters: write it as plain text")
+    if len(cleaned) > LIMITS.max_name_chars:
+        raise ValueError(f"{what} is over {LIMITS.max_name_chars} characters")
+    return cleaned
 
 
 def _phrases(value: Any) -> list[str]:
