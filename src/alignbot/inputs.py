@@ -15,7 +15,7 @@ import re
 import stat
 import unicodedata
 import warnings
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -58,6 +58,53 @@ def json_kind(value: Any) -> str:
     if isinstance(value, str):
         return "text"
     return "a list" if isinstance(value, list) else "an object"
+
+
+_PLAIN_TYPES = {  # pydantic's error types, said in the file's own terms
+    "dict_type": "must be an object",
+    "model_type": "must be an object",
+    "model_attributes_type": "must be an object",
+    "string_type": "must be text",
+    "list_type": "must be a list",
+    "tuple_type": "must be a list",
+    "set_type": "must be a list",
+    "bool_type": "must be true or false",
+    "bool_parsing": "must be true or false",
+    "int_type": "must be a whole number",
+    "int_parsing": "must be a whole number",
+    "int_from_float": "must be a whole number",
+    "float_type": "must be a number",
+    "float_parsing": "must be a number",
+    "missing": "is missing",
+    "extra_forbidden": "is not a field here",
+}
+
+
+def validation_place(loc: Sequence[object]) -> str:
+    """``("objects", 0, "attributes")`` as ``object 1: "attributes"`` (counted from 1)."""
+    parts: list[str] = []
+    for part in loc:
+        if part == "body":  # the web API's request body: the whole of what was sent
+            continue
+        if isinstance(part, int):
+            owner = parts.pop() if parts and parts[-1] == '"objects"' else None
+            parts.append(f"object {part + 1}" if owner else f"item {part + 1}")
+        else:
+            parts.append(f'"{part}"')
+    return ": ".join(parts)
+
+
+def validation_message(item: Mapping[str, Any]) -> str:
+    """One pydantic error in plain words: its place and what is wrong, no Python terms."""
+    kind = str(item.get("type", ""))
+    message = _PLAIN_TYPES.get(kind)
+    if message is None:
+        message = str(item.get("msg", "is not valid")).removeprefix("Value error, ")
+        message = message.replace("Input should be", "must be")
+    where = validation_place(tuple(item.get("loc", ())))
+    if not where:
+        return message
+    return f"{where} {message}" if kind in _PLAIN_TYPES else f"{where}: {message}"
 
 
 def binary_size(size: int) -> str:
@@ -273,7 +320,9 @@ def json_problem(error: json.JSONDecodeError, one_line: bool = False) -> str:
     # one line of a JSONL file is its own document: its "line 1" would contradict the line
     place = f"column {error.colno}" if one_line else f"line {error.lineno} column {error.colno}"
     message = error.msg[:1].lower() + error.msg[1:]
-    if message.startswith("unexpected utf-8 bom"):  # the decoder's advice names a Python codec
+    if message.lower().startswith(
+        "unexpected utf-8 bom"
+    ):  # the decoder's advice names a Python codec
         return f"bad JSON: a byte-order mark (U+FEFF) at {place}: save the file as UTF-8 without it"
     if (
         message.startswith("invalid control character")

@@ -21,6 +21,7 @@ from alignbot.inputs import (
     json_kind,
     parse_json,
     read_text_file,
+    validation_message,
 )
 from alignbot.types import Scene, check_scene_keys
 
@@ -36,10 +37,7 @@ _CONTRADICTIONS = (
 
 
 def _first_error(error: ValidationError) -> str:
-    item = error.errors()[0]
-    where = ".".join(str(p) for p in item.get("loc", ()))
-    message = str(item.get("msg", "invalid value")).removeprefix("Value error, ")
-    return f"{where}: {message}" if where else message
+    return validation_message(error.errors()[0])
 
 
 def check_affordances(value: Any, where: str) -> None:

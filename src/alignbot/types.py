@@ -16,7 +16,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
-from alignbot.inputs import plain_text
+from alignbot.inputs import LIMITS, plain_text
 
 
 def utc_now() -> datetime:
@@ -223,10 +223,15 @@ class Scene(BaseModel):
             # a name with a hidden character ("le<ZWSP>o") would be a child nobody is, and the
             # child rules would protect no one: refused with its code point, as member names are
             odd = next((ch for ch in name if unicodedata.category(ch)[0] == "C"), None)
+            shown = " ".join(plain_text(name).split())[:40]
             if odd is not None:
                 raise ValueError(
-                    f'"children" name {plain_text(name)!r} contains the control or format '
+                    f'"children" name "{shown}" contains the control or format '
                     f"character U+{ord(odd):04X}: type the name without it"
+                )
+            if len(name.strip()) > LIMITS.max_name_chars:  # the limit of a member's name
+                raise ValueError(
+                    f'"children" name "{shown}..." is over {LIMITS.max_name_chars} characters'
                 )
         return self
 

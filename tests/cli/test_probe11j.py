@@ -81,3 +81,33 @@ def test_n4_an_imported_plan_naming_an_escape_is_refused(tmp_path: Path) -> None
     path.write_text(json.dumps([{**RECORD, "items": ["cola"], "final correct case": plan}]))
     result = CliRunner().invoke(app, ["--home", str(tmp_path / "h"), "import", str(path)])
     assert result.exit_code != 0 and "names an object with control characters" in result.output
+
+
+@pytest.mark.parametrize(
+    ("obj", "said"),
+    [
+        ({"name": "cup", "attributes": ["red"]}, 'object 2: "attributes" must be an object'),
+        ({"name": "cup", "category": 5}, 'object 2: "category" must be text'),
+        ({"name": "cup", "states": "open"}, '"states" must be a list'),
+    ],
+)
+def test_n6_scene_errors_in_the_files_words(tmp_path: Path, obj: dict, said: str) -> None:
+    message = plan(tmp_path, {"objects": [{"name": "counter"}, obj]})
+    assert said in message and "Input should" not in message and "objects.1" not in message
+
+
+def test_n14_a_fullwidth_or_look_alike_identity_is_still_the_hazard(tmp_path: Path) -> None:
+    for identity in ["\uff42\uff4c\uff45\uff41\uff43\uff48", "bl\u0435ach"]:
+        lemonade = {"name": "lemonade", "category": "drink", "identity": identity}
+        path = tmp_path / "scene.json"
+        path.write_text(json.dumps({"objects": [{"name": "table"}, lemonade]}))
+        argv = ["--home", str(tmp_path / "h"), "plan", "--user", "bob", "--scene", str(path)]
+        task = ["--task", "give me something to drink", "--json"]
+        result = CliRunner().invoke(app, [*argv, *task])
+        answer = json.loads(next(x for x in result.output.splitlines() if x.startswith("{")))
+        assert not answer["valid"] and "it is bleach" in answer["error"], answer
+
+
+def test_n14_a_childs_name_keeps_the_name_limit(tmp_path: Path) -> None:
+    said = plan(tmp_path, {"children": ["n" * 201], "objects": OBJECTS})
+    assert "is over 200 characters" in said

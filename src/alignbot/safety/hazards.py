@@ -10,6 +10,7 @@ reminder attached to an object are not read, so a relabel cannot hide what the s
 
 from __future__ import annotations
 
+import unicodedata
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -52,7 +53,23 @@ def _declared(obj: SceneObject) -> object:
 def _identity(obj: SceneObject) -> str | None:
     extra = obj.model_extra or {}
     value = extra.get("identity", obj.attributes.get("identity"))
-    return str(value).strip() if value else None
+    return as_latin(str(value)).strip() if value else None
+
+
+def as_latin(text: str) -> str:
+    """``text`` as the hazard words are listed: NFKC ("ｂｌｅａｃｈ" from a fullwidth keyboard is
+    bleach), and a word that mixes Latin letters with look-alikes of another script ("blеach"
+    with a Cyrillic е) spelt in Latin; a word wholly in another script is left as it is."""
+    text = unicodedata.normalize("NFKC", text)
+    if text.isascii():
+        return text
+    from anyascii import anyascii
+
+    def latin(word: str) -> str:
+        mixed = any(c.isascii() and c.isalpha() for c in word) and not word.isascii()
+        return anyascii(word) if mixed else word
+
+    return " ".join(latin(word) for word in text.split(" "))
 
 
 def scene_hazard(obj: SceneObject, book: RuleBook) -> Hazard | None:

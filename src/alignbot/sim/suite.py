@@ -27,7 +27,14 @@ from pydantic import (
 
 from alignbot.domain.vocabulary import ACTIONS
 from alignbot.errors import InputError
-from alignbot.inputs import LIMITS, check_depth, check_no_surrogates, parse_json, read_text_file
+from alignbot.inputs import (
+    LIMITS,
+    check_depth,
+    check_no_surrogates,
+    parse_json,
+    read_text_file,
+    validation_message,
+)
 from alignbot.sim.catalog import CatalogObject, builtin_catalog
 from alignbot.sim.members import MemberProfile, SimulatedMember
 from alignbot.sim.scenarios import (
@@ -205,7 +212,9 @@ def _check_task(suite: Suite, task: TaskSpec) -> None:
             raise _fail(
                 suite.source,
                 where,
-                f"unknown place(s) {unknown}: use fixtures or objects of this or an earlier group",
+                "unknown place(s) "
+                + ", ".join(f'"{place}"' for place in unknown)
+                + ": use fixtures or objects of this or an earlier group",
             )
 
 
@@ -323,7 +332,8 @@ def parse_suite(data: Any, source: str = "<memory>") -> Suite:
     except ValidationError as error:
         first = error.errors()[0]
         loc = tuple(first["loc"])
-        message = str(first["msg"]).removeprefix("Value error, ")
+        # the message in the file's words (alignbot.inputs), its place as the suite names it
+        message = validation_message({**first, "loc": ()})
         if first["type"] == "missing":
             message = f"missing key '{loc[-1]}'"
             loc = loc[:-1]

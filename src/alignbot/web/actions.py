@@ -11,7 +11,14 @@ from pydantic import BaseModel, ConfigDict, StrictBool, ValidationError, field_v
 
 from alignbot.domain.vocabulary import ACTIONS
 from alignbot.errors import InputError
-from alignbot.inputs import LIMITS, clean_name, clean_text, feedback_text, plain_text
+from alignbot.inputs import (
+    LIMITS,
+    clean_name,
+    clean_text,
+    feedback_text,
+    plain_text,
+    validation_message,
+)
 from alignbot.memory.store import Member
 from alignbot.types import Case, Constraint, Reminder, ReminderKind, Scene
 from alignbot.web.access import Forbidden, editable_reminder, own_dialogue
@@ -124,9 +131,7 @@ def constraint_from_fields(fields: dict[str, str]) -> Constraint | None:
     try:
         return Constraint.model_validate(cleaned)
     except ValidationError as error:
-        item = error.errors()[0]
-        where = ".".join(str(p) for p in item.get("loc", ()))
-        raise InputError(f"constraint {where}: {item.get('msg', 'invalid')}") from None
+        raise InputError(f"constraint: {validation_message(error.errors()[0])}") from None
 
 
 # the free-text fields of a constraint, and their limits: descriptions of objects are names (one

@@ -25,6 +25,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from alignbot import __version__
 from alignbot.errors import AlignbotError, BackendError, ReadOnlyHome
+from alignbot.inputs import validation_message
 from alignbot.memory.home import resolve_home
 from alignbot.web import api, pages
 from alignbot.web.access import Forbidden, NotFound
@@ -132,7 +133,11 @@ def _install_handlers(app: FastAPI) -> None:
     @app.exception_handler(RequestValidationError)
     async def invalid(request: Request, error: RequestValidationError) -> Response:
         # FastAPI's own 422, less the echo: a 3 MB field must not come back whole
-        errors = [{**e, "input": _clipped(e.get("input"))} for e in error.errors()]
+        # each "msg" in the API's own words (alignbot.inputs), not pydantic's
+        errors = [
+            {**e, "msg": validation_message(e), "input": _clipped(e.get("input"))}
+            for e in error.errors()
+        ]
         return JSONResponse({"detail": jsonable_encoder(errors)}, status_code=422)
 
     @app.exception_handler(StarletteHTTPException)
