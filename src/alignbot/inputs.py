@@ -235,17 +235,21 @@ def regular_file(path: Path, what: str) -> Path:
     if stat.S_ISDIR(mode):
         raise InputError(f"{what} {path} is a folder: give a file")
     if not stat.S_ISREG(mode):
-        kind = (
-            "a named pipe"
-            if stat.S_ISFIFO(mode)
-            else "a device"
-            if stat.S_ISCHR(mode) or stat.S_ISBLK(mode)
-            else "a socket"
-            if stat.S_ISSOCK(mode)
-            else "not a regular file"
-        )
-        raise InputError(f"{what} {path} is {kind}: give a regular file")
+        raise InputError(f"{what} {path} is {mode_kind(mode)}: give a regular file")
     return path
+
+
+def mode_kind(mode: int) -> str:
+    """What a file system entry is, in words: "a folder", "a device", "a file" ..."""
+    if stat.S_ISDIR(mode):
+        return "a folder"
+    if stat.S_ISREG(mode):
+        return "a file"
+    if stat.S_ISFIFO(mode):
+        return "a named pipe"
+    if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
+        return "a device"
+    return "a socket" if stat.S_ISSOCK(mode) else "not a regular file"
 
 
 def check_depth(data: Any, limit: int, source: str) -> None:
@@ -366,7 +370,8 @@ def jsonl_lines(path: Path, limits: Limits = LIMITS) -> Iterator[tuple[int, Any]
         for number, raw in enumerate(lines, start=1):
             try:
                 # a byte-order mark starts each file, so files joined by `cat` keep one a part
-                text = raw.decode("utf-8").removeprefix("\ufeff")
+                # without its line ending, so a truncated line's problem is placed at its end
+                text = raw.decode("utf-8").removeprefix("\ufeff").rstrip("\r\n")
             except UnicodeDecodeError:
                 yield number, InputError("not UTF-8 text: save the file as UTF-8")
                 continue

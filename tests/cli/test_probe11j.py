@@ -111,3 +111,21 @@ def test_n14_a_fullwidth_or_look_alike_identity_is_still_the_hazard(tmp_path: Pa
 def test_n14_a_childs_name_keeps_the_name_limit(tmp_path: Path) -> None:
     said = plan(tmp_path, {"children": ["n" * 201], "objects": OBJECTS})
     assert "is over 200 characters" in said
+
+
+def test_n8_a_truncated_requests_line_is_placed_at_its_end(tmp_path: Path) -> None:
+    path = tmp_path / "requests.jsonl"
+    path.write_text('{"user": "bob", "task": "x"\n')
+    result = CliRunner().invoke(
+        app, ["--home", str(tmp_path / "h"), "plan", "--requests", str(path)]
+    )
+    (line,) = [json.loads(x) for x in result.output.splitlines() if x.startswith("{")]
+    assert line["error"] == "bad JSON at column 28: expecting ',' delimiter", line
+
+
+def test_n12_a_device_or_a_folder_is_called_what_it_is(tmp_path: Path) -> None:
+    said = CliRunner().invoke(app, ["--home", "/dev/null", "reminders", "--user", "bob"])
+    assert "data home /dev/null is a device, not a folder" in str(said.exception)
+    (tmp_path / "h" / "alignbot.db").mkdir(parents=True)
+    said = CliRunner().invoke(app, ["--home", str(tmp_path / "h"), "reminders", "--user", "bob"])
+    assert "alignbot.db is a folder, not a database file" in str(said.exception)

@@ -294,3 +294,10 @@ def test_serve_trusts_forwarded_headers_only_when_told(monkeypatch: pytest.Monke
         )
     assert seen[0]["proxy_headers"] is False
     assert seen[1]["proxy_headers"] is True and seen[1]["forwarded_allow_ips"] == ["127.0.0.1"]
+
+
+def test_a_name_with_a_hidden_character_is_named_not_counted(client: TestClient) -> None:
+    """probe11j N13: "bob<ZWSP>" is refused with its code point; it is no failed password."""
+    answer = client.post("/api/login", json={"name": "bob\u200b", "password": PASSWORDS["bob"]})
+    assert answer.status_code == 400 and "U+200B" in answer.text
+    assert api_login(client, "bob")

@@ -6,6 +6,7 @@ import os
 from pathlib import Path
 
 from alignbot.errors import InputError
+from alignbot.inputs import mode_kind
 
 HOME_ENV = "ALIGNBOT_HOME"
 DEFAULT_HOME = "~/.alignbot"
@@ -24,8 +25,9 @@ def resolve_home(value: str | Path | None = None) -> Path:
     home = Path(raw).expanduser()
     try:  # a name too long for the file system fails already in exists()
         if home.exists() and not home.is_dir():
+            kind = mode_kind(home.stat().st_mode)
             raise InputError(
-                f"data home {home} is a file, not a folder: pass --home DIR or set {HOME_ENV}"
+                f"data home {home} is {kind}, not a folder: pass --home DIR or set {HOME_ENV}"
             )
         home.mkdir(mode=0o700, parents=True, exist_ok=True)
         make_private(home, 0o700)

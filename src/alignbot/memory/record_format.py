@@ -27,6 +27,7 @@ from alignbot.inputs import (
     check_no_surrogates,
     clean_name,
     json_kind,
+    mode_kind,
     over_limit,
     parse_json,
     regular_file,
@@ -472,8 +473,11 @@ def find_image(
     for candidate in candidates:
         if candidate.is_file():
             return text, candidate
-    if any(candidate.is_dir() for candidate in candidates):
-        warnings.append(f"image {text} is a folder, not an image file; kept as text")
+    there = next((c for c in candidates if c.exists()), None)
+    if there is not None:  # a folder or a device: something, but no image
+        warnings.append(
+            f"image {text} is {mode_kind(there.stat().st_mode)}, not an image file; kept as text"
+        )
     else:
         warnings.append(f"image {text} not found; kept as text")
     return text, None

@@ -26,7 +26,7 @@ from typing import Any, Self, cast
 from urllib.parse import quote
 
 from alignbot.errors import AlignbotError, InputError, ReadOnlyHome
-from alignbot.inputs import check_utf8, identifier
+from alignbot.inputs import check_utf8, identifier, mode_kind
 from alignbot.memory import codec
 from alignbot.memory.codec import Member, new_id
 from alignbot.memory.home import make_private, resolve_home
@@ -122,6 +122,9 @@ class Store:
                 check_same_thread=check_same_thread,
             )
         except sqlite3.Error as exc:
+            if self.path.exists() and not self.path.is_file():  # a folder where the file goes
+                kind = mode_kind(self.path.stat().st_mode)
+                raise InputError(f"the store {self.path} is {kind}, not a database file") from exc
             raise InputError(f"cannot open the store {self.path} ({exc})") from exc
         self._conn.row_factory = sqlite3.Row
         try:

@@ -5,12 +5,13 @@ Each function runs on the store's worker thread (see ``services``) with the sign
 
 from __future__ import annotations
 
+import re
 from typing import TYPE_CHECKING, Any
 
 from pydantic import BaseModel, ConfigDict, StrictBool, ValidationError, field_validator
 
 from alignbot.domain.vocabulary import ACTIONS
-from alignbot.errors import InputError
+from alignbot.errors import InputError, RuleOverrideNeeded
 from alignbot.inputs import (
     LIMITS,
     clean_name,
@@ -88,7 +89,16 @@ def approve(b: Backend, member: Member, dialogue_id: str, anyway: bool = False) 
     """Approve the last plan; ``anyway``: the member confirmed a plan that breaks their own
     rule (never one that breaks a household safety rule); such a plan is kept as no case."""
     own_dialogue(b.store, member, dialogue_id)
-    return b.assistant.approve(dialogue_id, anyway=anyway)
+    try:
+        return b.assistant.approve(dialogue_id, anyway=anyway)
+    except RuleOverrideNeeded as error:  # in the web app's words, not the command line's
+        raise RuleOverrideNeeded(_in_web_words(str(error))) from None
+
+
+def _in_web_words(message: str) -> str:
+    """A message that names a CLI command, as the web app offers the same step."""
+    message = message.replace("approve --anyway", 'approve anyway (the API: "anyway": true)')
+    return re.sub(r"`alignbot confirm [^`]+`", "under Reminders", message)
 
 
 def abandon(b: Backend, member: Member, dialogue_id: str) -> None:
@@ -187,8 +197,8 @@ def edit_reminder(b: Backend, member: Member, reminder_id: str, edit: ReminderEd
             raise InputError(f"the reminder's {name} cannot be empty")
         if name == "shared" and value is not None and reminder.user != member.name:
             raise Forbidden(f"only {reminder.user} can share or unshare their reminder")
-        if name in ("kind", "shared") and value is None:
-            continue
+        if name in ("kind", "shared") and value is None:  # sent as null: no value to set
+            raise InputError(f'"{name}" cannot be null: send a value or leave it out')
         if name in EDIT_LIMITS and isinstance(value, str) and value.strip():
             value = clean_text(value, f"the reminder's {name}", EDIT_LIMITS[name])
         changes[name] = value.strip() if isinstance(value, str) else value

@@ -19,7 +19,7 @@ from pydantic import BaseModel, ConfigDict, Field, StrictBool
 from starlette.concurrency import run_in_threadpool
 
 from alignbot.errors import InputError
-from alignbot.inputs import check_no_surrogates, loads_within, over_limit
+from alignbot.inputs import check_no_surrogates, identifier, loads_within, over_limit
 from alignbot.observation import scene_from_data
 from alignbot.types import Scene
 from alignbot.web import actions
@@ -140,6 +140,8 @@ async def login(body: LoginBody, request: Request) -> Response:
     address = client_address(request)
     # paused only once the documented count of failures is reached (the next try is refused)
     paused = state.throttle.blocked(address)
+    if body.name.strip():  # a hidden character is named, not counted as a wrong password
+        identifier(body.name, "the name")
     member = await check_credentials(state, body.name, body.password, address)
     if member is None:
         if paused:
