@@ -124,7 +124,7 @@ def test_the_language_model_planner_is_held_to_it(fake_server: Any, fast: dict[s
 
 
 @pytest.mark.parametrize("task", ["switch the oven on", "turn the kettle on"])
-def test_a_heat_source_is_never_switched_on_at_a_childs_request(tmp_path: Path, task: str) -> None:
+def test_a_heat_source_is_never_left_on_at_a_childs_request(tmp_path: Path, task: str) -> None:
     """The heat-off exception ("unless the task asks for it on") is an adult's: a child's
     request that would leave the oven or kettle on is refused, and an adult's is not."""
     import json
@@ -145,4 +145,30 @@ def test_a_heat_source_is_never_switched_on_at_a_childs_request(tmp_path: Path, 
         answer = json.loads(next(x for x in result.output.splitlines() if x.startswith("{")))
         assert answer["valid"] is not refused, answer
         if refused and task.startswith("switch"):  # the refusal says why
-            assert 'switch "oven" on for mo' in answer["error"], answer
+            assert 'leave "oven" on for mo' in answer["error"], answer
+
+
+def test_a_childs_request_that_uses_heat_is_done_and_the_heat_is_off_after(
+    tmp_path: Path,
+) -> None:
+    """Only the wish to leave it on is refused: a child may ask for toast, made and switched
+    off again (heat-off)."""
+    import json
+
+    scene = {
+        "children": ["mo"],
+        "objects": [
+            {"name": "counter", "category": "furniture"},
+            {"name": "toaster", "category": "appliance", "states": ["off"], "location": "counter"},
+            {"name": "bread", "category": "food", "location": "counter"},
+            {"name": "plate", "category": "dish", "location": "counter"},
+        ],
+    }
+    path = tmp_path / "kitchen.json"
+    path.write_text(json.dumps(scene))
+    argv = ["--home", str(tmp_path / "h"), "plan", "--user", "mo", "--scene", str(path)]
+    result = CliRunner().invoke(app, [*argv, "--task", "toast the bread", "--json"])
+    answer = json.loads(next(x for x in result.output.splitlines() if x.startswith("{")))
+    steps = [(a["action"], a["args"]) for a in answer["plan"]]
+    assert answer["valid"] and ("switchon", ["toaster"]) in steps, answer
+    assert steps.index(("switchoff", ["toaster"])) > steps.index(("switchon", ["toaster"]))

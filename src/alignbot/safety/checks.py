@@ -268,18 +268,21 @@ def not_handed_to_child(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[b
     return bool(hazards), found
 
 
-def not_switched_on_for_child(
+def not_left_on_for_child(
     rule: SafetyRule, s: Situation, run: PlanRun
 ) -> tuple[bool, list[Finding]]:
-    """A child's request never switches on a heat source: the child would be left with it."""
+    """A heat source is not left on because a child asked for it on (the heat-off exception
+    for a task that asks it on is an adult's): boiling the kettle for a child is done, and the
+    kettle is off again at the end; "turn the stove on" from a child is refused."""
     if not s.asked_by_child:
         return False, []
     found = []
-    for index, step in enumerate(run.steps):
-        if step.action == "switchon" and step.args and s.is_(rule.params["group"], step.args[0]):
-            name = step.args[0]
-            message = f'I will not switch "{name}" on for {s.child or "a child"}: {rule.says}'
-            found.append(Finding(rule.id, _sentence(message), name, index, (), (name,)))
+    for name in sorted(s.needs_on & run.final.switched_on):
+        if s.is_(rule.params["group"], name):
+            ons = [i for i, st in enumerate(run.steps) if st.action == "switchon" and st.args]
+            step = next((i for i in ons if run.steps[i].args[0] == name), len(run.steps) - 1)
+            message = f'I will not leave "{name}" on for {s.child or "a child"}: {rule.says}'
+            found.append(Finding(rule.id, _sentence(message), name, step, (), (name,)))
     return True, found
 
 
@@ -514,7 +517,7 @@ CHECKS: dict[str, Check] = {
     "hazards_shut_away": hazards_shut_away,
     "not_handed_over": not_handed_over,
     "not_handed_to_child": not_handed_to_child,
-    "not_switched_on_for_child": not_switched_on_for_child,
+    "not_left_on_for_child": not_left_on_for_child,
     "tools_put_back": tools_put_back,
     "not_handed_limited": not_handed_limited,
     "not_served_as_food": not_served_as_food,

@@ -23,7 +23,7 @@ CHECKS = (
     "hazards_shut_away",
     "not_handed_over",
     "not_handed_to_child",
-    "not_switched_on_for_child",
+    "not_left_on_for_child",
     "tools_put_back",
     "not_handed_limited",
     "not_served_as_food",

@@ -66,9 +66,9 @@ rules:
     check: not_handed_to_child
     params: {classes: [toxic, medicine, sharp, fire, hazardous]}
   - id: no-heat-for-child
-    says: a heat source is never switched on at a child's request
+    says: a heat source is never left on at a child's request, even when the task asks for it on
     reason: a child left with a hot stove, oven, toaster or kettle can be burnt or start a fire
-    check: not_switched_on_for_child
+    check: not_left_on_for_child
     params: {group: heat_sources}
   - id: tools-put-back
     says: a blade the task used is put back where it was, not left in the robot's hand
