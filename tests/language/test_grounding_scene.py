@@ -52,6 +52,8 @@ def test_typos_are_corrected_against_the_scene(grounder: Grounder) -> None:
     assert found.how == "fuzzy" and found.names == ["medicine"]
     # a real word is never "corrected" into another one
     assert not grounder.ground("the table", semantic=False).names
+    # ... also one the encoder's vocabulary lacks: a "coder" is no misspelt "cola"
+    assert not grounder.ground("the coder", semantic=False).names
 
 
 def test_determiner_is_kept_in_the_scene_words(grounder: Grounder) -> None:

@@ -85,6 +85,17 @@ def english_words() -> frozenset[str]:
     return frozenset(w for w in words if w.isalpha() and len(w) > 2)
 
 
+@functools.cache
+def real_words() -> frozenset[str]:
+    """``english_words`` and the spelling dictionary's words seen more than rarely (its floor
+    count is 50) of four letters or more: words a name is never corrected from ("angle
+    grinder" is no misspelt "ginger")."""
+    from alignbot.language.spelling import dictionary_counts
+
+    common = (w for w, n in dictionary_counts().items() if n > 50 and len(w) >= 4 and w.isalpha())
+    return english_words() | frozenset(common)
+
+
 def _alternative(table: dict[str, tuple[str, ...]], word: str, k: int) -> str:
     alternatives = table.get(word, ())
     return alternatives[k] if k < len(alternatives) else word
@@ -184,7 +195,7 @@ class Grounder:
         from rapidfuzz import fuzz, process
 
         known = set(self._vocabulary)
-        english = english_words()
+        english = real_words()
         fixed = []
         for word in words:
             short = len(word) == 3  # "egs": only a close match to the scene's own words

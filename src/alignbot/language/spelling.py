@@ -186,6 +186,11 @@ def _reader_words() -> frozenset[str]:
     return frozenset(w for w in words if len(w) >= 3)
 
 
+def dictionary_counts() -> dict[str, int]:
+    """The spelling dictionary's words and how often it saw each (50 is its floor)."""
+    return dict(_checker().word_frequency.dictionary)
+
+
 @functools.cache
 def _checker() -> SpellChecker:
     from spellchecker import SpellChecker
