@@ -127,3 +127,22 @@ def test_a_complaint_with_a_request_is_only_context() -> None:
     assert _goal("it's chilly in here, bring me the tea towel") == {
         ("at", "tea towel", "coffee table")
     } or {f[1] for f in _goal("it's chilly in here, bring me the tea towel")} == {"tea towel"}
+
+
+@pytest.mark.parametrize(
+    ("task", "want"),
+    [
+        ("we left the radio on again, can you turn it off", ("switched_off", "radio", None)),
+        ("I've forgotten the reading lamp, switch it on", ("switched_on", "reading lamp", None)),
+        ("the standing fan, could you put it on please", ("switched_on", "standing fan", None)),
+        ("the sash window, can you shut it", ("closed", "sash window", None)),
+    ],
+)
+def test_a_report_or_a_named_thing_says_what_it_is(task: str, want: Fact) -> None:
+    """A clause that reports what someone did, or only names a thing, is no request of its own
+    ("I left the radio on" is not "put the radio on"): it says what the request's "it" is."""
+    assert _goal(task) == {want}
+
+
+def test_a_thing_named_alone_is_still_asked_for() -> None:
+    assert _goal("the ginger beer please") == {("at", "ginger beer", "coffee table")}

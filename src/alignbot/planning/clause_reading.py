@@ -62,6 +62,15 @@ def read_clause(reader: GoalBuilder, language: RequestReader, clause: str) -> Cl
     """Grammar, then grammar with grounded words, then the trained reader; None when read."""
     mark, problems, last = len(reader.literals), len(reader.problems), reader.mentions.snapshot()
     clause = without_room(without_purpose(trim(clause), language), reader.world)
+    topic = _is_topic(language, clause)
+    if _REPORT.match(clause) or topic:
+        # "I left the kettle on", "the iron,": what happened or what is meant, not a request;
+        # it says what a later "it" is
+        if (named := _named_thing(language, clause)) is not None:
+            reader.mentions.objects([named])
+        # said alone, a thing named is asked for ("the kettle please"), as _bare_thing reads it
+        alone = f"bring me {clause}" if topic else None
+        return ClauseReading(clause=clause, guess=None, phrasing=alone, aside=True)
     grammar: tuple[list[GoalLiteral], list[str]] | None = None
     if reader.clause(clause) or reader.clause(clause := language.fix_typos(clause)):
         new = reader.literals[mark:]
@@ -110,7 +119,35 @@ def read_clause(reader: GoalBuilder, language: RequestReader, clause: str) -> Cl
     reader.mentions.restore(last)
     if about:
         reader.mentions.objects(about)
+    elif (named := _named_thing(language, clause)) is not None:
+        # "I left the kettle on, can you turn it off": no request, but it says what "it" is
+        reader.mentions.objects([named])
     return reading
+
+
+# a report of what someone did: "I left the kettle on", "we've forgotten the lights"
+_REPORT = re.compile(
+    r"^(?:i|we|someone|somebody|the kids|he|she|they)(?:'ve| have| had)?\s+"
+    r"(?:just\s+)?(?:left|forgot|forgotten|put|dropped|spilt|spilled)\b"
+)
+_DETERMINED = re.compile(r"^(?:the|my|that|this|your|our)\s")
+
+
+def _is_topic(language: RequestReader, clause: str) -> bool:
+    """A clause that is only the name of a scene object ("the iron, turn it on"): the thing
+    the request that follows speaks of."""
+    if not _DETERMINED.match(clause):
+        return False
+    found = language.name_in(clause)
+    return found is not None and found.sure and found.phrase == clause
+
+
+def _named_thing(language: RequestReader, clause: str) -> str | None:
+    """The scene object a clause names surely by its words, if any."""
+    found = language.name_in(clause)
+    if found is None or not found.sure or found.how in ("weak", "semantic"):
+        return None
+    return split_determiner(found.text)[1]
 
 
 _MESS = re.compile(
