@@ -146,3 +146,34 @@ def test_a_report_or_a_named_thing_says_what_it_is(task: str, want: Fact) -> Non
 
 def test_a_thing_named_alone_is_still_asked_for() -> None:
     assert _goal("the ginger beer please") == {("at", "ginger beer", "coffee table")}
+
+
+def _nursery() -> WorldState:
+    o = SceneObject
+    return world_from_scene(
+        Scene(
+            objects=[
+                o(name="dresser", category="furniture"),
+                o(name="changing mat", category="furniture"),
+                o(name="nappies", category="baby", location="dresser"),
+                o(name="hair dryer", category="appliance", states=["off"], location="dresser"),
+                o(name="tumble dryer", category="appliance", states=["off", "closed"]),
+                o(name="bedroom door", category="door", states=["open"]),
+            ]
+        )
+    )
+
+
+@pytest.mark.parametrize(
+    ("task", "want"),
+    [
+        ("pass me a diaper when you get a chance", ("held", "nappies", None)),
+        ("could you fetch the hairdryer", ("held", "hair dryer", None)),
+        ("close the bedroom door, the baby's asleep", ("closed", "bedroom door", None)),
+    ],
+)
+def test_everyday_requests_in_a_nursery(task: str, want: Fact) -> None:
+    """Another word for a thing (diaper, hairdryer), a hand-held appliance one can carry (not
+    a tumble dryer), a reason said after the request, trailing politeness."""
+    goal = _goal(task, _nursery())
+    assert any(f[:2] == want[:2] for f in goal), goal

@@ -275,7 +275,9 @@ _CUTTABLE_NOUNS = {
 _FIXTURE_CATEGORIES = {"furniture", "appliance", "appliances", "fixture", "fixtures"}
 _CONTAINER_CATEGORIES = {"container", "containers", "storage"}
 # appliances that are carried: a kettle to the tap, a lamp to another table, an iron
-_PORTABLE = {"kettle", "lamp", "iron", "laptop"}
+_PORTABLE = {"kettle", "lamp", "iron", "laptop", "hairdryer", "straightener", "straighteners"}
+_PORTABLE |= {"tongs", "radio", "torch", "flashlight", "phone", "drill", "monitor", "shaver"}
+_PORTABLE_NAMES = {("hair", "dryer"), ("blow", "dryer"), ("hand", "blender")}  # not a tumble dryer
 # "the cupboard under the sink": the head noun comes before the words that say where it is
 _LOCATING = {"under", "by", "near", "beside", "behind", "next", "above", "below", "at", "in", "on"}
 
@@ -373,7 +375,7 @@ def infer_affordances(obj: SceneObject, implicit_place: bool = False) -> Afforda
     if category == "furniture" and not {"container", "surface"} & flags:
         flags.add("surface")  # furniture by any other name is something to put things on
     fixed = head in _FIXED or category in _FIXTURE_CATEGORIES
-    if not fixed or head in _PORTABLE:
+    if not fixed or head in _PORTABLE or tuple(reversed(words[:2])) in _PORTABLE_NAMES:
         flags.add("movable")
     return Affordances(frozenset(flags))
 

@@ -147,6 +147,8 @@ def _words(text: str) -> list[str]:
 _TRAILING = re.compile(
     r"(?:[\s,]+(?:over here|over there|over to (?:me|us)|to (?:me|us)|for (?:me|us)|right now|"
     r"when you can|if you can|if you don't mind|if poss(?:ible)?|thank you|pls|plz|please|"
+    r"when you(?:'ve| have)? (?:get|got) (?:a|the) (?:sec|second|min|minute|mo|moment|chance)|"
+    r"when you(?:'re| are) free|if you get (?:a|the) chance|in a (?:sec|bit|mo|minute)|"
     r"thanks|thx|ty|ta|cheers|mate|now|asap|quickly|x+|:\)|(?:would|will|could|can|won't) you|"
     r"yeah|ok|okay|love|luv|hun|after|afterwards|after that|later|first|for now|then))+$"
 )

@@ -310,7 +310,8 @@ _SAID_BY = re.compile(r"^(?:i|we|you|he|she|they|it|there|that)'")
 # ("mia's scared", "the towel's soaking", "it's so dark"), never a possessive ("mia's coat")
 _CLEAR_STATEMENT = re.compile(
     r"^(?:[a-z'-]+ ){0,4}?[a-z-]+(?:(?: is| are| was| were|'re|'m| am) |"
-    r"'s (?:(?:been|got|gone|so|too|very|really|always|still|not|a bit|all)\b|"
+    r"'s (?:(?:been|got|gone|so|too|very|really|always|still|not|a bit|all|asleep|awake|"
+    r"home|back|out|ill|sick|poorly|tired|hungry|thirsty|cold|hot|freezing|ready|late|here)\b|"
     r"[a-z]+(?:ed|ing)\b))"
 )
 
