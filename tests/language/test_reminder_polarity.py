@@ -149,3 +149,21 @@ def test_where_a_thing_was_is_the_wrong_place_not_a_second_home(
     assert ("keep_apart", wrong) in got and ("place", home) in got, got
     assert ("place", wrong) not in got
     assert all(thing in r.constraint.subject for r in readings if r.constraint), readings
+
+
+def test_a_list_of_placements_without_verbs_is_one_rule_each() -> None:
+    """ "mugs on the hooks, plates in the rack and pans under the sink": three homes."""
+    text = "mugs on the hooks, plates in the rack and the pans under the sink"
+    readings = LanguageInterpreter().interpret(text, user="sam").every()
+    got = {(r.constraint.type, r.constraint.subject, r.constraint.obj) for r in readings}
+    assert {("place", "mug", "hook"), ("place", "plate", "rack"), ("place", "pan", "sink")} <= {
+        (t, s.removesuffix("s"), (o or "").removesuffix("s")) for t, s, o in got
+    }, got
+
+
+@pytest.mark.parametrize(
+    "text", ["the gin in the freezer is ours", "the step ladder in the hall is wobbly"]
+)
+def test_a_sentence_with_a_verb_is_no_verbless_placement(text: str) -> None:
+    readings = LanguageInterpreter().interpret(text, user="sam").every()
+    assert not any(r.constraint and r.constraint.type == "place" for r in readings), readings

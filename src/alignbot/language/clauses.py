@@ -10,6 +10,12 @@ from __future__ import annotations
 
 import re
 
+# a word of a noun phrase: none of the verbs, negations and particles a clause turns on
+NOUN_WORD = (
+    r"(?!(?:is|are|was|were|be|been|do|does|dont|don't|never|not|no|stays?|go|goes|got|gets?|"
+    r"left|leave|lives?|belongs?|hangs?|sits?|sat|use|used|put|keep|kept|went|ended|back|"
+    r"should|must|can|will|use|uses|he|she|it|they|we|you|i|u|that|this|there)\b)[a-z'-]+"
+)
 _IMPERATIVE = (
     r"(?:please |pls |plz |also |and |then )*(?:never|don'?t|do not|always|only|keep|put|"
     r"close|open|switch|turn|shut|store|leave|make sure|give|bring|hand|use|serve|no|"
@@ -20,6 +26,13 @@ _CUTS = re.compile(
     r"(?<=[.!?])\s+(?=" + _IMPERATIVE + r")|"
     r",?\s+and\s+(?=" + _IMPERATIVE + r")|,\s+(?=(?:never|don'?t|always|and never)\b)|"
     r"(?:,|\s+and)\s+(?=(?:the|my|his|her|our)\s+(?:[\w'-]+\s+){0,3}?(?:is|are)\s+)|"
+    # "towels on the rail, flannels in the basket and the mat ...": a list of placements
+    r"(?:,|\s+and)\s+(?=(?:the\s+|my\s+|his\s+|her\s+|our\s+)?(?:"
+    + NOUN_WORD
+    + r"\s+){0,2}?"
+    + NOUN_WORD
+    + r"\s+(?:back\s+)?(?:in|on|into|onto|inside|under|over)\s+(?:the|a|an|my|his|her|its|our|"
+    r"their)\b(?:\s+" + NOUN_WORD + r"){1,6}\s*(?:[,.]|$|\s+and\b))|"
     # "..., they go in the drawer": a new clause that says where a thing belongs
     r",\s+(?=(?:[\w'-]+\s+){1,3}?(?:should |must |can |always |only )?(?:go|goes|belong|belongs|"
     r"live|lives)\s+(?:straight\s+|right\s+)?(?:back\s+)?(?:in|on|into|onto|inside|under|at|"
@@ -122,8 +135,11 @@ def relation(text: str, obj: str | None) -> str | None:
 
 
 _FILLER = re.compile(r"^(?:(?:yeah|yes|yep|ok|okay|um|uh|so|well|oh|maybe|like|and)\s+)+", re.I)
-# the verb of a report the grammar's subject ran into ("tom's socks ended up")
-_REPORT_VERB = re.compile(r"\s+(?:(?:ended|wound|end) up|was|were|went|got|keeps?|kept)$", re.I)
+# a report's verb or a particle the grammar's subject ran into ("tom's socks ended up",
+# "screws back")
+_REPORT_VERB = re.compile(
+    r"\s+(?:(?:ended|wound|end) up|was|were|went|got|keeps?|kept|back)$", re.I
+)
 
 
 def clean_subject(subject: str) -> str:

@@ -21,6 +21,7 @@ from typing import Any, ClassVar
 
 from alignbot.errors import InputError
 from alignbot.language.clauses import (
+    NOUN_WORD,
     clean_subject,
     condition,
     instruction_spans,
@@ -82,6 +83,15 @@ _ELLIPTIC = re.compile(
     r"^(?:and |but )?(?:never|not|no)?\s*(?:in|on|into|onto|inside|near|by|next to)\b", re.I
 )
 _REPORT = re.compile(r"^(?:you|u) (?:\w+ )?(?:tried|put|gave|brought|left|forgot|used|handed)\b")
+# a placement said without a verb: "towels on the rail", "screws back in the glass jar"
+_VERBLESS_PLACE = re.compile(
+    r"^(?!(?:put|keep|store|place|pop|stick|hang|set|stand|get|take|bring|give|move|always|"
+    r"please|only)\b)(?:the |my |his |her |our |your )?"
+    rf"(?:{NOUN_WORD} ){{0,2}}?{NOUN_WORD} (?:back )?(?:in|on|into|onto|inside|under|over) "
+    rf"(?:the|a|an|my|his|her|its|our|their)(?: {NOUN_WORD}){{1,6}}[ ,.!]*"
+    r"(?:please|pls|thanks)?[ .!]*$",
+    re.I,
+)
 # a clause that starts with a pronoun ("they go on the middle shelf"): the grammar wants a noun
 _PRONOUN_START = re.compile(
     r"^(?P<pronoun>they|it|these|those|his|hers|mine|theirs)\s+(?=\w)", re.I
@@ -274,6 +284,10 @@ class LanguageInterpreter:
             if rest:
                 retry = self.grammar.interpret(rest, user=user, task=task, scene=scene)
                 guess = retry.model_copy(update={"cue": guess.cue}) if retry.constraint else guess
+        if (
+            guess.constraint is None or guess.constraint.type == "prefer"
+        ) and _VERBLESS_PLACE.match(span.text):
+            guess = self._placement(span.text, guess, user, task, scene)
         if guess.constraint is None and (start := _PRONOUN_START.match(span.text)):
             guess = self._pronoun_subject(span.text, start, guess, user, task, scene)
         fallback = guess.constraint is None
@@ -306,6 +320,21 @@ class LanguageInterpreter:
         return Interpretation(
             kind=kind, cue=cue, constraint=constraint, confidence=round(confidence, 4)
         )
+
+    def _placement(
+        self,
+        text: str,
+        guess: Interpretation,
+        user: str,
+        task: str | None,
+        scene: Scene | None,
+    ) -> Interpretation:
+        """A placement said without a verb ("flannels in the basket"), read as the grammar reads
+        it with one ("put the flannels in the basket")."""
+        retry = self.grammar.interpret("put " + text, user=user, task=task, scene=scene)
+        if retry.constraint is None or retry.constraint.type != "place":
+            return guess
+        return guess.model_copy(update={"constraint": retry.constraint})
 
     def _pronoun_subject(
         self,
