@@ -167,3 +167,19 @@ def test_a_list_of_placements_without_verbs_is_one_rule_each() -> None:
 def test_a_sentence_with_a_verb_is_no_verbless_placement(text: str) -> None:
     readings = LanguageInterpreter().interpret(text, user="sam").every()
     assert not any(r.constraint and r.constraint.type == "place" for r in readings), readings
+
+
+@pytest.mark.parametrize(
+    ("text", "things"),
+    [
+        ("never run the blender or the food processor after ten", {"blender", "food processor"}),
+        ("the paint and the white spirit go on the garage shelf", {"paint", "white spirit"}),
+        (
+            "don't switch on the fan heater or the electric blanket",
+            {"fan heater", "electric blanket"},
+        ),
+    ],
+)
+def test_a_rule_about_two_things_is_one_reading_each(text: str, things: set[str]) -> None:
+    readings = LanguageInterpreter().interpret(text, user="sam").every()
+    assert things <= {r.constraint.subject for r in readings if r.constraint}, readings

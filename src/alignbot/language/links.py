@@ -98,19 +98,77 @@ def repeated(text: str, c: Constraint) -> Constraint | None:
 
 
 def coordinated(text: str, c: Constraint) -> Constraint | None:
-    """The same don't for the thing coordinated before the subject ("peanuts and tree nuts",
-    "no onions or garlic")."""
-    if c.type != "avoid":
+    """The same rule for the thing coordinated with the subject: before it ("peanuts and tree
+    nuts", "no onions or garlic"), or after it with its own determiner ("never run the blender
+    or the food processor")."""
+    if c.type != "avoid" and c.type not in _SPLITS:
         return None
     head = re.escape(c.subject.split()[0]) if c.subject.split() else ""
     if not head:
         return None
-    for found in _CONJUNCT.finditer(text.lower()):
-        after = text.lower()[found.end() :]
-        first = found.group("first")
-        if re.match(head + r"\b", after) and first not in _NOT_THINGS:
-            return c.model_copy(update={"subject": first})
+    lowered = text.lower()
+    if c.type == "avoid":
+        for found in _CONJUNCT.finditer(lowered):
+            after = lowered[found.end() :]
+            first = found.group("first")
+            if re.match(head + r"\b", after) and first not in _NOT_THINGS:
+                return c.model_copy(update={"subject": first})
+    before = re.search(
+        r"\b(?:the|any|my|his|her|our)\s+"
+        + _NP
+        + r"(?:and|or)\s+(?:(?:the|any|my|his|her|our)\s+)?"
+        + head,
+        lowered,
+    )
+    thing = before.group("np").strip() if before is not None else ""
+    placed = before is not None and lowered[: before.start()].split()[-1:] in (
+        [p] for p in _PREPOSITIONS
+    )  # "on the pegboard and the gloves": the place of one rule, not a thing of another
+    if (
+        thing
+        and not placed
+        and thing not in (c.subject, c.obj or "")
+        and thing.split()[0] not in _NOT_THINGS
+    ):
+        return c.model_copy(update={"subject": thing})
+    last = re.escape(c.subject.split()[-1])
+    after = re.search(
+        last + r"(?:e?s)?\s+(?:and|or)\s+(?:the|any|my|his|her|our)\s+" + _NP, lowered
+    )
+    thing = after.group("np").strip() if after is not None else ""
+    if thing and thing not in (c.subject, c.obj or "") and thing.split()[0] not in _NOT_THINGS:
+        return c.model_copy(update={"subject": thing})
     return None
+
+
+# up to three words of a noun phrase, before a preposition, a verb or a clause's end
+_NP = (
+    r"(?P<np>(?:(?!(?:away|from|in|on|at|to|for|after|before|when|if|with|out|off|is|are|go|"
+    r"goes|near|by|under)\b)[a-z'-]+(?:\s+|$)){1,3})"
+)
+
+
+_AND_OR = re.compile(r"\s+(?:and|or|&|nor)\s+(?P<det>(?:the|any|my|a|an|some|his|her|our)\s+)?")
+# rules a coordinated subject splits into ("keep A and B apart" is one rule about the two)
+_SPLITS = frozenset({"avoid", "prefer", "place", "require_at_end"})
+_PREPOSITIONS = frozenset({"on", "in", "at", "to", "into", "onto", "from", "by", "with", "under"})
+
+
+def split_subject(c: Constraint, known: frozenset[str]) -> list[Constraint]:
+    """One rule for each thing a coordinated subject names ("the hair dryer or the tumble
+    dryer", "the bleach and the oven cleaner"): the second side has its own determiner, or
+    both sides' head nouns are known things, so "salt and pepper" splits, "wait and see" not."""
+    found = list(_AND_OR.finditer(c.subject))
+    if c.type not in _SPLITS or len(found) != 1:
+        return [c]
+    joint = found[0]
+    parts = [c.subject[: joint.start()].strip(), c.subject[joint.end() :].strip()]
+    if not all(parts):
+        return [c]
+    heads = [part.split()[-1].rstrip("s") for part in parts]
+    if joint.group("det") is None and not all(h in known or h + "s" in known for h in heads):
+        return [c]
+    return [c.model_copy(update={"subject": part}) for part in parts]
 
 
 _OUT_OF_REACH = re.compile(

@@ -38,7 +38,7 @@ from alignbot.language.features import as_speaker, featurize
 from alignbot.language.frame_reader import read_frames
 from alignbot.language.frame_tagger import load_frame_tagger
 from alignbot.language.heads import NONE, Heads, Prediction
-from alignbot.language.links import coordinated, kept_from, repeated, resolved
+from alignbot.language.links import coordinated, kept_from, repeated, resolved, split_subject
 from alignbot.language.polarity import stated_polarity
 from alignbot.language.slot_heads import load_slot_heads
 from alignbot.language.slots import described_first, recipient, subject_doubt, trim
@@ -146,6 +146,7 @@ class LanguageInterpreter:
         spanned = self.read_spans(text, user=user, task=task, scene=scene)
         combined = combine(spanned.every(), frames, text) if frames is not None else []
         read = self._combined(combined, spanned.kind, text, user, scene) if combined else spanned
+        read = _things_apart(read, text, user, scene)
         if task is None or self._standing_wish(text, user):
             return read
         return _as_feedback(read)
@@ -655,6 +656,47 @@ def _several(parts: list[Interpretation], spans: list[str]) -> list[Interpretati
             seen.add(key)
             kept.append(part)
     return _wrong_places(kept, [s for s, p in zip(spans, parts, strict=True) if p in kept])
+
+
+def _things_apart(
+    read: Interpretation, text: str, user: str, scene: Scene | None
+) -> Interpretation:
+    """``read`` with each reading about two things as two readings (``_each_thing``), and the
+    same rule for a thing the sentence coordinates with a reading's subject (links.coordinated)
+    whichever reader found the rule."""
+    every = [one for r in read.every() for one in _each_thing(r, user, scene)]
+    for reading in list(every):
+        c = reading.constraint
+        added = coordinated(text, c) if c is not None else None
+        if added is None or any(r.constraint and _same_rule(added, r.constraint) for r in every):
+            continue
+        cue = realize(added, user, reading.kind, scene) or reading.cue
+        confidence = round(reading.confidence * CONTRAST_TRUST, 4)
+        every.append(
+            reading.model_copy(update={"constraint": added, "cue": cue, "confidence": confidence})
+        )
+    if len(every) == len(read.every()):
+        return read
+    confidence = min(r.confidence for r in every)
+    return every[0].model_copy(update={"readings": every, "confidence": confidence})
+
+
+def _each_thing(reading: Interpretation, user: str, scene: Scene | None) -> list[Interpretation]:
+    """A reading about two things ("don't switch on the hair dryer or the tumble dryer") as
+    one reading each, each with its own cue."""
+    c = reading.constraint
+    parts = split_subject(c, KNOWN_NOUNS) if c is not None else []
+    if len(parts) < 2:
+        return [reading]
+    return [
+        reading.model_copy(
+            update={
+                "constraint": part,
+                "cue": realize(part, user, reading.kind, scene) or reading.cue,
+            }
+        )
+        for part in parts
+    ]
 
 
 def _own_pronoun(part: Interpretation, span: str) -> Interpretation:
