@@ -726,7 +726,8 @@ def _wrong_places(parts: list[Interpretation], spans: list[str]) -> list[Interpr
             part = part.model_copy(
                 update={
                     "constraint": c.model_copy(update={"type": "keep_apart"}),
-                    "confidence": round(part.confidence * CONTRAST_TRUST, 4),
+                    # inferred, not said: asked back before it is enforced
+                    "confidence": round(min(part.confidence * CONTRAST_TRUST, UNSURE), 4),
                 }
             )
         out.append(part)
