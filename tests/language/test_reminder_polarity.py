@@ -183,3 +183,25 @@ def test_a_sentence_with_a_verb_is_no_verbless_placement(text: str) -> None:
 def test_a_rule_about_two_things_is_one_reading_each(text: str, things: set[str]) -> None:
     readings = LanguageInterpreter().interpret(text, user="sam").every()
     assert things <= {r.constraint.subject for r in readings if r.constraint}, readings
+
+
+def test_a_place_the_sentence_rules_out_is_never_a_home() -> None:
+    """Whatever reader found it, "... and never in the nursery" gives no home in the nursery."""
+    from alignbot.language.contrast import ruled_out
+
+    text = "the power bank charges on the landing and never in the nursery"
+    assert ruled_out(text, Constraint(type="place", subject="power bank", obj="nursery"))
+    assert not ruled_out(text, Constraint(type="place", subject="power bank", obj="landing"))
+    readings = LanguageInterpreter().interpret(text, user="sam").every()
+    assert not any(
+        r.constraint and r.constraint.type == "place" and "nursery" in (r.constraint.obj or "")
+        for r in readings
+    ), readings
+
+
+def test_a_thing_ruled_out_by_its_modifier_leaves_the_wished_one() -> None:
+    from alignbot.language.contrast import ruled_out
+
+    text = "use the dinner plate, not the side plate"
+    assert not ruled_out(text, Constraint(type="prefer", subject="dinner plate"))
+    assert ruled_out(text, Constraint(type="prefer", subject="side plate"))

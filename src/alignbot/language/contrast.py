@@ -157,3 +157,24 @@ def contrasted(text: str, c: Constraint) -> Constraint | None:
             if thing and thing != c.subject.lower():
                 return Constraint(type="avoid", subject=thing, obj=None)
     return None
+
+
+def ruled_out(text: str, c: Constraint) -> bool:
+    """Whether the wish ``c`` names as wanted what the sentence rules out: a place after
+    "never in" / "not on" ("charges in the garage and never in the kids' room": not a home in
+    the kids' room), or a thing after "not the" ("not the glass bowl"). Such a reading is the
+    opposite of what was said."""
+    if c.type == "place" and c.obj:  # "kids" or "kids' room" of "never in the kids' room"
+        return any(_within(c.obj, m.group("np")) for m in _NOT_PLACE.finditer(text))
+    if c.type == "prefer":  # "not the side plate" rules out no dinner plate
+        return any(
+            _within(c.subject, m.group("np")) and not _ONES.search(m.group("np").lower())
+            for m in _NOT_THING.finditer(text)
+        )
+    return False
+
+
+def _within(named: str, ruled: str) -> bool:
+    """Every word of ``named`` is a word of the ruled-out phrase."""
+    words = {_stem(w.strip("'")) for w in ruled.split()}
+    return bool(named.split()) and all(_stem(w.strip("'")) in words for w in named.split())

@@ -30,7 +30,7 @@ from alignbot.language.clauses import (
     without_condition,
 )
 from alignbot.language.confidence import trust
-from alignbot.language.contrast import contrasted, harm_rule
+from alignbot.language.contrast import contrasted, harm_rule, ruled_out
 from alignbot.language.corpus import DO_TYPES, DONT_TYPES
 from alignbot.language.encoder import shared_encoder
 from alignbot.language.ensemble import combine
@@ -664,7 +664,7 @@ def _things_apart(
     """``read`` with each reading about two things as two readings (``_each_thing``), and the
     same rule for a thing the sentence coordinates with a reading's subject (links.coordinated)
     whichever reader found the rule."""
-    every = [one for r in read.every() for one in _each_thing(r, user, scene)]
+    every = [_not_ruled_out(one, text) for r in read.every() for one in _each_thing(r, user, scene)]
     for reading in list(every):
         c = reading.constraint
         added = coordinated(text, c) if c is not None else None
@@ -675,10 +675,35 @@ def _things_apart(
         every.append(
             reading.model_copy(update={"constraint": added, "cue": cue, "confidence": confidence})
         )
-    if len(every) == len(read.every()):
+    if every == read.every():
         return read
+    every = _one_each(every)
     confidence = min(r.confidence for r in every)
+    if len(every) == 1:
+        return every[0]
     return every[0].model_copy(update={"readings": every, "confidence": confidence})
+
+
+def _one_each(readings: list[Interpretation]) -> list[Interpretation]:
+    """The readings less repeats of one rule (the surer one kept, in the first one's place)."""
+    kept: dict[tuple[object, ...], Interpretation] = {}
+    for r in readings:
+        c = r.constraint
+        key = (c.type, c.subject, c.obj) if c is not None else (id(r),)
+        if key not in kept or r.confidence > kept[key].confidence:
+            kept[key] = r
+    return list(kept.values())
+
+
+def _not_ruled_out(reading: Interpretation, text: str) -> Interpretation:
+    """A wish for what the sentence rules out (contrast.ruled_out) turned round into the don't
+    it says, and asked back: the worst misreading is the opposite one."""
+    c = reading.constraint
+    if c is None or not ruled_out(text, c):
+        return reading
+    turned = c.model_copy(update={"type": _TO_DONT[c.type]})
+    confidence = round(min(reading.confidence, UNSURE), 4)
+    return reading.model_copy(update={"constraint": turned, "confidence": confidence})
 
 
 def _each_thing(reading: Interpretation, user: str, scene: Scene | None) -> list[Interpretation]:
