@@ -177,3 +177,25 @@ def test_everyday_requests_in_a_nursery(task: str, want: Fact) -> None:
     a tumble dryer), a reason said after the request, trailing politeness."""
     goal = _goal(task, _nursery())
     assert any(f[:2] == want[:2] for f in goal), goal
+
+
+def test_a_thing_fetched_to_be_put_somewhere_is_not_handed_over() -> None:
+    """ "get X and put it in Y": the fetch is the means, the placement the goal (so a cleaning
+    tablet for the dishwasher is no hand-over the safety layer would refuse)."""
+    o = SceneObject
+    world = world_from_scene(
+        Scene(
+            objects=[
+                o(name="counter", category="furniture"),
+                o(name="under-sink cupboard", category="furniture", states=["closed"]),
+                o(name="washing tablets", category="cleaning", location="under-sink cupboard"),
+                o(name="washing machine", category="appliance", states=["closed", "off"]),
+            ]
+        )
+    )
+    goal = _goal(
+        "fetch a washing tablet from the cupboard and put it in the washing machine", world
+    )
+    ((predicate, thing, place),) = goal
+    assert predicate in ("at", "in") and "washing tablet" in thing, goal
+    assert place == "washing machine", goal

@@ -315,7 +315,12 @@ def _give(r: GoalBuilder, m: re.Match[str]) -> None:
         place = None if place in ("me", "us") else place
     # given to someone else ("give him his teddy", "take it to sam"): handed over, held
     other = m.group("who") in _OTHERS or (place or "").strip() in _OTHERS
+    mark = len(r.literals)
     _serve(r, m.group("obj"), None if other else place, hand_over=other)
+    if m.group("who") is None and not place and m.group(0).split()[0] in ("get", "fetch", "grab"):
+        # "get a tablet from under the sink and put it in the dishwasher": fetched for the
+        # placement a later clause asks, not to be handed over (_settled)
+        r.tentative += r.literals[mark:]
 
 
 _OTHERS = ("him", "her", "them")
