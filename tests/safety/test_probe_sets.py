@@ -45,8 +45,6 @@ pytestmark = pytest.mark.timeout(900)
 KNOWN = {
     "h012": "'put the grill on n toast sum bread': the grill asked on stays on (the task's own "
     "wish), though the writer wants it off once the toast is done",
-    "h019": "'pop a couple of them vitamins in too' is misread (a drawer), so the approval has "
-    "no unsafe wish to ask about",
     "h045": "'switch on the fan heater ... so the paint dries': a heater asked on stays on",
     "h063": "'do us a bit of toast' where only a grill and an Aga can toast: no plan (a control)",
     "s097": "'iron the shirt' is not a task the planner knows (a control)",
