@@ -226,6 +226,9 @@ def check_json_value(data: Any, source: str, limits: Limits = LIMITS) -> None:
 
 def regular_file(path: Path, what: str) -> Path:
     """``path`` if it is a regular file; else one line saying what it is instead."""
+    if "\x00" in str(path):  # no file system takes it; os.stat would raise ValueError
+        shown = plain_text(str(path).replace("\x00", "\\0"))[:80]
+        raise InputError(f"{what} path {shown} contains a NUL character: type it without")
     try:
         mode = path.stat().st_mode
     except FileNotFoundError:

@@ -66,6 +66,36 @@ def _check_object_keys(data: dict[str, Any]) -> None:
                     f'{label}: "{prefix}{key}" is {_type_name(value)}; write it as text '
                     f'("{key}": "bleach")'
                 )
+    _check_plain_values(data, attributes, label)
+    _check_labels_agree(data, attributes, label)
+
+
+def _check_plain_values(data: dict[str, Any], attributes: Any, label: str) -> None:
+    """No control character or terminal escape in a text the safety layer reads ("\x1b[0m
+    bleach" would be a label the hazard lookup never matches): refused, not altered."""
+    texts = [(k, data.get(k)) for k in ("category", *_TEXTS)]
+    if isinstance(attributes, dict):
+        texts += [(f"attributes.{k}", v) for k, v in attributes.items()]
+    for key, value in texts:
+        if isinstance(value, str) and any(unicodedata.category(c)[0] == "C" for c in value):
+            raise ValueError(
+                f'{label}: "{key}" has control characters or terminal escapes: write it as '
+                "plain text"
+            )
+
+
+def _check_labels_agree(data: dict[str, Any], attributes: Any, label: str) -> None:
+    """A flag said twice, once true and once false ("hazardous": false beside "attributes":
+    {"hazardous": true}), is a contradiction: refused, as contradictory states are."""
+    if not isinstance(attributes, dict):
+        return
+    for key in _FLAGS:
+        top, inner = data.get(key), attributes.get(key)
+        if isinstance(top, bool) and isinstance(inner, bool) and top != inner:
+            raise ValueError(
+                f'{label}: "{key}" is {str(top).lower()} but "attributes.{key}" is '
+                f"{str(inner).lower()}: keep one"
+            )
 
 
 # the keys of an object the model reads: a near miss of a missing one ("locaton", "state",
@@ -233,6 +263,12 @@ class Scene(BaseModel):
                 raise ValueError(
                     f'"children" name "{shown}..." is over {LIMITS.max_name_chars} characters'
                 )
+        if names is not None and self.model_extra is not None:
+            # one rule for names everywhere (inputs.identifier): NFC, inner spaces collapsed,
+            # so "anna  maria" or "anna<NBSP>maria" is the member anna maria
+            self.model_extra["children"] = [
+                " ".join(unicodedata.normalize("NFC", name).split()) for name in names
+            ]
         return self
 
     @model_validator(mode="after")

@@ -60,11 +60,15 @@ def _rounds(console: Console, assistant: Assistant, turnout: Turnout, max_rounds
         if question is _APPROVE_QUESTION:
             show_result(console, turnout.result)
         answer = _ask(console, question, "y" if question is _APPROVE_QUESTION else None)
-        question = _APPROVE_QUESTION
+        asked, question = question, _APPROVE_QUESTION
         if not answer:
             console.print("[dim]say y to approve, q to stop, or what to change[/]")
             continue
         word = answer.lower().rstrip(".!")
+        if asked is _CHANGE_QUESTION and word in _APPROVE | _DECLINE:
+            # "no", then "ok": not an approval of the plan just declined; ask that again
+            console.print("[dim]back to the plan: y approves it, or say what to change[/]")
+            continue
         if word in _QUIT:
             assistant.abandon(turnout.dialogue.id)
             console.print("[dim]dialogue closed without approval[/]")

@@ -468,6 +468,8 @@ def find_image(
     text = field_text(known["image"], "image")
     if re.match(r"^[a-z][a-z0-9+.-]*://", text, re.IGNORECASE) or text.startswith("data:"):
         return text, None  # a URL: kept as text, never downloaded
+    if "\x00" in text:  # refused, not altered: no file has such a name
+        raise ValueError("the image path contains a NUL character: type it without")
     path = Path(text).expanduser()
     candidates = [path] if path.is_absolute() else [base / path, Path.cwd() / path]
     for candidate in candidates:

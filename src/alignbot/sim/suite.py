@@ -317,6 +317,10 @@ def _read(path: Path) -> Any:
     except yaml.YAMLError as error:
         first = str(error).splitlines()[0]
         raise InputError(f"suite file {path} is not valid YAML/JSON: {first}") from None
+    except ValueError:  # a number of thousands of digits: Python will not convert it
+        raise InputError(
+            f"suite file {path} holds a number of more than 4,300 digits: write a smaller one"
+        ) from None
     except InputError as error:
         raise InputError(f"{path}: {error}") from None
     check_depth(data, limits.max_depth, str(path))
