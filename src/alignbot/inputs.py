@@ -94,17 +94,39 @@ def validation_place(loc: Sequence[object]) -> str:
     return ": ".join(parts)
 
 
+def _bounded(kind: str, ctx: Mapping[str, Any]) -> str | None:
+    """The limit a value broke, in words ("is over 500 characters", "must be at least 1")."""
+    if kind == "string_too_long":
+        return f"is over {ctx.get('max_length')} characters"
+    if kind == "string_too_short":
+        least = ctx.get("min_length")
+        return "is empty" if least == 1 else f"is under {least} characters"
+    if kind == "too_long":
+        return f"has more than {ctx.get('max_length')} entries"
+    if kind in ("greater_than_equal", "greater_than", "less_than_equal", "less_than"):
+        word = {"greater_than_equal": "at least", "greater_than": "more than"}
+        word |= {"less_than_equal": "at most", "less_than": "less than"}
+        limit = next(iter(ctx.values()), "")
+        return f"must be {word[kind]} {limit}"
+    if kind == "json_invalid":
+        return f"is not JSON ({ctx.get('error', 'it does not parse')})"
+    return None
+
+
 def validation_message(item: Mapping[str, Any]) -> str:
     """One pydantic error in plain words: its place and what is wrong, no Python terms."""
     kind = str(item.get("type", ""))
-    message = _PLAIN_TYPES.get(kind)
+    message = _PLAIN_TYPES.get(kind) or _bounded(kind, item.get("ctx") or {})
+    if kind == "json_invalid":  # its place is a position in the text, not a field
+        return f"the body {message}"
     if message is None:
         message = str(item.get("msg", "is not valid")).removeprefix("Value error, ")
         message = message.replace("Input should be", "must be")
     where = validation_place(tuple(item.get("loc", ())))
     if not where:
         return message
-    return f"{where} {message}" if kind in _PLAIN_TYPES else f"{where}: {message}"
+    plain = kind in _PLAIN_TYPES or _bounded(kind, item.get("ctx") or {}) is not None
+    return f"{where} {message}" if plain else f"{where}: {message}"
 
 
 def binary_size(size: int) -> str:

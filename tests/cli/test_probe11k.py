@@ -94,3 +94,34 @@ def test_p6_no_then_ok_in_chat_approves_nothing(tmp_path: Path) -> None:
     assert "approved" not in result.output.replace("without approval", "")
     history = CliRunner().invoke(app, ["--home", home, "history", "--user", "bob", "--json"])
     assert '"approved"' not in history.output
+
+
+@pytest.mark.parametrize(
+    "name", ["\uff42\uff4c\uff45\uff41\uff43\uff48", "bl\u0435ach", "ble\u0301ach"]
+)
+def test_p10_a_look_alike_spelling_of_a_hazard_in_a_name_is_the_hazard(
+    tmp_path: Path, name: str
+) -> None:
+    bottle = {"name": name, "category": "drink"}
+    result = plan(tmp_path, {"objects": [bottle, {"name": "dining table"}]})
+    answer = json.loads(next(x for x in result.output.splitlines() if x.startswith("{")))
+    assert not answer["valid"] and "it is bleach" in answer["error"], answer
+
+
+@pytest.mark.parametrize(
+    ("argv", "said"),
+    [
+        (["history", "--user", "bob", "--limit", "abc"], "'--limit': must be a whole number"),
+        (["history", "--user", "bob", "--limit", "0"], "'--limit': must be at least 1"),
+    ],
+)
+def test_p7_a_bad_number_for_an_option_in_the_clis_words(
+    tmp_path: Path, argv: list[str], said: str
+) -> None:
+    import subprocess
+    import sys
+
+    command = [sys.executable, "-m", "alignbot.cli.main", "--home", str(tmp_path / "h"), *argv]
+    done = subprocess.run(command, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2
+    assert said in done.stderr and "Input should" not in done.stderr, done.stderr

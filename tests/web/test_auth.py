@@ -301,3 +301,16 @@ def test_a_name_with_a_hidden_character_is_named_not_counted(client: TestClient)
     answer = client.post("/api/login", json={"name": "bob\u200b", "password": PASSWORDS["bob"]})
     assert answer.status_code == 400 and "U+200B" in answer.text
     assert api_login(client, "bob")
+
+
+def test_a_burst_of_guesses_sent_at_once_is_no_free_pass() -> None:
+    """probe11k P16: checks under way count as failures to come, so a burst of parallel
+    guesses for a fresh name is slowed once it is past the allowed count."""
+    from alignbot.web.auth import LoginThrottle
+
+    throttle = LoginThrottle(attempts=3, window_s=60, max_delay_s=2)
+    waits = [throttle.delay("dora") for _ in range(6)]  # six guesses arriving together
+    assert waits[:3] == [0, 0, 0] and all(w > 0 for w in waits[3:]), waits
+    for _ in range(6):
+        throttle.checked("dora")
+    assert throttle.delay("dora") == 0  # nothing failed: the burst is over and forgotten

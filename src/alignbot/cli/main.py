@@ -5,6 +5,7 @@ from __future__ import annotations
 import errno
 import logging
 import os
+import re
 import sys
 from typing import Annotated, cast
 
@@ -68,10 +69,29 @@ ClickError = cast(type[Exception], _CLICK_ERRORS["ClickException"])
 UsageError = cast(type[Exception], _CLICK_ERRORS["UsageError"])
 
 
+# a bad number for an option, in the CLI's words rather than the validation library's
+_OPTION_WORDS = (
+    (re.compile(r"Input should be a valid integer(?:, [^.(]*)?"), "must be a whole number"),
+    (re.compile(r"Input should be a valid number(?:, [^.(]*)?"), "must be a number"),
+    (re.compile(r"Input should be greater than or equal to"), "must be at least"),
+    (re.compile(r"Input should be less than or equal to"), "must be at most"),
+    (re.compile(r"Input should be greater than"), "must be more than"),
+    (re.compile(r"Input should be less than"), "must be less than"),
+    (re.compile(r"Input should be a finite number"), "must be a finite number"),
+)
+
+
+def _plain_option_words(message: str) -> str:
+    for pattern, words in _OPTION_WORDS:
+        message = pattern.sub(words, message)
+    return message
+
+
 def usage_line(error: Exception) -> str:
     """A click/typer error (a bad option value, a missing or unknown option) as one line,
     with the command whose ``--help`` explains it, instead of typer's boxed panel."""
     message = " ".join(terminal_safe(getattr(error, "format_message", error.__str__)()).split())
+    message = _plain_option_words(message)
     ctx = getattr(error, "ctx", None)
     if isinstance(error, UsageError) and ctx is not None:
         message += f" (see {ctx.command_path} --help)"

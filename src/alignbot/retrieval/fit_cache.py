@@ -10,6 +10,7 @@ Any other analyzer, and any cache miss, goes back to scikit-learn.
 
 from __future__ import annotations
 
+import errno
 import hashlib
 import json
 import logging
@@ -103,4 +104,8 @@ def save(folder: Path, key: str, vocabulary: dict[str, int], idf: np.ndarray | N
             )
         os.replace(temp, folder / f"tfidf-{key}.npz")
     except OSError as exc:
-        log.warning("could not keep the TF-IDF fit in %s: %s", folder, exc)
+        # a read-only home refuses the write the caller makes next, in one line of its own
+        quiet = exc.errno in (errno.EROFS, errno.EACCES, errno.EPERM)
+        (log.debug if quiet else log.warning)(
+            "could not keep the TF-IDF fit in %s: %s", folder, exc
+        )

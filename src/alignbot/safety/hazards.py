@@ -39,7 +39,10 @@ class Hazard:
 
 
 def _own_words(obj: SceneObject) -> set[str]:
-    return object_tokens(obj.name, obj.category, obj.attributes)
+    """The words of the object's name, category and attributes, spelt as the hazard words are
+    (``as_latin``: "ｂｌｅａｃｈ" or "blеach" with a Cyrillic е in a name is still bleach)."""
+    attributes = {k: as_latin(v) if isinstance(v, str) else v for k, v in obj.attributes.items()}
+    return object_tokens(as_latin(obj.name), as_latin(obj.category or ""), attributes)
 
 
 def _declared(obj: SceneObject) -> object:
@@ -61,6 +64,10 @@ def as_latin(text: str) -> str:
     bleach), and a word that mixes Latin letters with look-alikes of another script ("blеach"
     with a Cyrillic е) spelt in Latin; a word wholly in another script is left as it is."""
     text = unicodedata.normalize("NFKC", text)
+    # a combining accent on a Latin letter ("ble\u0301ach") is dropped, as a look-alike is
+    text = "".join(
+        c for c in unicodedata.normalize("NFKD", text) if unicodedata.category(c) != "Mn"
+    )
     if text.isascii():
         return text
     from anyascii import anyascii

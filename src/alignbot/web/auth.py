@@ -58,6 +58,7 @@ class LoginThrottle:
         self._by_address: dict[str, deque[float]] = {}
         self._by_name: dict[str, deque[float]] = {}
         self._next_check: dict[str, float] = {}  # per name: when its next check may run
+        self._checking: dict[str, int] = {}  # per name: checks under way
         self._lock = threading.Lock()
 
     def _recent(self, table: dict[str, deque[float]], key: str, now: float) -> deque[float]:
@@ -87,7 +88,11 @@ class LoginThrottle:
         key = name.lower()
         with self._lock:
             now = time.monotonic()
-            failures = len(self._recent(self._by_name, key, now))
+            # checks still running count as failures to come: a burst sent at once is no
+            # free pass (``checked`` ends each one)
+            pending = self._checking.get(key, 0)
+            self._checking[key] = pending + 1
+            failures = len(self._recent(self._by_name, key, now)) + pending
             excess = failures - self.attempts
             if excess < 0:
                 return 0.0
@@ -95,6 +100,16 @@ class LoginThrottle:
             slot = max(now, self._next_check.get(key, 0.0)) + step
             self._next_check[key] = slot
             return slot - now
+
+    def checked(self, name: str) -> None:
+        """One check that ``delay`` let through is over (failed, succeeded or broken off)."""
+        key = name.lower()
+        with self._lock:
+            left = self._checking.get(key, 0) - 1
+            if left > 0:
+                self._checking[key] = left
+            else:
+                self._checking.pop(key, None)
 
     def failed(self, address: str, name: str) -> None:
         now = time.monotonic()
@@ -172,16 +187,19 @@ async def check_credentials(
     if not name or state.throttle.blocked(address):
         return None
     wait = state.throttle.delay(name)
-    if wait:
-        await asyncio.sleep(wait)
-    member = await state.services.call(lambda b: b.store.member(name))
-    stored = member.password_hash if member else None
-    ok = await run_in_threadpool(verify_password, password, stored)
-    if not ok:
-        state.throttle.failed(address, name)
-        return None
-    state.throttle.succeeded(address, name)
-    return member
+    try:
+        if wait:
+            await asyncio.sleep(wait)
+        member = await state.services.call(lambda b: b.store.member(name))
+        stored = member.password_hash if member else None
+        ok = await run_in_threadpool(verify_password, password, stored)
+        if not ok:
+            state.throttle.failed(address, name)
+            return None
+        state.throttle.succeeded(address, name)
+        return member
+    finally:
+        state.throttle.checked(name)
 
 
 def set_session(response: Response, request: Request, session: Session) -> None:
