@@ -125,3 +125,20 @@ def test_p7_a_bad_number_for_an_option_in_the_clis_words(
     done = subprocess.run(command, capture_output=True, text=True, timeout=120)
     assert done.returncode == 2
     assert said in done.stderr and "Input should" not in done.stderr, done.stderr
+
+
+def test_p9_a_parallel_list_with_blanks_keeps_its_places() -> None:
+    from alignbot.memory.record_format import build_scene
+
+    known = {"items": ["cola", "fridge", "dining table"], "state": ["", "open", ""]}
+    scene = build_scene(known, None)
+    assert scene is not None and scene.description is None
+    assert {o.name: o.states for o in scene.objects}["fridge"] == ["open"]
+
+
+def test_p9_two_items_named_alike_are_refused(tmp_path: Path) -> None:
+    record = {"user": "bob", "goal": "x", "user instructions": "no cola", "items": ["cola", "Cola"]}
+    path = tmp_path / "records.json"
+    path.write_text(json.dumps([record]))
+    result = CliRunner().invoke(app, ["--home", str(tmp_path / "h"), "import", str(path)])
+    assert result.exit_code != 0 and "both named" in result.output

@@ -346,7 +346,9 @@ def _object(objects: dict[str, SceneObject], name: str) -> SceneObject:
 def _item_names(value: Any) -> list[str]:
     if isinstance(value, str):
         parts = [part.strip() for part in _SPLIT.split(value) if part.strip()]
-        return [_item_name(part, number) for number, part in enumerate(parts, start=1)]
+        listed = [_item_name(part, number) for number, part in enumerate(parts, start=1)]
+        _named_once(listed)
+        return listed
     if not isinstance(value, list):  # {"a": 1} or 5: neither a list nor "a, b" text
         raise ValueError(
             'the items must be a list of names or one text ("cola, fridge"), '
@@ -362,7 +364,20 @@ def _item_names(value: Any) -> list[str]:
         if name is None or not name.strip():
             raise ValueError(f"item {number} has no name: give each item its name")
         names.append(_item_name(name, number))
+    _named_once(names)
     return names
+
+
+def _named_once(names: list[str]) -> None:
+    """Two items named alike ("cola", "Cola") would be merged into one object and their
+    colours and states misplaced: refused, as a scene file refuses them."""
+    seen: dict[str, int] = {}
+    for number, name in enumerate(names, start=1):
+        first = seen.setdefault(name.casefold(), number)
+        if first != number:
+            raise ValueError(
+                f'items {first} and {number} are both named "{name}" (case aside): name each once'
+            )
 
 
 def _item_name(name: str, number: int) -> str:
@@ -404,6 +419,10 @@ def _pairs(value: Any, names: list[str], field: str) -> tuple[list[tuple[str, st
         if stray:  # its keys would become objects the record never listed
             raise ValueError(f'"{stray[0][:40]}" is not one of the items: name items as keys')
         return [(str(k), v) for k, vs in value.items() for v in field_texts(vs)], []
+    if isinstance(value, list) and names and len(value) == len(names):
+        texts = [field_text(v, "a value") if v is not None else "" for v in value]
+        if not any(_RELATION.match(t) for t in texts):  # parallel: a blank keeps its place
+            return [(n, t) for n, t in zip(names, texts, strict=True) if t], []
     phrases = _phrases(value)
     # counted as given: an empty value still holds another item's place ("", "open")
     many = isinstance(value, list) and names and len(value) > len(names)
