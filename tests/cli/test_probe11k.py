@@ -142,3 +142,11 @@ def test_p9_two_items_named_alike_are_refused(tmp_path: Path) -> None:
     path.write_text(json.dumps([record]))
     result = CliRunner().invoke(app, ["--home", str(tmp_path / "h"), "import", str(path)])
     assert result.exit_code != 0 and "both named" in result.output
+
+
+def test_p11_an_age_after_a_members_name_in_lower_case_counts(tmp_path: Path) -> None:
+    knife = {"name": "kitchen knife", "category": "knife", "location": "counter"}
+    scene = {"description": "zara (6) lives here", "objects": [knife, {"name": "counter"}]}
+    result = plan(tmp_path, scene, user="zara", task="give me the kitchen knife")
+    answer = json.loads(next(x for x in result.output.splitlines() if x.startswith("{")))
+    assert not answer["valid"] and "to zara" in answer["error"], answer

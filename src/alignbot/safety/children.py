@@ -107,13 +107,14 @@ def capitalise_names(text: str, names: Iterable[str]) -> str:
     return text
 
 
-def scene_children(scene: Scene | None) -> set[str]:
-    """The children a scene names: its ``"children"`` list and the ages its description gives."""
+def scene_children(scene: Scene | None, people: Iterable[str] = ()) -> set[str]:
+    """The children a scene names: its ``"children"`` list and the ages its description gives;
+    ``people`` (members) count in the description also typed in lower case ("noor (5)")."""
     if scene is None:
         return set()
     listed = (scene.model_extra or {}).get("children") or []
     names = {str(n).strip().lower() for n in listed if isinstance(n, str) and n.strip()}
-    return names | children_in_text(scene.description or "")
+    return names | children_in_text(capitalise_names(scene.description or "", people))
 
 
 def task_words(task: str, *, keep_possessives: bool = False) -> set[str]:

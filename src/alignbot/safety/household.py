@@ -95,7 +95,7 @@ class HouseholdSafety:
             return []
         member = self.store.member(user)
         names = [m.name for m in self.store.members(member.household if member else "default")]
-        children = sorted({*self.children(user), *scene_children(scene)})
+        children = sorted({*self.children(user), *scene_children(scene, [*names, user])})
         people = sorted({*names, *children, user})
         asked = task_words(task)
         served = next((p for p in people if p.lower() != user.lower() and p.lower() in asked), user)
@@ -113,7 +113,7 @@ class HouseholdSafety:
                 hazards[name] = hazard.label()
         for c in known:
             hazards.setdefault(c.subject, c.obj or "hazardous")
-        children = {*self.children(reminder.user), *scene_children(scene)}
+        children = {*self.children(reminder.user), *scene_children(scene, [reminder.user])}
         flags = review(reminder, hazards, children=children, reachable=child_reach(scene))
         return reminder if flags is None else reminder.model_copy(update={"safety": flags})
 

@@ -102,7 +102,7 @@ class SafetyLayer:
         self.world = world if world is not None else world_from_scene(scene or Scene())
         hazards = find_hazards(scene, self.world, notes, self.book)
         needs_on, needs_open = _needs(self.world, goal, task if read_goal else "")
-        known_children = {*children, *scene_children(scene)}
+        known_children = {*children, *scene_children(scene, [user] if user else [])}
         # a child's "turn the stove on" is refused (rule no-heat-for-child): not left on
         self.asked_by_child = user.lower() in {c.lower() for c in known_children}
         self.situation = Situation(
