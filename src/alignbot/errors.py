@@ -45,3 +45,8 @@ class SafetyError(InputError):
 
 class RuleOverrideNeeded(InputError):
     """A plan that breaks the member's own rule: approving it needs an explicit override."""
+
+
+class OutputClosed(Exception):
+    """stdout refused what was written (a closed pipe, a full disk): not an OSError, so that
+    click's own silent exit on a broken pipe does not swallow the one line that says so."""

@@ -150,3 +150,21 @@ def test_p11_an_age_after_a_members_name_in_lower_case_counts(tmp_path: Path) ->
     result = plan(tmp_path, scene, user="zara", task="give me the kitchen knife")
     answer = json.loads(next(x for x in result.output.splitlines() if x.startswith("{")))
     assert not answer["valid"] and "to zara" in answer["error"], answer
+
+
+def test_p14_a_closed_pipe_is_said_in_one_line(tmp_path: Path) -> None:
+    import subprocess
+    import sys
+
+    lines = [json.dumps({"user": "bob", "task": "open the fridge", "scene": KITCHEN})] * 400
+    path = tmp_path / "requests.jsonl"
+    path.write_text("\n".join(lines) + "\n")
+    command = [sys.executable, "-m", "alignbot.cli.main", "--home", str(tmp_path / "h")]
+    command += ["plan", "--requests", str(path)]
+    with subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE) as process:
+        assert process.stdout is not None and process.stderr is not None
+        process.stdout.read(100)
+        process.stdout.close()  # the reader stops, as `| head -c 100` does
+        said = process.stderr.read().decode()
+        assert process.wait(timeout=300) == 1
+    assert "cannot write the output" in said, said

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 import typer
 
-from alignbot.errors import InputError
+from alignbot.errors import InputError, OutputClosed
 from alignbot.inputs import terminal_safe
 
 if TYPE_CHECKING:
@@ -122,13 +122,19 @@ def read_scene(path: str | Path | None) -> Scene | None:
 def print_json(data: Any) -> None:
     text = json.dumps(data, ensure_ascii=False, default=str)
     # a lone surrogate (a non-UTF-8 file name) is written as its escape, not a crash
-    sys.stdout.write(text.encode("utf-8", "backslashreplace").decode("utf-8") + "\n")
+    try:
+        sys.stdout.write(text.encode("utf-8", "backslashreplace").decode("utf-8") + "\n")
+    except OSError as error:  # a reader that stopped (`| head`) or a full disk
+        raise OutputClosed(error.strerror or type(error).__name__) from None
 
 
 def echo(message: str, err: bool = False) -> None:
     """One line for a person: every plain-text line the CLI prints goes through here, so that
     names, tasks and reminders echoed back can never carry terminal escapes."""
-    typer.echo(terminal_safe(message), err=err)
+    try:
+        typer.echo(terminal_safe(message), err=err)
+    except OSError as error:  # as print_json: said in one line, not swallowed by click
+        raise OutputClosed(error.strerror or type(error).__name__) from None
 
 
 def safe_console(stderr: bool = False) -> Console:

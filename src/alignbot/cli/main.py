@@ -21,7 +21,7 @@ from alignbot.cli import (
     web_cmds,
 )
 from alignbot.cli.common import Globals
-from alignbot.errors import AlignbotError, InputError
+from alignbot.errors import AlignbotError, InputError, OutputClosed
 from alignbot.inputs import terminal_safe
 
 app = typer.Typer(
@@ -143,6 +143,10 @@ def _run() -> None:
     except AlignbotError as error:
         sys.stderr.write(f"alignbot: error: {terminal_safe(str(error))}\n")
         sys.exit(2)
+    except OutputClosed as error:
+        _silence_stdout()
+        sys.stderr.write(f"alignbot: error: cannot write the output: {error}\n")
+        sys.exit(1)
     except ClickError as error:
         if type(error).__name__ != "NoArgsIsHelpError":  # that one has printed the help
             sys.stderr.write(f"alignbot: error: {usage_line(error)}\n")
