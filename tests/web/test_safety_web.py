@@ -80,7 +80,7 @@ def test_unsafe_plan_is_refused_and_a_member_rule_needs_anyway(
     ]
     breaks_rule = _dialogue_with(home, "bob", "bring me a drink", cola)
     asked = client.post("/api/approve", headers=headers, json={"dialogue": breaks_rule})
-    assert asked.status_code == 400 and "\"anyway\": true" in asked.json()["detail"]
+    assert asked.status_code == 400 and '"anyway": true' in asked.json()["detail"]
     anyway = client.post(
         "/api/approve", headers=headers, json={"dialogue": breaks_rule, "anyway": True}
     )

@@ -132,10 +132,10 @@ def coordinated(text: str, c: Constraint) -> Constraint | None:
     ):
         return c.model_copy(update={"subject": thing})
     last = re.escape(c.subject.split()[-1])
-    after = re.search(
+    following = re.search(
         last + r"(?:e?s)?\s+(?:and|or)\s+(?:the|any|my|his|her|our)\s+" + _NP, lowered
     )
-    thing = after.group("np").strip() if after is not None else ""
+    thing = following.group("np").strip() if following is not None else ""
     if thing and thing not in (c.subject, c.obj or "") and thing.split()[0] not in _NOT_THINGS:
         return c.model_copy(update={"subject": thing})
     return None
