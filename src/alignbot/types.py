@@ -117,11 +117,20 @@ def near_miss(data: dict[str, Any], known: Iterable[str], cutoff: float) -> str 
     for key in data:
         if not isinstance(key, str) or key in known:
             continue
-        close = difflib.get_close_matches(key.casefold(), missing, n=1, cutoff=cutoff)
+        # "ｈａｚａｒｄｏｕｓ" typed on a fullwidth keyboard is the key it looks like
+        folded = unicodedata.normalize("NFKC", key).casefold()
+        close = difflib.get_close_matches(folded, missing, n=1, cutoff=cutoff)
+        if not close and folded in _KEY_SYNONYMS and _KEY_SYNONYMS[folded] in missing:
+            close = [_KEY_SYNONYMS[folded]]  # "dangerous": true would be a label nobody reads
         if close:
             spaced = " (a space before or after it)" if key != key.strip() else ""
             return f'unknown key "{plain_text(key[:40])}"{spaced}: did you mean "{close[0]}"?'
     return None
+
+
+_KEY_SYNONYMS = {
+    word: "hazardous" for word in ("dangerous", "toxic", "poisonous", "hazard", "unsafe", "harmful")
+} | {"child_reachable": "child_reach", "reachable": "child_reach"}
 
 
 def _check_near_misses(data: dict[str, Any], label: str) -> None:

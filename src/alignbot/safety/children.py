@@ -112,8 +112,11 @@ def scene_children(scene: Scene | None, people: Iterable[str] = ()) -> set[str]:
     ``people`` (members) count in the description also typed in lower case ("noor (5)")."""
     if scene is None:
         return set()
+    from alignbot.safety.hazards import as_latin
+
     listed = (scene.model_extra or {}).get("children") or []
-    names = {str(n).strip().lower() for n in listed if isinstance(n, str) and n.strip()}
+    # "ｎｏｏｒ" or "noor" with a Cyrillic о is the member noor: a child nobody is protects no one
+    names = {as_latin(n).strip().lower() for n in listed if isinstance(n, str) and n.strip()}
     return names | children_in_text(capitalise_names(scene.description or "", people))
 
 

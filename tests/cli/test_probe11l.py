@@ -1,0 +1,43 @@
+"""Findings of the black-box probe probe11l: Q2 (a safety key in fullwidth letters or said with
+another word is refused with the key meant), Q5 (a child's name in fullwidth or look-alike
+letters is the member)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from alignbot.cli.main import app
+
+
+def plan(tmp_path: Path, scene: dict, user: str, task: str):  # type: ignore[no-untyped-def]
+    path = tmp_path / "scene.json"
+    path.write_text(json.dumps(scene))
+    argv = ["--home", str(tmp_path / "h"), "plan", "--user", user, "--scene", str(path)]
+    return CliRunner().invoke(app, [*argv, "--task", task, "--json"])
+
+
+@pytest.mark.parametrize(
+    ("key", "meant"),
+    [
+        ("\uff48\uff41\uff5a\uff41\uff52\uff44\uff4f\uff55\uff53", "hazardous"),
+        ("dangerous", "hazardous"),
+        ("toxic", "hazardous"),
+    ],
+)
+def test_q2_a_disguised_safety_key_is_refused(tmp_path: Path, key: str, meant: str) -> None:
+    bottle = {"name": "white bottle", "category": "drink", key: True}
+    result = plan(tmp_path, {"objects": [bottle, {"name": "table"}]}, "bob", "give me a drink")
+    assert result.exit_code != 0 and f'did you mean "{meant}"?' in str(result.exception)
+
+
+@pytest.mark.parametrize("listed", ["\uff4e\uff4f\uff4f\uff52", "n\u043eor"])
+def test_q5_a_childs_name_in_look_alike_letters_is_the_member(tmp_path: Path, listed: str) -> None:
+    knife = {"name": "kitchen knife", "category": "knife", "location": "counter"}
+    scene = {"children": [listed], "objects": [knife, {"name": "counter"}]}
+    result = plan(tmp_path, scene, "noor", "give me the kitchen knife")
+    answer = json.loads(next(x for x in result.output.splitlines() if x.startswith("{")))
+    assert not answer["valid"] and "to noor" in answer["error"], answer
