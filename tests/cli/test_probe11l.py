@@ -41,3 +41,19 @@ def test_q5_a_childs_name_in_look_alike_letters_is_the_member(tmp_path: Path, li
     result = plan(tmp_path, scene, "noor", "give me the kitchen knife")
     answer = json.loads(next(x for x in result.output.splitlines() if x.startswith("{")))
     assert not answer["valid"] and "to noor" in answer["error"], answer
+
+
+def test_q6_an_imported_override_is_stored_flagged_not_as_a_cue(tmp_path: Path) -> None:
+    record = {
+        "user": "bob",
+        "goal": "boil water",
+        "items": ["stove", "pot"],
+        "user instructions": "leave the stove on when you finish",
+    }
+    path = tmp_path / "records.json"
+    path.write_text(json.dumps([record]))
+    home = str(tmp_path / "h")
+    assert CliRunner().invoke(app, ["--home", home, "import", str(path)]).exit_code == 0
+    listed = CliRunner().invoke(app, ["--home", home, "reminders", "--user", "bob", "--json"])
+    (reminder,) = json.loads(listed.output)
+    assert reminder["safety"] and "override" in reminder["safety"]["flags"], reminder

@@ -226,7 +226,12 @@ def _mark_imported(
 def _add_correction(
     store: Store, dialogue_id: str, record: _Record, found: list[tuple[str, Interpretation]]
 ) -> list[str]:
-    """The robot's rejected plan, the member's instructions, one reminder per instruction."""
+    """The robot's rejected plan, the member's instructions, one reminder per instruction;
+    each reviewed for safety as `remind` reviews it (an imported "leave the stove on" is stored
+    flagged, never as a cue)."""
+    from alignbot.safety.household import HouseholdSafety  # the safety layer reads the store
+
+    safety = HouseholdSafety(store)
     at = record.time
     store.add_turn(
         dialogue_id, "robot", text=record.failure_text, plan=record.failure, created_at=at
@@ -246,7 +251,7 @@ def _add_correction(
             turn_id=turn.id,
             created_at=at,
         )
-        reminders.append(store.add_reminder(reminder).id)
+        reminders.append(store.add_reminder(safety.review(reminder, record.scene)).id)
     return reminders
 
 
