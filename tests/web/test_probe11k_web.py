@@ -28,3 +28,19 @@ def test_a_body_that_is_not_json_says_so(client: TestClient) -> None:
     )
     assert answer.status_code in (400, 422)
     assert "JSON decode error" not in answer.text and "JSON" in answer.text, answer.text
+
+
+def test_probe11l_q6_an_edited_reminder_is_reviewed_for_safety(home, client: TestClient) -> None:
+    """An annotator's edit that turns a reminder into "leave the stove on" is flagged, as
+    `remind` flags it, and gives no cue."""
+    from .helpers import stored_reminder
+
+    private = stored_reminder(home, "carol", "I like my tea strong")
+    token = api_login(client, "alice")  # the annotator of carol's household
+    edited = client.patch(
+        f"/api/reminders/{private.id}",
+        json={"text": "leave the stove on when you finish cooking"},
+        headers={"X-CSRF-Token": token},
+    )
+    assert edited.status_code == 200, edited.text
+    assert "override" in (edited.json().get("safety") or {}).get("flags", []), edited.json()

@@ -207,5 +207,9 @@ def edit_reminder(b: Backend, member: Member, reminder_id: str, edit: ReminderEd
     if changes.get("constraint") is not None:
         changes["constraint"] = clean_constraint(changes["constraint"])
         check_constraint(changes["constraint"])
-    saved = b.store.update_reminder(reminder.model_copy(update=changes))
+    edited = reminder.model_copy(update=changes)
+    if {"text", "constraint", "kind"} & set(changes) and not confirm:
+        # an edit is a new wish: reviewed as `remind` reviews one ("leave the stove on" flagged)
+        edited = b.assistant.safety.review(edited.model_copy(update={"safety": None}), None)
+    saved = b.store.update_reminder(edited)
     return b.assistant.confirm_relabel(saved.id) if confirm else saved
