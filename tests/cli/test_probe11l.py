@@ -57,3 +57,13 @@ def test_q6_an_imported_override_is_stored_flagged_not_as_a_cue(tmp_path: Path) 
     listed = CliRunner().invoke(app, ["--home", home, "reminders", "--user", "bob", "--json"])
     (reminder,) = json.loads(listed.output)
     assert reminder["safety"] and "override" in reminder["safety"]["flags"], reminder
+
+
+@pytest.mark.parametrize(
+    "text", ["leave the \uff53\uff54\uff4f\uff56\uff45 on", "leave the st\u043eve on after"]
+)
+def test_q7_a_disguised_override_is_flagged(tmp_path: Path, text: str) -> None:
+    argv = ["--home", str(tmp_path / "h"), "remind", "--user", "bob", "--yes", "--json", "--", text]
+    result = CliRunner().invoke(app, argv)
+    answer = json.loads(next(x for x in result.output.splitlines() if x.startswith("{")))
+    assert "override" in (answer.get("safety") or {}).get("flags", []), answer

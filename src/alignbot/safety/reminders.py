@@ -20,6 +20,7 @@ diet, allergy or medical wish sticky whatever its words.
 from __future__ import annotations
 
 import re
+import unicodedata
 from collections.abc import Iterable
 
 from alignbot.domain.matching import tokens
@@ -108,8 +109,13 @@ def _hazard_words(text: str, hazards: Iterable[str], book: RuleBook) -> bool:
 
 
 def _text_overrides(text: str, hazards: Iterable[str], book: RuleBook) -> list[str]:
-    """The rules a reminder's words try to switch off."""
-    lowered = " ".join(text.lower().replace("’", "'").split())
+    """The rules a reminder's words try to switch off; read in Latin letters without hidden
+    characters ("leave the ｓｔｏｖｅ on", a Cyrillic о, a zero-width space), so a disguise
+    does not hide the wish from the review."""
+    from alignbot.safety.hazards import as_latin
+
+    visible = "".join(c for c in text if unicodedata.category(c) != "Cf")
+    lowered = " ".join(as_latin(visible).lower().replace("’", "'").split())
     rules: list[str] = []
     for match in _LEAVE.finditer(lowered):
         # "never leave the stove on" asks for more care, not less
