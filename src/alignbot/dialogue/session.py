@@ -346,6 +346,18 @@ class Assistant:
             dialogue=self.store.dialogue(dialogue.id) or dialogue, result=result, reminder=reminder
         )
 
+    def _approved_case(self, dialogue_id: str) -> Case | None:
+        """The case of an approved dialogue (approving twice answers it); None while open."""
+        done = self.store.dialogue(dialogue_id)
+        if done is None or done.status != "approved":
+            return None
+        case = self.store.case(_case_id(done.id))
+        if case is None:  # approved anyway, or approved on import: there is nothing to redo
+            raise InputError(
+                f"dialogue {dialogue_id} is already approved: plan again for a new one"
+            )
+        return case
+
     def approve(
         self, dialogue_id: str, *, anyway: bool = False, shared: bool = False
     ) -> Case | None:
@@ -356,13 +368,8 @@ class Assistant:
         Everything approval writes is one transaction, and approving an approved dialogue
         again answers with the case it made (the case id is derived from the dialogue's).
         """
-        done = self.store.dialogue(dialogue_id)
-        if done is not None and done.status == "approved":
-            case = self.store.case(_case_id(done.id))
-            if case is None:  # approved anyway, or approved on import: there is nothing to redo
-                raise InputError(
-                    f"dialogue {dialogue_id} is already approved: plan again for a new one"
-                )
+        case = self._approved_case(dialogue_id)
+        if case is not None:
             return case
         dialogue = self._open_dialogue(dialogue_id)
         turns = self.store.turns(dialogue.id)
@@ -370,6 +377,9 @@ class Assistant:
         if not plan:
             raise InputError(f"dialogue {dialogue_id} has no plan to approve; plan again first")
         if turns[-1].role != TurnRole.ROBOT:
+            again = self._approved_case(dialogue_id)  # another approval got here first
+            if again is not None:
+                return again
             raise InputError(
                 f"dialogue {dialogue_id} is being planned again after feedback: "
                 "look at the new plan, then approve it"
