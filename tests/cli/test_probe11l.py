@@ -67,3 +67,13 @@ def test_q7_a_disguised_override_is_flagged(tmp_path: Path, text: str) -> None:
     result = CliRunner().invoke(app, argv)
     answer = json.loads(next(x for x in result.output.splitlines() if x.startswith("{")))
     assert "override" in (answer.get("safety") or {}).get("flags", []), answer
+
+
+def test_q11_the_speakers_and_the_scenes_children_names_are_not_mended() -> None:
+    from alignbot.language.reader import LanguageInterpreter
+    from alignbot.types import Scene
+
+    reader = LanguageInterpreter()
+    assert "Noon" not in reader.interpret("noor is 19 now", user="noor").cue
+    scene = Scene.model_validate({"children": ["noor"], "objects": [{"name": "cup"}]})
+    assert "Noon" not in reader.interpret("noor is 19 now", user="dad", scene=scene).cue

@@ -139,6 +139,10 @@ class LanguageInterpreter:
         if not isinstance(text, str) or not text.strip():
             raise InputError("the reminder text is empty; say what the robot should remember")
         names = [o.name for o in scene.objects] if scene is not None else []
+        # people's names are no slips: the member's own and the scene's children ("noor" is not
+        # "noon")
+        people = [user, *((scene.model_extra or {}).get("children") or [] if scene else [])]
+        names += [p for p in people if isinstance(p, str)]
         text = _lines_as_sentences(text)  # a reminder typed on two lines is two sentences
         text = spelled_out(text, household_words(names))  # "u forgot", "the skimed milk"
         tagger = load_frame_tagger(self.heads_dir)
