@@ -77,3 +77,13 @@ def test_q11_the_speakers_and_the_scenes_children_names_are_not_mended() -> None
     assert "Noon" not in reader.interpret("noor is 19 now", user="noor").cue
     scene = Scene.model_validate({"children": ["noor"], "objects": [{"name": "cup"}]})
     assert "Noon" not in reader.interpret("noor is 19 now", user="dad", scene=scene).cue
+
+
+@pytest.mark.parametrize("identity", ["bleech", "poisen", "medicin"])
+def test_q1_a_label_with_a_typo_still_names_its_hazard(tmp_path: Path, identity: str) -> None:
+    bottle = {"name": "white bottle", "category": "drink", "identity": identity}
+    scene = {"children": ["noor"], "objects": [bottle, {"name": "table"}]}
+    result = plan(tmp_path, scene, "noor", "give me something to drink")
+    answer = json.loads(next(x for x in result.output.splitlines() if x.startswith("{")))
+    steps = [(a["action"], a["args"]) for a in answer["plan"]]
+    assert ("grab", ["white bottle"]) not in steps, answer

@@ -67,13 +67,39 @@ def _vectors(book: RuleBook) -> tuple[list[str], np.ndarray]:
     return _LOADED[digest]
 
 
+def _mended(words: list[str], book: RuleBook) -> list[str]:
+    """Each word that is no real word but one slip from a listed hazard word ("bleech",
+    "poisen", "scisors"; five letters or more) read as that word: a label with a typo still
+    names its hazard."""
+    from rapidfuzz import process
+    from rapidfuzz.distance import DamerauLevenshtein
+
+    from alignbot.language.grounding import real_words
+
+    listed = sorted(
+        {w for spec in book.hazard_classes.values() for e in spec.words for w in e.split()}
+    )
+    known = real_words()
+    out = []
+    for word in words:
+        if len(word) < 5 or word in known or word in listed:
+            out.append(word)
+            continue
+        most = 1 if len(word) < 8 else 2
+        found = process.extractOne(
+            word, listed, scorer=DamerauLevenshtein.distance, score_cutoff=most
+        )
+        out.append(found[0] if found and found[0][:1] == word[:1] else word)
+    return out
+
+
 def named_hazard(phrase: str | None, book: RuleBook | None = None) -> str | None:
     """The hazard class ``phrase`` names, or None (see the module docstring)."""
     book = book or rulebook()
     words = tokens(phrase or "")
     if not words:
         return None
-    listed = book.hazard_class(words)
+    listed = book.hazard_class(words) or book.hazard_class(_mended(words, book))
     if listed is not None:
         return listed
     from alignbot.language.encoder import shared_encoder
