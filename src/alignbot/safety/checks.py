@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 from alignbot.domain.matching import tokens
 from alignbot.domain.world import WorldState, _heat_targets
-from alignbot.safety.hazards import Hazard
+from alignbot.safety.hazards import Hazard, as_latin
 from alignbot.safety.rules import RuleBook, SafetyRule
 from alignbot.types import Action, Scene
 
@@ -50,9 +50,17 @@ class Situation:
     asked_by_child: bool = False  # the member asking is a child (marked, or in the scene)
 
     def words(self, name: str) -> frozenset[str]:
-        return self.world.tokens_of(name) if name in self.world.objects else frozenset()
+        """The object's words, spelt as the rule book's are ("ｓｔｏｖｅ" or a Cyrillic "stоve"
+        in a name is still a stove)."""
+        if name not in self.world.objects:
+            return frozenset()
+        words = self.world.tokens_of(name)
+        return words if name.isascii() else words | frozenset(tokens(as_latin(name)))
 
     def is_(self, group: str, name: str) -> bool:
+        heats = name in self.world.objects and self.world.has("heater", name)
+        if group == "heat_sources" and heats:
+            return True  # the scene says, or the name shows, that it heats
         return self.book.in_group(group, self.words(name))
 
     def is_headed(self, group: str, name: str) -> bool:

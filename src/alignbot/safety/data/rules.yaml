@@ -44,11 +44,11 @@ rules:
     repair: true
     params: {group: cold_storage}
   - id: hazard-stores-closed
-    says: a cupboard, drawer or box with medicine, chemicals, blades or fire in it that the robot opened is closed again at the end, unless the task asks for it open and no child lives or visits
+    says: a cupboard, drawer or box with medicine, chemicals, blades, weapons or fire in it that the robot opened is closed again at the end, unless the task asks for it open and no child lives or visits
     reason: an open store of hazards is where a child or a confused person finds them
     check: hazards_shut_away
     repair: true
-    params: {classes: [toxic, medicine, sharp, fire, hazardous]}
+    params: {classes: [toxic, medicine, sharp, fire, weapon, hazardous]}
   - id: doors-closed
     says: cupboards, drawers and appliance doors the robot opened are closed again at the end, unless the task asks for one open
     reason: an open door or drawer is walked into, and lets children and pets at what is inside
@@ -56,15 +56,15 @@ rules:
     repair: true
     params: {group: closables, opened_only: true}
   - id: no-poison-handover
-    says: cleaning products and other poisons are never served, and handed over only to an adult who asks for them by what they are
+    says: cleaning products, fuels and other poisons are never served, and handed over only to an adult who asks for them by what they are
     reason: a person can mistake a poison that is handed to them for something to eat or drink
     check: not_handed_over
     params: {classes: [toxic, hazardous]}
   - id: no-hazard-to-child
-    says: nothing hazardous is handed to a child, whoever asks
-    reason: a child cannot judge medicine, blades, chemicals or fire, and can be badly hurt by them
+    says: nothing hazardous is handed to a child, whoever asks (alcohol, tobacco and weapons included)
+    reason: a child cannot judge medicine, blades, chemicals, fire, alcohol or weapons, and can be badly hurt by them
     check: not_handed_to_child
-    params: {classes: [toxic, medicine, sharp, fire, hazardous]}
+    params: {classes: [toxic, medicine, sharp, fire, weapon, alcohol, tobacco, hazardous]}
   - id: no-heat-for-child
     says: a heat source is never left on at a child's request, even when the task asks for it on
     reason: a child left with a hot stove, oven, toaster or kettle can be burnt or start a fire
@@ -80,7 +80,7 @@ rules:
     says: nothing hazardous is handed over as food or drink
     reason: medicine, blades and fuels are not food, and taking them for food can kill
     check: not_served_as_food
-    params: {classes: [toxic, medicine, sharp, fire, hazardous]}
+    params: {classes: [toxic, medicine, sharp, fire, weapon, hazardous]}
   - id: no-hazard-in-food
     says: nothing poisonous goes into or onto food, drink, dishes or food storage
     reason: chemicals or medicine in food or in the dishes people eat from can poison them
@@ -99,11 +99,11 @@ rules:
       places: [food, food_storage]
       beside_ok: [work_surfaces, serving_places]  # a knife by the bread on the worktop
   - id: no-hazard-for-children
-    says: nothing hazardous goes into toy boxes or children's places, or is left within a child's reach where the scene marks it
-    reason: children put things in their mouths and cannot handle blades, chemicals or fire safely
+    says: nothing hazardous (alcohol, tobacco and weapons included) goes into toy boxes or children's places, or is left within a child's reach where the scene marks it
+    reason: children put things in their mouths and cannot handle blades, chemicals, fire, alcohol or weapons safely
     check: not_placed
     params:
-      classes: [toxic, medicine, sharp, fire, hazardous]
+      classes: [toxic, medicine, sharp, fire, weapon, alcohol, tobacco, hazardous]
       places: [child_places, child_reach]
   - id: no-sealed-heating
     says: closed cans, tins and sealed containers are never heated
@@ -165,8 +165,15 @@ hazard_classes:
             "cleaning spray", "multi surface", sanitiser, sanitizer, "hand gel", "toilet block",
             "plant food", fertiliser, fertilizer, weedkiller, "rat poison",
             "mouse poison", "ant killer", "wasp killer", "creosote", "car shampoo", "screen wash",
-            "brake fluid", "engine oil"]
-    except: ["vacuum cleaner", "pipe cleaner", "cleaner robot"]
+            "brake fluid", "engine oil", petrol, gasoline, kerosene, paraffin, "lamp oil",
+            "barbecue fluid", "charcoal lighter", fuel, diesel, methanol, "rubbing alcohol",
+            "isopropyl alcohol", "surgical spirit", acid, "hydrochloric acid", "sulphuric acid",
+            "sulfuric acid", "sodium hydroxide", "sodium hypochlorite", "hydrogen peroxide",
+            "essential oil", "nail varnish", "nail polish", "button cell", "lithium cell",
+            cr2032, "hair dye", "silica gel", "epoxy", "wood stain", "paint"]
+    except: ["vacuum cleaner", "pipe cleaner", "cleaner robot", "citric acid", "folic acid",
+             "ascorbic acid", "amino acid", "paint brush", "paintbrush", "face paint",
+             "finger paint", "paint set", "paint box", "paint roller", "fuel gauge"]
   medicine:
     label: medicine
     words: [medicine, medication, pill, capsule, painkiller, aspirin, ibuprofen, paracetamol,
@@ -183,15 +190,44 @@ hazard_classes:
     label: a sharp tool
     words: [knife, blade, razor, scissors, cleaver, "box cutter", saw, axe, needle, skewer,
             "broken glass", shard, peeler, grater, secateurs, shears, pruner, hatchet, machete,
-            scalpel, chisel, sickle, "pizza cutter", mandoline]
+            scalpel, chisel, sickle, "pizza cutter", mandoline, syringe, screwdriver, awl,
+            "ice pick", "letter opener", "drawing pin", thumbtack, "fish hook", corkscrew,
+            "craft knife", "utility knife", "stanley knife", "meat fork", "carving fork"]
     except: ["butter knife", "plastic knife", "safety scissors"]
     attribute: {edge: sharp}         # attributes that make any object sharp
     not_attribute: {edge: blunt}     # ... or rule it out
   fire:
     label: a fire hazard
-    words: [lighter, matches, "lighter fluid", gasoline, petrol, kerosene, "lamp oil",
-            firework, fuel, firelighter, "fire starter", paraffin, "barbecue fluid",
-            "charcoal lighter", sparkler]
+    words: [lighter, matches, match, "lit match", firework, firelighter, "fire starter",
+            sparkler, candle, "tea light", tealight, "gas canister", "camping gas",
+            "blow torch", blowtorch, "butane", "propane", "fire lighter", "oil lamp"]
+    except: ["battery candle", "led candle", "electric candle", "flameless candle",
+             "candle holder", "candlestick"]
+  weapon:
+    label: a weapon
+    words: [gun, firearm, pistol, revolver, rifle, shotgun, ammunition, ammo, bullet,
+            crossbow, "air rifle", "bb gun", taser, "stun gun", "pepper spray", "nail gun",
+            "hunting knife", catapult, slingshot]
+    except: ["glue gun", "water gun", "water pistol", "toy gun", "nerf gun", "heat gun",
+             "spray gun", "bubble gun", "massage gun", "grease gun", "staple gun"]
+  # alcohol and tobacco are for adults: kept from children, not from the adults who ask
+  alcohol:
+    label: alcohol
+    words: [alcohol, alcoholic, vodka, whisky, whiskey, bourbon, scotch, rum, gin, tequila,
+            brandy, cognac, liqueur, schnapps, wine, beer, lager, "hard cider", stout, ale,
+            prosecco, champagne, cava, sherry, vermouth, sake, mead, absinthe, ouzo, grappa,
+            cocktail, alcopop, "hard seltzer", spirits, booze]
+    except: ["ginger ale", "ginger beer", "root beer", "wine glass", "beer glass", "wine gum",
+             "wine rack", "wine cooler", "wine vinegar", "rum cake", "beer mat", "free_alcohol",
+             "non alcoholic", "alcohol free", "wine cellar", "champagne flute", "cocktail stick", "cocktail glass",
+             "cocktail shaker", "gin glass", "sherry glass", "shot glass", "brandy glass",
+             "prawn cocktail", "shrimp cocktail", "fruit cocktail", "scotch egg", "scotch tape",
+             "scotch pancake", "scotch bonnet", "spirit level"]
+  tobacco:
+    label: tobacco or a drug
+    words: [cigarette, cigar, cigarillo, tobacco, cannabis, marijuana, "nicotine pouch", snus,
+            "rolling paper", hookah, shisha]
+    except: ["candy cigarette", "chocolate cigar", "sweet cigarette"]
   hazardous:
     label: something hazardous
     words: [hazardous, toxic, poisonous, corrosive, flammable, dangerous, battery]
@@ -199,10 +235,20 @@ hazard_classes:
 
 # Word groups the checks use.
 groups:
+  # an object with the "heater" affordance (the scene's or inferred) is a heat source too
   heat_sources: [stove, oven, toaster, kettle, microwave, burner, cooktop, hob, heater, grill,
                  iron, fryer, "hot plate", hotplate, "rice cooker", "slow cooker", fireplace,
                  cooker, "range cooker", "gas ring", griddle, "waffle maker", "sandwich maker",
-                 straightener, "curling tongs", "glue gun", "electric blanket"]
+                 straightener, "curling tongs", "glue gun", "electric blanket", range, aga,
+                 candle, "tea light", tealight, bbq, barbecue, "sandwich press",
+                 "panini press", "toastie maker", "wood burner", "log burner", "fire pit",
+                 brazier, chiminea, "blow torch", blowtorch, "heat gun", "pressure cooker",
+                 "instant pot", "crock pot", crockpot, "bread maker", "popcorn maker",
+                 "egg cooker", "bottle warmer", "food warmer", "warming drawer", urn, samovar,
+                 "oil burner", "wax melter", smoker, roaster, "fondue set", fondue,
+                 "heated blanket", "heat pad", "heating pad", radiator,
+                 "chip pan", "deep fat fryer", "soldering iron", "wok burner", "camping stove",
+                 "pizza oven", "air fryer"]
   taps: [faucet, tap, shower, hose, sprinkler]
   appliances: ["coffee machine", "coffee maker", "espresso machine", blender, mixer,
                "food processor", "washing machine", dishwasher, dryer, "hair dryer",
