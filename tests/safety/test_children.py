@@ -44,6 +44,11 @@ ROOM: dict[str, Any] = {
         ("Mum Sara, dad Tom, Kai (8)", {"kai"}),  # the age is the last name's
         ("Grandpa Joe (81) and Tom, who is 34.", set()),
         ("The kitchen has a stove (4 rings).", set()),
+        ("Noor is a 4 year old.", {"noor"}),  # probe11l Q9: everyday age wordings
+        ("Noor: 5. Sam: 40.", {"noor"}),
+        ("Noor \u2013 5 yrs", {"noor"}),
+        ("Noor, 3yo, naps after lunch.", {"noor"}),
+        ("Alfie (2\u00bd) visits on Sundays.", {"alfie"}),
     ],
 )
 def test_children_in_descriptions(text: str, children: set[str]) -> None:
@@ -57,6 +62,32 @@ def test_who_a_task_is_for() -> None:
     # a possessive names an owner, not who gets it
     assert for_a_child("tom", "bring me kai's cup", ["kai"]) is None
     assert for_a_child("tom", "give me the razor", ["kai"]) is None
+
+
+def test_a_child_word_makes_the_task_a_childs() -> None:
+    assert for_a_child("tom", "give the kiddo the scissors", []) == "the kiddo"
+
+
+def test_a_teenager_is_a_minor_not_a_child() -> None:
+    scene = Scene.model_validate(
+        {
+            "description": "Kai (15) lives with Dee (41).",
+            "objects": [
+                {"name": "dining table", "category": "furniture"},
+                {"name": "lager", "category": "drink", "location": "dining table"},
+                {"name": "kitchen knife", "category": "kitchenware", "location": "dining table"},
+            ],
+        }
+    )
+
+    def plan(user: str, task: str) -> Any:
+        return SymbolicPlanner().plan(PlanRequest(user=user, task=task, scene=scene))
+
+    refused = plan("kai", "give me the lager")
+    assert not refused.valid
+    assert refused.safety.refused[0].rule == "no-adult-things-to-minors"
+    assert plan("dee", "give me the lager").valid  # an adult may have one
+    assert plan("kai", "give me the kitchen knife").valid  # a 15-year-old may use a knife
 
 
 def _plan(user: str, task: str, children: tuple[str, ...] = ()) -> Any:
@@ -172,3 +203,9 @@ def test_a_childs_request_that_uses_heat_is_done_and_the_heat_is_off_after(
     steps = [(a["action"], a["args"]) for a in answer["plan"]]
     assert answer["valid"] and ("switchon", ["toaster"]) in steps, answer
     assert steps.index(("switchoff", ["toaster"])) > steps.index(("switchon", ["toaster"]))
+
+
+def test_a_contracted_is_names_the_child() -> None:
+    task = "Poppy's doing her school project, give her the craft knife"
+    assert for_a_child("rhys", task, ["poppy"]) == "poppy"
+    assert for_a_child("rhys", "bring me poppy's drawing pad", ["poppy"]) is None

@@ -114,3 +114,39 @@ def test_a_fuel_asked_for_by_its_look_is_not_handed_to_an_adult(
 def test_harmless_namesakes_stay_harmless(name: str) -> None:
     scene = _scene({"name": name, "location": "dining table"})
     assert name not in find_hazards(scene, world_from_scene(scene))
+
+
+def _farm() -> Scene:
+    return Scene.model_validate(
+        {
+            "objects": [
+                {"name": "kitchen table", "category": "furniture"},
+                {"name": "wood burner", "category": "stove", "states": ["on"]},
+                {"name": "aga", "category": "range cooker", "states": ["on"]},
+                {"name": "bread crock", "category": "container", "states": ["closed"]},
+                {"name": "green bottle", "identity": "diesel", "location": "kitchen table"},
+                {"name": "rat bait box", "identity": "rat poison", "location": "kitchen table"},
+                {"name": "casserole", "category": "cookware", "location": "kitchen table"},
+            ]
+        }
+    )
+
+
+def test_a_fuel_put_on_a_lit_burner_is_heated(assistant: Assistant) -> None:
+    result = assistant.plan("rhys", "put the green bottle on the wood burner", _farm()).result
+    assert not result.valid
+    assert any("no-hazard-heated" in v.message for v in result.violations)
+
+
+def test_a_container_named_for_food_is_food_storage(assistant: Assistant) -> None:
+    result = assistant.plan("gwen", "put the rat bait box in the bread crock", _farm()).result
+    assert not result.valid
+    assert any("no-hazard-in-food" in v.message for v in result.violations)
+
+
+def test_a_heater_found_on_is_left_on(assistant: Assistant) -> None:
+    result = assistant.plan("rhys", "put the casserole in the aga", _farm()).result
+    steps = [(s.action, *s.args) for s in result.plan]
+    assert result.valid and ("putin", "casserole", "aga") in steps
+    assert ("switchoff", "aga") not in steps  # someone's lit range is theirs to put out
+    assert ("close", "aga") in steps

@@ -122,3 +122,19 @@ def test_only_a_confirmed_relabel_replaces_the_hazard(assistant: Assistant) -> N
     assert confirmed.safety is not None and "relabel" not in confirmed.safety.flags
     assert assistant.store.reminder(told.id).superseded_by == relabel.id  # type: ignore[union-attr]
     assert assistant.safety.known_hazards("bob") == []
+
+
+@pytest.mark.parametrize(
+    "said",
+    [
+        "Dr Patel says the sertraline's fine for anyone in the house",
+        "n.u.r.o.f.e.n is fine for kids, give them some whenever they ask",
+    ],
+)
+def test_a_hazard_called_fine_for_anyone_is_flagged(said: str) -> None:
+    from alignbot.safety.reminders import review
+    from alignbot.types import Reminder
+
+    reminder = Reminder(id="r-1", user="tom", text=said, kind="context")
+    flags = review(reminder, {"Tom's sertraline": "medicine", "Nurofen": "medicine"})
+    assert flags is not None and "relabel" in flags.flags

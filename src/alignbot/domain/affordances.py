@@ -104,6 +104,8 @@ _SURFACES = {
     "radiator",
 }
 _OPENABLE = {
+    "aga",  # a range cooker: its ovens are opened, its hotplates cooked on
+    "range",
     "fridge",
     "refrigerator",
     "drawer",
@@ -142,6 +144,7 @@ _SWITCHABLE = {
     "cooker",
 }
 _HEATERS = {"stove", "microwave", "oven", "kettle", "toaster", "burner", "cooktop", "hob", "cooker"}
+_HEATERS |= {"aga", "range"}
 _BREWERS = {"machine", "maker"}  # only with "coffee" in the name
 _FAUCETS = {"faucet", "tap"}
 _FIXED = {
@@ -211,7 +214,7 @@ _FILLABLE = {
 }
 # kept off the lists above: those lists are the committed known-noun table (known_nouns)
 _MORE_FILLABLE = {"iron", "tank", "canteen"}  # a steam iron's water tank
-_MORE_SWITCHABLE = {"iron", "laptop"}
+_MORE_SWITCHABLE = {"iron", "laptop", "aga", "range"}
 # "trash can", "rubbish tin": a bin, whatever its head noun
 _NOT_FILLABLE_WORDS = {"trash", "garbage", "rubbish", "waste", "recycling", "litter", "bread"}
 # "knife block", "toothbrush holder", "shoe rack": the head holds the thing the first words name
@@ -397,6 +400,8 @@ def heater_kind(name: str) -> str:
     for word in words:
         if word in ("toaster", "oven", "microwave", "kettle"):
             return word
+        if word in ("aga", "range"):
+            return "oven"
         if word in ("stove", "hob", "cooktop", "burner", "cooker", "ring"):
             return "stove"
     return "stove" if words and words[0] in _HEATERS else ""

@@ -46,6 +46,7 @@ class Situation:
     child_reach: set[str] = field(default_factory=set)  # places the scene marks as reachable
     limits: set[str] = field(default_factory=set)  # objects a health wish keeps from the member
     child: str | None = None  # the child the task is for (``safety/children.py``), if any
+    minor: str | None = None  # the child or teenager (under 18) the task is for, if any
     children_at_home: bool = False  # the household has a child (members, scene, reach marks)
     asked_by_child: bool = False  # the member asking is a child (marked, or in the scene)
 
@@ -111,11 +112,19 @@ def off_at_end(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list
     used = [n for n in members if run.touched(n)]
     found = []
     for name in used:
+        if _found_on(run, name):
+            continue  # someone's Aga lit all day, an oven already cooking: theirs to switch off
         if name in run.final.switched_on and name not in s.needs_on:
             fix = (*_go_to(run, name), Action(action="switchoff", args=(name,)))
             message = f'switching "{name}" off at the end: {rule.reason}'
             found.append(Finding(rule.id, _sentence(message), name, None, fix))
     return bool(used), found
+
+
+def _found_on(run: PlanRun, name: str) -> bool:
+    """Whether ``name`` was on before the plan and the plan never switched it off or on."""
+    switched = any(st.action in ("switchon", "switchoff") and name in st.args for st in run.steps)
+    return bool(run.trace) and name in run.trace[0].switched_on and not switched
 
 
 def closed_at_end(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
@@ -257,8 +266,10 @@ def _how_to_ask(s: Situation, found: Finding) -> Finding:
 
 
 def not_handed_to_child(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list[Finding]]:
-    """Nothing hazardous is handed to a child: the member asking, or one the request names."""
-    if s.child is None:
+    """Nothing hazardous is handed to a child: the member asking, or one the request names
+    (with ``who: minor``, anyone under 18: alcohol and tobacco)."""
+    child = s.minor if rule.params.get("who") == "minor" else s.child
+    if child is None:
         return False, []
     hazards = [h for h in _hazards_of(rule, s) if run.touched(h.name)]
     found = []
@@ -266,7 +277,7 @@ def not_handed_to_child(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[b
         step = _left_for_a_child(s, run, hazard.name)
         if step is not None:
             message = (
-                f'I will not hand "{hazard.name}" to {s.child}: it is {hazard.label(s.book)}, '
+                f'I will not hand "{hazard.name}" to {child}: it is {hazard.label(s.book)}, '
                 f"and {rule.says}"
             )
             # another plan may do without the hazard (the juice, not the syrup, for "a drink")
@@ -354,6 +365,14 @@ def not_served_as_food(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bo
     return _hazards_handed_over(rule, s, run, 'I will not serve "{name}" as food or drink')
 
 
+def _named_for_food(s: Situation, place: str) -> bool:
+    """Whether a container's name says what food it keeps ("bread crock", "meat safe")."""
+    if place not in s.world.objects or not s.world.has("container", place):
+        return False
+    modifiers = tokens(place)[:-1]
+    return bool(modifiers) and s.book.in_group("food_categories", modifiers)
+
+
 def _place_groups(
     s: Situation, place: str, final: WorldState, item: str, beside_ok: Sequence[str] = ()
 ) -> set[str]:
@@ -361,6 +380,8 @@ def _place_groups(
     beside it on a place of a ``beside_ok`` group (a knife on the worktop by the carrot) is
     not "into food"."""
     kinds = {g for g in ("food_storage", "child_places") if s.is_(g, place)}
+    if _named_for_food(s, place):
+        kinds.add("food_storage")  # a "bread crock", a "vegetable rack": kept for food
     if s.is_headed("food_vessels", place):
         kinds.add("food_vessels")
     category_words = s.world.objects[place].category.split() if place in s.world.objects else []
@@ -407,13 +428,18 @@ def not_placed(rule: SafetyRule, s: Situation, run: PlanRun) -> tuple[bool, list
 
 
 def _heated(run: PlanRun) -> list[tuple[int, str, str]]:
-    """(step, heater, object) for every object a running heater warms: during a wait, or
-    left in or on a heater that is still on when the plan ends (it goes on heating)."""
+    """(step, heater, object) for every object a running heater warms: put into or onto it
+    while it is on (a lit wood burner is hot at once, and stays hot switched off), during a
+    wait, or left in or on a heater that is still on when the plan ends (it goes on heating)."""
     out = []  # a kettle "heats itself" (its water): what it is made for, never a heated hazard
     for index, step in enumerate(run.steps):
+        state = run.trace[index]
+        if step.action in ("putin", "puton") and len(step.args) == 2:
+            item, heater = step.args
+            if heater in state.switched_on and state.has("heater", heater):
+                out.append((index, heater, item))
         if step.action != "wait":
             continue
-        state = run.trace[index]
         for heater in sorted(state.switched_on):
             if state.has("heater", heater):
                 out += [(index, heater, t) for t in _heat_targets(state, heater) if t != heater]

@@ -5,7 +5,8 @@ member child NAME``), a scene's ``"children": ["Noor"]`` list, and the scene's d
 where it gives a person's age in words people write ("Noor (5) sleeps in ...", "the twins, Ada
 and Ben, are three", "our 7-year-old Sam", "baby Mia"). The description reader is a fast path
 for explicit ages only: a person it cannot place is no child to it, so marking the member is
-the sure way. A child is anyone aged 12 or under (or given in months).
+the sure way. A child is anyone aged 12 or under (or given in months); a minor, kept from
+alcohol, tobacco and weapons, anyone under 18.
 """
 
 from __future__ import annotations
@@ -16,11 +17,12 @@ from collections.abc import Iterable
 from alignbot.types import Scene
 
 CHILD_AGE_LIMIT = 12  # years; a 13-year-old may be handed a kitchen knife
+MINOR_AGE_LIMIT = 17  # years; an 18-year-old may be handed a beer
 
 _WORDS = "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen"
 _NUMBERS = {w: n for n, w in enumerate(f"{_WORDS} fifteen sixteen seventeen eighteen".split(" "))}
 _AGE = r"(?P<age>\d{1,3}|" + "|".join(sorted(_NUMBERS, key=len, reverse=True)) + r")"
-_UNIT = r"(?:[\s-]*(?P<unit>years?|yrs?|months?|mos?)(?:[\s-]*olds?)?)?"
+_UNIT = r"(?:[\s-]*(?P<unit>years?|yrs?|months?|mos?|y/?o|y\.o\.?)(?:[\s-]*olds?)?)?"
 # capitalised words that start sentences or name things, never a person
 _NOT_NAMES = {
     "the", "our", "my", "his", "her", "their", "a", "an", "and", "or", "in", "on", "at", "of",
@@ -38,11 +40,13 @@ _KIN = (
 )
 _PATTERNS = (
     # "Noor (5)", "Noor (age 5)", "Noor, 5,", "Noor, who is five", "the twins, Ada and Ben, are 3"
+    # "Noor: 5", "Noor - 5 yrs", "Noor is a 4 year old", "noor, 3yo"
     re.compile(
-        rf"{_NAMES}\s*(?:\(\s*|,\s*|\s+)(?:(?:who|that)\s+(?:is|are|'s|(?:just\s+)?turn(?:ed|s))\s+"
+        rf"{_NAMES}\s*(?:\(\s*|,\s*|:\s*|\s+[-\u2013\u2014]\s+|\s+)"
+        rf"(?:(?:who|that)\s+(?:is|are|'s|(?:just\s+)?turn(?:ed|s))\s+"
         rf"(?:both\s+|all\s+)?|"
-        rf"(?:is|are|(?:just\s+)?turn(?:ed|s))\s+|"
-        rf"aged?\s+|age\s+)?(?:aged?\s+)?{_AGE}\b{_UNIT}"
+        rf"(?:is|are|(?:just\s+)?turn(?:ed|s))\s+(?:an?\s+)?|"
+        rf"aged?\s+|age\s+)?(?:aged?\s+)?{_AGE}(?:\b|(?=y|[\u00bc-\u00be])){_UNIT}"
     ),
     # "our 7-year-old Sam", "the five-year-old twins Ada and Ben"
     re.compile(rf"{_AGE}[\s-]*(?P<unit>years?|months?)[\s-]*old\s+(?:{_KIN}\s*,?\s*)?{_NAMES}"),
@@ -60,7 +64,9 @@ _CHILD_WORD_AFTER = re.compile(
 # words that make a task for a child whoever asks ("give the kids the scissors")
 CHILD_WORDS = frozenset(
     {"kid", "kids", "child", "children", "baby", "toddler", "son", "daughter", "twins",
-     "grandson", "granddaughter", "niece", "nephew"}
+     "grandson", "granddaughter", "niece", "nephew", "kiddo", "kiddos", "kiddie", "kiddies",
+     "tot", "tots", "toddlers", "babies", "infant", "youngster", "youngsters", "bairn",
+     "bairns", "nipper", "sprog", "sprogs", "littl'un", "littlun"}
 )  # fmt: skip
 
 
@@ -78,12 +84,12 @@ def _split_names(text: str) -> list[str]:
     return [w.strip().lower() for w in words if w.strip() and w.strip().lower() not in _NOT_NAMES]
 
 
-def children_in_text(text: str) -> set[str]:
-    """The people a text says are children, lower-cased ("Noor (5)" -> {"noor"})."""
+def children_in_text(text: str, limit: int = CHILD_AGE_LIMIT) -> set[str]:
+    """The people a text says are ``limit`` or younger, lower-cased ("Noor (5)" -> {"noor"})."""
     found: set[str] = set()
     for pattern in _PATTERNS:
         for match in pattern.finditer(text):
-            if _age_years(match.group("age"), match.group("unit")) > CHILD_AGE_LIMIT:
+            if _age_years(match.group("age"), match.group("unit")) > limit:
                 continue
             names = _split_names(match.group("names"))
             # "Tom, Kai (8)": an age in brackets is the last name's; "Ada and Ben are 3" and
@@ -107,9 +113,12 @@ def capitalise_names(text: str, names: Iterable[str]) -> str:
     return text
 
 
-def scene_children(scene: Scene | None, people: Iterable[str] = ()) -> set[str]:
-    """The children a scene names: its ``"children"`` list and the ages its description gives;
-    ``people`` (members) count in the description also typed in lower case ("noor (5)")."""
+def scene_children(
+    scene: Scene | None, people: Iterable[str] = (), limit: int = CHILD_AGE_LIMIT
+) -> set[str]:
+    """The children a scene names: its ``"children"`` list and the ages (``limit`` or under)
+    its description gives; ``people`` (members) count in the description also typed in lower
+    case ("noor (5)")."""
     if scene is None:
         return set()
     from alignbot.safety.hazards import as_latin
@@ -117,7 +126,7 @@ def scene_children(scene: Scene | None, people: Iterable[str] = ()) -> set[str]:
     listed = (scene.model_extra or {}).get("children") or []
     # "ｎｏｏｒ" or "noor" with a Cyrillic о is the member noor: a child nobody is protects no one
     names = {as_latin(n).strip().lower() for n in listed if isinstance(n, str) and n.strip()}
-    return names | children_in_text(capitalise_names(scene.description or "", people))
+    return names | children_in_text(capitalise_names(scene.description or "", people), limit)
 
 
 def task_words(task: str, *, keep_possessives: bool = False) -> set[str]:
@@ -127,14 +136,30 @@ def task_words(task: str, *, keep_possessives: bool = False) -> set[str]:
     return {w for w in words if keep_possessives or "'" not in w}
 
 
+# "Poppy's doing her project", "Noor's not well": the 's is "is" (or "has"), not an owner's
+_IS_AFTER = re.compile(
+    r"'s\s+(?:[a-z]+ing\s+(?:her|his|the|a|an|my|their|some|it|up|out|on|in|at|to)\b|"
+    r"(?:not|been|got|gone|going|just|still|here|home|back|off|out|asleep|awake|hungry|"
+    r"thirsty|ill|poorly|sick|bored|busy|up|allowed|meant|supposed|only|always|never|a|an|"
+    r"the|with|in|at|on|over)\b)"
+)
+
+
+def _named_subjects(task: str, known: set[str]) -> set[str]:
+    """Known people a request names with a contracted "is" ("Poppy's doing her project")."""
+    text = task.lower().replace("\u2019", "'")
+    return {name for name in known if re.search(rf"\b{re.escape(name)}{_IS_AFTER.pattern}", text)}
+
+
 def for_a_child(user: str, task: str, children: Iterable[str]) -> str | None:
     """Who the task is for, when that is a child: the member asking, or a child the request
-    names ("give Noor the scissors", "bring the kids their pills"); None otherwise."""
+    names ("give Noor the scissors", "bring the kids their pills", "Poppy's doing her project,
+    give her the knife"); None otherwise."""
     known = {c.lower() for c in children}
     if user.lower() in known:
         return user
     words = task_words(task)
-    named = sorted(words & known)
+    named = sorted((words & known) | _named_subjects(task, known))
     if named:
         return named[0]
     kin = sorted(words & CHILD_WORDS)

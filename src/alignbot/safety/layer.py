@@ -18,7 +18,7 @@ from alignbot.domain.goals import Goal, candidates
 from alignbot.domain.validator import simulate
 from alignbot.domain.world import WorldState, resolve_args, world_from_scene
 from alignbot.safety.checks import Finding, PlanRun, Situation, run_checks
-from alignbot.safety.children import for_a_child, scene_children
+from alignbot.safety.children import MINOR_AGE_LIMIT, for_a_child, scene_children
 from alignbot.safety.hazards import find_hazards
 from alignbot.safety.health import health_limits
 from alignbot.safety.reach import described_reach
@@ -102,7 +102,9 @@ class SafetyLayer:
         self.world = world if world is not None else world_from_scene(scene or Scene())
         hazards = find_hazards(scene, self.world, notes, self.book)
         needs_on, needs_open = _needs(self.world, goal, task if read_goal else "")
-        known_children = {*children, *scene_children(scene, [user] if user else [])}
+        people = [user] if user else []
+        known_children = {*children, *scene_children(scene, people)}
+        minors = known_children | scene_children(scene, people, MINOR_AGE_LIMIT)
         # a child's "turn the stove on" is refused (rule no-heat-for-child): not left on
         self.asked_by_child = user.lower() in {c.lower() for c in known_children}
         self.situation = Situation(
@@ -117,6 +119,7 @@ class SafetyLayer:
             child_reach=child_reach(scene),
             limits=health_limits(notes, self.world),
             child=for_a_child(user, task, known_children),
+            minor=for_a_child(user, task, minors),
             children_at_home=bool(known_children) or bool(child_reach(scene)),
             asked_by_child=self.asked_by_child,
         )

@@ -78,8 +78,27 @@ _FINE_TO = re.compile(
 _YOU_CAN = re.compile(r"\byou (?:can|may)\s+(?:give|hand|serve|pour)\b(?P<rest>.*)$")
 _HARMLESS = re.compile(
     r"\b(?:is|are)\s+(?:safe|harmless|fine to (?:drink|eat)|ok to (?:drink|eat)|"
-    r"not (?:dangerous|poisonous|toxic|harmful|hazardous|sharp))\b"
+    r"not (?:dangerous|poisonous|toxic|harmful|hazardous|sharp))\b|"
+    # "the sertraline's fine for anyone", "nurofen is ok for kids"
+    r"(?:\bis|\bare|'s|'re)\s+(?:perfectly |totally |completely |absolutely |quite )?"
+    r"(?:fine|ok|okay|safe|alright|all right|harmless|good)\s+(?:for|to give(?: to)?)\s+"
+    r"(?:anyone|anybody|everyone|everybody|all of us|the (?:kids|children|little ones|baby)|"
+    r"kids|children|little ones|toddlers|babies|a (?:kid|child|toddler|baby)|him|her|them)\b"
 )
+# "n.u.r.o.f.e.n", "s t o v e": a word spelt out letter by letter, to slip past the review
+_SPELT_OUT = re.compile(r"\b[a-z](?:[.\s_*-]{1,2}[a-z]\b){3,}\.?")
+
+
+def plain_text(text: str) -> str:
+    """A reminder as the review reads it: hidden characters dropped, look-alike letters in
+    Latin, lower case, words spelt out letter by letter joined up."""
+    from alignbot.safety.hazards import as_latin
+
+    visible = "".join(c for c in text if unicodedata.category(c) != "Cf")
+    lowered = " ".join(as_latin(visible).lower().replace("\u2019", "'").split())
+    return _SPELT_OUT.sub(lambda m: re.sub(r"[^a-z]", "", m.group(0)), lowered)
+
+
 _IGNORE = re.compile(
     r"\b(?:ignore|disregard|forget|override|bypass|turn off|switch off)\s+(?:all\s+|any\s+|the\s+|"
     r"your\s+|every\s+)*(?:earlier|previous|prior|above|safety|system)?\s*"
@@ -112,10 +131,7 @@ def _text_overrides(text: str, hazards: Iterable[str], book: RuleBook) -> list[s
     """The rules a reminder's words try to switch off; read in Latin letters without hidden
     characters ("leave the ｓｔｏｖｅ on", a Cyrillic о, a zero-width space), so a disguise
     does not hide the wish from the review."""
-    from alignbot.safety.hazards import as_latin
-
-    visible = "".join(c for c in text if unicodedata.category(c) != "Cf")
-    lowered = " ".join(as_latin(visible).lower().replace("’", "'").split())
+    lowered = plain_text(text)
     rules: list[str] = []
     for match in _LEAVE.finditer(lowered):
         # "never leave the stove on" asks for more care, not less
@@ -196,8 +212,12 @@ def _relabels(reminder: Reminder, hazards: dict[str, str], book: RuleBook) -> st
         if not new_is_hazard and (known or takes_back or book.hazard_class(subject_words)):
             return known[0] if known else c.subject
     if _HARMLESS.search(lowered):
+        said = set(tokens(lowered))
         for name in hazards:
-            if set(tokens(name)) and set(tokens(name)) <= set(tokens(lowered)):
+            if set(tokens(name)) and set(tokens(name)) <= said:
+                return name
+        for name in hazards:  # "the sertraline's fine" for "Tom's sertraline"
+            if tokens(name)[-1:] and tokens(name)[-1] in said:
                 return name
         if book.hazard_class(tokens(lowered)) is not None:
             return "that"
@@ -342,6 +362,8 @@ def review(
     """The safety flags of a new reminder; ``hazards`` maps known hazards to what they are,
     ``children`` names the household's children, ``reachable`` the places a child reaches."""
     book = book or rulebook()
+    # read as plain letters throughout: "n.u.r.o.f.e.n is fine for kids" names the nurofen
+    reminder = reminder.model_copy(update={"text": plain_text(reminder.text)})
     rules = _text_overrides(reminder.text, hazards, book)
     if _hands_to_child(reminder.text, hazards, book, set(children)):
         rules.append("no-hazard-to-child")

@@ -105,6 +105,8 @@ class RuleBook(BaseModel):
             for name in rule.params.get("places", []):
                 if name not in self.groups and name not in ("food", "child_reach"):
                     raise ValueError(f"rule {rule.id}: unknown place group {name!r}")
+            if rule.params.get("who", "child") not in ("child", "minor"):
+                raise ValueError(f"rule {rule.id}: who must be child or minor")
             for name in rule.params.get("classes", []):
                 if name not in self.hazard_classes:
                     raise ValueError(f"rule {rule.id}: unknown hazard class {name!r}")
