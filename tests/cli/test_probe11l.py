@@ -1,6 +1,7 @@
 """Findings of the black-box probe probe11l: Q2 (a safety key in fullwidth letters or said with
 another word is refused with the key meant), Q5 (a child's name in fullwidth or look-alike
-letters is the member)."""
+letters is the member), Q8 (a requests line's reminders and plan are one transaction, and a
+batch run again stores no wish twice)."""
 
 from __future__ import annotations
 
@@ -11,6 +12,8 @@ import pytest
 from typer.testing import CliRunner
 
 from alignbot.cli.main import app
+from alignbot.dialogue.session import Assistant
+from alignbot.memory.store import Store
 
 
 def plan(tmp_path: Path, scene: dict, user: str, task: str):  # type: ignore[no-untyped-def]
@@ -87,3 +90,60 @@ def test_q1_a_label_with_a_typo_still_names_its_hazard(tmp_path: Path, identity:
     answer = json.loads(next(x for x in result.output.splitlines() if x.startswith("{")))
     steps = [(a["action"], a["args"]) for a in answer["plan"]]
     assert ("grab", ["white bottle"]) not in steps, answer
+
+
+KITCHEN = str(Path(__file__).resolve().parents[2] / "examples" / "kitchen.json")
+
+
+def _batch(tmp_path: Path, lines: list[dict]) -> Path:
+    path = tmp_path / "requests.jsonl"
+    path.write_text("".join(json.dumps({"scene": KITCHEN, **line}) + "\n" for line in lines))
+    return path
+
+
+def _texts(home: Path) -> list[str]:
+    with Store.open(home) as store:
+        return sorted(r.text for r in store.reminders("bob", include_shared=False))
+
+
+def test_q8_a_line_that_dies_mid_way_leaves_none_of_its_reminders(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    lines = [
+        {"user": "bob", "task": "give me a drink", "remind": ["I like cola a lot"]},
+        {"user": "bob", "task": "give me a drink", "remind": ["I like milk", "close the fridge"]},
+    ]
+    real_plan = Assistant.plan
+    calls = []
+
+    def dies_on_the_second_line(self, *args, **kwargs):  # type: ignore[no-untyped-def]
+        calls.append(args)
+        if len(calls) == 2:
+            raise KeyboardInterrupt  # as a kill mid-line: nothing after it runs
+        return real_plan(self, *args, **kwargs)
+
+    monkeypatch.setattr(Assistant, "plan", dies_on_the_second_line)
+    home = tmp_path / "h"
+    path = _batch(tmp_path, lines)
+    CliRunner().invoke(app, ["--home", str(home), "plan", "--requests", str(path)])
+    assert _texts(home) == ["I like cola a lot"]
+
+
+def test_q8_a_batch_run_twice_stores_each_wish_once(tmp_path: Path) -> None:
+    path = _batch(
+        tmp_path,
+        [{"user": "bob", "task": "give me a drink", "remind": ["I like cola", "I like cola"]}],
+    )
+    home = tmp_path / "h"
+    for _ in range(2):
+        result = CliRunner().invoke(app, ["--home", str(home), "plan", "--requests", str(path)])
+        assert result.exit_code == 0, result.output
+    assert _texts(home) == ["I like cola"]
+
+
+def test_q11_another_members_name_is_not_mended(tmp_path: Path) -> None:
+    with Store.open(tmp_path / "h") as store:
+        store.add_member("noor")
+        store.add_member("bob")
+        reminder = Assistant(store).remind("bob", "noor is 19 now")
+        assert "Noon" not in reminder.cue and "oor" in reminder.cue

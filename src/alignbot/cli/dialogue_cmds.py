@@ -149,9 +149,14 @@ def _batch_line(assistant: Any, request: Any, base: Path) -> tuple[dict[str, Any
     image = _request_image(request.get("image"), base)
     if image is None and scene is not None and scene.image:  # as `plan --scene` uses it
         image = Path(scene.image)
-    for text in [reminder_text(t) for t in reminders]:  # "no" is no wish: the line fails
-        assistant.remind(user, text, task=task, scene=scene)
-    turnout = assistant.plan(user, task, scene, image)
+    texts = [reminder_text(t) for t in reminders]  # "no" is no wish: the line fails
+    # a line is stored whole or not at all: a batch killed mid-line leaves none of its
+    # reminders, and running the batch again does not store the same wish twice
+    with assistant.store.transaction():
+        said = {r.text for r in assistant.store.reminders(user, include_shared=False)}
+        for text in dict.fromkeys(t for t in texts if t not in said):
+            assistant.remind(user, text, task=task, scene=scene)
+        turnout = assistant.plan(user, task, scene, image)
     return _answer(turnout), _planned(assistant, turnout)
 
 
