@@ -53,4 +53,4 @@ def test_h10_a_422_does_not_echo_a_huge_field(client: TestClient) -> None:
     body = '{"task":"drink","description":"' + "d" * 20_000 + '"}'
     answer = client.post("/api/plan", content=body.encode(), headers=headers)
     assert answer.status_code == 422 and len(answer.content) < 2_000, len(answer.content)
-    assert answer.json()["detail"][0]["loc"] == ["body", "description"]
+    assert answer.json()["detail"][0]["field"] == "description"

@@ -44,3 +44,22 @@ def test_probe11l_q6_an_edited_reminder_is_reviewed_for_safety(home, client: Tes
     )
     assert edited.status_code == 200, edited.text
     assert "override" in (edited.json().get("safety") or {}).get("flags", []), edited.json()
+
+
+def test_probe11l_q10_a_422_has_no_pydantic_ids(client: TestClient) -> None:
+    token = api_login(client, "bob")
+    headers = {"X-CSRF-Token": token}
+    for body in ({"task": 5, "scene": SCENE}, [1], {"task": "drink", "zz": 1}):
+        answer = client.post("/api/plan", headers=headers, json=body)
+        assert answer.status_code in (400, 422), answer.text
+        if answer.status_code == 422:
+            for item in answer.json()["detail"]:
+                assert set(item) == {"field", "msg", "input"}, item
+                assert "_type" not in answer.text and "loc" not in item, answer.text
+    plain = client.post(
+        "/api/plan",
+        headers={**headers, "Content-Type": "text/plain"},
+        content=b'{"task": "drink"}',
+    )
+    assert plain.status_code == 422
+    assert "application/json, not text/plain" in plain.json()["detail"][0]["msg"], plain.text

@@ -8,10 +8,11 @@ from __future__ import annotations
 
 import json
 import logging
-from collections.abc import AsyncIterator
+from collections.abc import AsyncIterator, Mapping
 from contextlib import asynccontextmanager
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 from urllib.parse import quote
 
 from fastapi import FastAPI, Request
@@ -90,6 +91,18 @@ def _clipped(value: object, most: int = 100) -> object:
     return f"{text[:most]}... ({len(text):,} characters, not repeated)"
 
 
+def _plain_error(item: Mapping[str, Any], content_type: str) -> dict[str, Any]:
+    """One 422 item in the API's own words: ``field`` (dotted, "" for the whole body),
+    ``msg`` and the clipped ``input``."""
+    loc = [part for part in item.get("loc", ()) if part != "body"]
+    field = ".".join(str(part + 1) if isinstance(part, int) else str(part) for part in loc)
+    message = validation_message(item)
+    whole = not loc and item.get("type") in ("model_attributes_type", "dict_type")
+    if whole and content_type not in ("application/json", ""):
+        message = f"the request body must be JSON sent as application/json, not {content_type}"
+    return {"field": field, "msg": message, "input": _clipped(item.get("input"))}
+
+
 _UNPARSED = "There was an error parsing the body"  # FastAPI's words for any unreadable body
 
 
@@ -134,10 +147,10 @@ def _install_handlers(app: FastAPI) -> None:
     async def invalid(request: Request, error: RequestValidationError) -> Response:
         # FastAPI's own 422, less the echo: a 3 MB field must not come back whole
         # each "msg" in the API's own words (alignbot.inputs), not pydantic's
-        errors = [
-            {**e, "msg": validation_message(e), "input": _clipped(e.get("input"))}
-            for e in error.errors()
-        ]
+        # each item: the field (as the API names it), what is wrong, and the input clipped;
+        # no pydantic type ids or contexts (probe11l Q10)
+        kind = request.headers.get("content-type", "").split(";")[0].strip().lower()
+        errors = [_plain_error(e, kind) for e in error.errors()]
         return JSONResponse({"detail": jsonable_encoder(errors)}, status_code=422)
 
     @app.exception_handler(StarletteHTTPException)
