@@ -121,7 +121,9 @@ class Assistant:
         text = _required(text, "reminder text", LIMITS.max_reminder_chars)
         if task is not None:
             task = _required(task, "task", LIMITS.max_task_chars)
-        interpretation = self.interpreter.interpret(text, user=user, task=task, scene=scene)
+        interpretation = self.interpreter.interpret(
+            text, user=user, task=task, scene=scene, people=self._household_names(user)
+        )
         threshold = float(getattr(self.interpreter, "threshold", 0.0))
         with self.store.transaction():  # every reading of the sentence, or none of them
             stored: list[Reminder] = []
@@ -155,6 +157,13 @@ class Assistant:
                     self._supersede(reminder, existing)
                 stored.append(reminder)
             return stored
+
+    def _household_names(self, user: str) -> list[str]:
+        """The names of ``user``'s household's members (``user`` among them)."""
+        member = self.store.member(user)
+        if member is None:
+            return []
+        return [m.name for m in self.store.members(member.household)]
 
     def readings_of(self, reminder: Reminder) -> list[Reminder]:
         """Every reading stored from the sentence ``reminder`` was read from, first first."""

@@ -15,6 +15,7 @@ from __future__ import annotations
 import functools
 import logging
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, ClassVar
@@ -134,15 +135,21 @@ class LanguageInterpreter:
         self.grammar = OfflineInterpreter()
 
     def interpret(
-        self, text: str, *, user: str, task: str | None = None, scene: Scene | None = None
+        self,
+        text: str,
+        *,
+        user: str,
+        task: str | None = None,
+        scene: Scene | None = None,
+        people: Sequence[str] = (),
     ) -> Interpretation:
         if not isinstance(text, str) or not text.strip():
             raise InputError("the reminder text is empty; say what the robot should remember")
         names = [o.name for o in scene.objects] if scene is not None else []
-        # people's names are no slips: the member's own and the scene's children ("noor" is not
-        # "noon")
-        people = [user, *((scene.model_extra or {}).get("children") or [] if scene else [])]
-        names += [p for p in people if isinstance(p, str)]
+        # people's names are no slips: the member's own, the household's and the scene's
+        # children ("noor" is not "noon")
+        children = (scene.model_extra or {}).get("children") or [] if scene else []
+        names += [p for p in (user, *people, *children) if isinstance(p, str)]
         text = _lines_as_sentences(text)  # a reminder typed on two lines is two sentences
         text = spelled_out(text, household_words(names))  # "u forgot", "the skimed milk"
         tagger = load_frame_tagger(self.heads_dir)

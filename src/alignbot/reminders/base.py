@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import ClassVar, Protocol
 
 from pydantic import BaseModel, Field
@@ -29,8 +30,17 @@ class ReminderInterpreter(Protocol):
     name: ClassVar[str]
 
     def interpret(
-        self, text: str, *, user: str, task: str | None = None, scene: Scene | None = None
-    ) -> Interpretation: ...
+        self,
+        text: str,
+        *,
+        user: str,
+        task: str | None = None,
+        scene: Scene | None = None,
+        people: Sequence[str] = (),
+    ) -> Interpretation:
+        """Read one reminder of ``user``; ``people``: the household's other members, whose
+        names are names, never words to mend."""
+        ...
 
 
 INTERPRETERS: Registry[ReminderInterpreter] = Registry("reminder interpreter")

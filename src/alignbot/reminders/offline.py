@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import logging
 import re
+from collections.abc import Sequence
 from typing import ClassVar
 
 from alignbot.domain.vocabulary import ACTIONS
@@ -95,7 +96,13 @@ class OfflineInterpreter:
         pass
 
     def interpret(
-        self, text: str, *, user: str, task: str | None = None, scene: Scene | None = None
+        self,
+        text: str,
+        *,
+        user: str,
+        task: str | None = None,
+        scene: Scene | None = None,
+        people: Sequence[str] = (),
     ) -> Interpretation:
         if not isinstance(text, str) or not text.strip():
             raise InputError("the reminder text is empty; say what the robot should remember")

@@ -14,6 +14,7 @@ import json
 import logging
 import os
 import re
+from collections.abc import Sequence
 from typing import Any, ClassVar, get_args
 
 from pydantic import BaseModel, ValidationError
@@ -140,7 +141,13 @@ class OpenAIInterpreter:
         )
 
     def interpret(
-        self, text: str, *, user: str, task: str | None = None, scene: Scene | None = None
+        self,
+        text: str,
+        *,
+        user: str,
+        task: str | None = None,
+        scene: Scene | None = None,
+        people: Sequence[str] = (),
     ) -> Interpretation:
         said = " ".join(text.split())
         if not said:
