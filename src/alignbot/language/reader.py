@@ -44,6 +44,7 @@ from alignbot.language.polarity import stated_polarity
 from alignbot.language.slot_heads import load_slot_heads
 from alignbot.language.slots import described_first, recipient, subject_doubt, trim
 from alignbot.language.spelling import household_words, spelled_out
+from alignbot.language.wishes import as_instruction
 from alignbot.reminders.base import Interpretation
 from alignbot.reminders.lexicon import KNOWN_NOUNS
 from alignbot.reminders.offline import OfflineInterpreter, clean_text
@@ -152,6 +153,7 @@ class LanguageInterpreter:
         names += [p for p in (user, *people, *children) if isinstance(p, str)]
         text = _lines_as_sentences(text)  # a reminder typed on two lines is two sentences
         text = spelled_out(text, household_words(names))  # "u forgot", "the skimed milk"
+        text = as_instruction(text)  # "I'd rather the beers went in the esky": put them there
         tagger = load_frame_tagger(self.heads_dir)
         frames = read_frames(tagger, text, user) if tagger else None  # first: one encoder pass
         spanned = self.read_spans(text, user=user, task=task, scene=scene)
