@@ -27,3 +27,11 @@ def test_a_hoped_placement_is_a_place_rule_not_a_report() -> None:
     read = LanguageInterpreter().interpret("I'd rather the wellies went on the rack", user="sam")
     c = read.constraint
     assert c is not None and c.type == "place" and "rack" in (c.obj or "")
+
+
+def test_a_hoped_state_is_an_instruction() -> None:
+    said = "it'd be nice if the porch light was switched off by the time we're in bed"
+    assert as_instruction(said).startswith("switch off the porch light")
+    assert as_instruction("I'd like it if the coat got hung up on the peg").startswith(
+        "hang the coat on the peg"
+    )
