@@ -35,3 +35,15 @@ def test_a_hoped_state_is_an_instruction() -> None:
     assert as_instruction("I'd like it if the coat got hung up on the peg").startswith(
         "hang the coat on the peg"
     )
+
+
+@pytest.mark.parametrize(
+    "said", ["the bread knife is fine for cutting cake", "the old pan's ok for frying eggs"]
+)
+def test_what_is_fine_for_a_job_is_to_be_used_for_it(said: str) -> None:
+    c = LanguageInterpreter().interpret(said, user="sam").constraint
+    assert c is not None and c.type == "prefer"  # not "do not use the knife"
+
+
+def test_fine_for_a_person_is_left_to_the_readers() -> None:
+    assert as_instruction("oat milk is fine for me") == "oat milk is fine for me"

@@ -57,6 +57,17 @@ _ALLOWED = re.compile(
     + r"\s+",
     re.I,
 )
+# "the knife is fine for cutting bread", "tap water's ok for the plants": what to use for a job
+_SUITED = re.compile(
+    r"(?:^|(?<=[,.;!?])\s*)(?P<thing>(?:the |my |our |that |this |those |these )?"
+    r"(?!(?:it|that|this|everything|anything|all|which|what)\b)[a-z][\w'-]*"
+    r"(?:\s+[a-z][\w'-]*){0,3}?)\s*(?:\s(?:is|are)|'s|'re)\s+"
+    r"(?:just\s+|perfectly\s+|totally\s+|really\s+)?(?:fine|ok|okay|good|great|perfect|best|"
+    r"ideal)\s+for\s+"
+    r"(?!(?:me|you|him|her|us|them|anyone|anybody|everyone|everybody|kids|children|the kids|"
+    r"the children|now|today|tonight|the moment)\b)",
+    re.I,
+)
 _REPORTING = {"leave": "keep"}  # "if you left the X on the Y": where it is kept
 
 
@@ -100,6 +111,7 @@ def as_instruction(text: str) -> str:
     def allowed(match: re.Match[str]) -> str:  # "leave X on" reads as "leave the stove on"
         return f"keep {match.group('thing')} {_rel(match)} "
 
+    text = _SUITED.sub(lambda m: f"use {m.group('thing')} for ", text)
     text = _DONE_TO.sub(done_to, text)
     return _ALLOWED.sub(allowed, _ASKED.sub(asked, _HOPED.sub(hoped, text)))
 
