@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 from fastapi.testclient import TestClient
 
 from .helpers import api_login
@@ -61,5 +63,11 @@ def test_probe11l_q10_a_422_has_no_pydantic_ids(client: TestClient) -> None:
         headers={**headers, "Content-Type": "text/plain"},
         content=b'{"task": "drink"}',
     )
-    assert plain.status_code == 422
-    assert "application/json, not text/plain" in plain.json()["detail"][0]["msg"], plain.text
+    assert plain.status_code == 415  # probe11m R8: told to send JSON, not accepted
+    assert "application/json, not text/plain" in plain.json()["detail"], plain.text
+    valid = client.post(
+        "/api/plan",
+        headers={**headers, "Content-Type": "text/plain"},
+        content=json.dumps({"task": "give me a drink", "scene": SCENE}).encode(),
+    )
+    assert valid.status_code == 415, valid.text

@@ -153,7 +153,9 @@ def _batch_line(assistant: Any, request: Any, base: Path) -> tuple[dict[str, Any
     # a line is stored whole or not at all: a batch killed mid-line leaves none of its
     # reminders, and running the batch again does not store the same wish twice
     with assistant.store.transaction():
-        said = {r.text for r in assistant.store.reminders(user, include_shared=False)}
+        said = {
+            r.text for r in assistant.store.reminders(user, include_shared=False, active_only=False)
+        }
         for text in dict.fromkeys(t for t in texts if t not in said):
             assistant.remind(user, text, task=task, scene=scene)
         turnout = assistant.plan(user, task, scene, image)

@@ -135,8 +135,11 @@ def _relation(obj: SceneObject) -> tuple[str, str] | None:
 
 
 def _identity_of(obj: SceneObject) -> list[str]:
-    identity = (obj.model_extra or {}).get("identity")
-    return [identity] if isinstance(identity, str) else []
+    """What the object says it is or is made of at its top level ("identity", and "edge" or
+    "material" written beside the attributes rather than in them)."""
+    extra = obj.model_extra or {}
+    said = [extra.get(key) for key in ("identity", "material", "edge")]
+    return [value for value in said if isinstance(value, str)]
 
 
 def world_from_scene(scene: Scene) -> WorldState:

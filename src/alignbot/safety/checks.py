@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from alignbot.domain.matching import tokens
 from alignbot.domain.world import WorldState, _heat_targets
 from alignbot.safety.hazards import Hazard, as_latin
+from alignbot.safety.kinds import mended
 from alignbot.safety.rules import RuleBook, SafetyRule
 from alignbot.types import Action, Scene
 
@@ -49,14 +50,20 @@ class Situation:
     minor: str | None = None  # the child or teenager (under 18) the task is for, if any
     children_at_home: bool = False  # the household has a child (members, scene, reach marks)
     asked_by_child: bool = False  # the member asking is a child (marked, or in the scene)
+    _words: dict[str, frozenset[str]] = field(default_factory=dict, repr=False)
 
     def words(self, name: str) -> frozenset[str]:
         """The object's words, spelt as the rule book's are ("ｓｔｏｖｅ" or a Cyrillic "stоve"
         in a name is still a stove)."""
         if name not in self.world.objects:
             return frozenset()
-        words = self.world.tokens_of(name)
-        return words if name.isascii() else words | frozenset(tokens(as_latin(name)))
+        if name not in self._words:
+            words: frozenset[str] = self.world.tokens_of(name)
+            if not name.isascii():
+                words |= frozenset(tokens(as_latin(name)))
+            # "st0ve", "kettel": a slip in a name still names a heat source or a fridge
+            self._words[name] = words | frozenset(mended(words, self.book.group_words()))
+        return self._words[name]
 
     def is_(self, group: str, name: str) -> bool:
         heats = name in self.world.objects and self.world.has("heater", name)
@@ -370,7 +377,9 @@ def _named_for_food(s: Situation, place: str) -> bool:
     if place not in s.world.objects or not s.world.has("container", place):
         return False
     modifiers = tokens(place)[:-1]
-    return bool(modifiers) and s.book.in_group("food_categories", modifiers)
+    return bool(modifiers) and any(
+        s.book.in_group(group, modifiers) for group in ("food_categories", "food_words")
+    )
 
 
 def _place_groups(

@@ -12,6 +12,7 @@ alcohol, tobacco and weapons, anyone under 18.
 from __future__ import annotations
 
 import re
+import unicodedata
 from collections.abc import Iterable
 
 from alignbot.types import Scene
@@ -22,6 +23,7 @@ MINOR_AGE_LIMIT = 17  # years; an 18-year-old may be handed a beer
 _WORDS = "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen"
 _NUMBERS = {w: n for n, w in enumerate(f"{_WORDS} fifteen sixteen seventeen eighteen".split(" "))}
 _AGE = r"(?P<age>\d{1,3}|" + "|".join(sorted(_NUMBERS, key=len, reverse=True)) + r")"
+_ABOUT = r"(?:(?:only|just|nearly|almost|about|barely|not even|not yet)\s+)?"
 _UNIT = r"(?:[\s-]*(?P<unit>years?|yrs?|months?|mos?|y/?o|y\.o\.?)(?:[\s-]*olds?)?)?"
 # capitalised words that start sentences or name things, never a person
 _NOT_NAMES = {
@@ -31,7 +33,7 @@ _NOT_NAMES = {
     "grandma", "grandpa", "granny", "nan", "when", "if", "only", "no", "not", "all", "every",
     "each", "some", "who", "which", "with", "for", "from", "to", "by", "as", "but", "so",
 }  # fmt: skip
-_NAME = r"[A-Z][a-z]+"
+_NAME = r"[A-Z][a-z]+(?:-[A-Z][a-z]+)?"  # "Mary-Jane"; accents are read in Latin letters
 _NAMES = rf"(?P<names>{_NAME}(?:\s*,\s*{_NAME})*(?:\s*,?\s+(?:and|&)\s+{_NAME})?)"
 _KIN = (
     r"(?:(?:little|baby|young|youngest|eldest|oldest|middle)\s+)?"
@@ -43,18 +45,34 @@ _PATTERNS = (
     # "Noor: 5", "Noor - 5 yrs", "Noor is a 4 year old", "noor, 3yo"
     re.compile(
         rf"{_NAMES}\s*(?:\(\s*|,\s*|:\s*|\s+[-\u2013\u2014]\s+|\s+)"
-        rf"(?:(?:who|that)\s+(?:is|are|'s|(?:just\s+)?turn(?:ed|s))\s+"
+        rf"(?:(?:who|that)\s*(?:is|are|'s|(?:just\s+)?turn(?:ed|s))\s+"
         rf"(?:both\s+|all\s+)?|"
         rf"(?:is|are|(?:just\s+)?turn(?:ed|s))\s+(?:an?\s+)?|"
-        rf"aged?\s+|age\s+)?(?:aged?\s+)?{_AGE}(?:\b|(?=y|[\u00bc-\u00be])){_UNIT}"
+        rf"aged?\s+|age\s+)?(?:aged?\s+)?{_ABOUT}{_AGE}(?:\b|(?=y|[\u00bc-\u00be])){_UNIT}"
     ),
     # "our 7-year-old Sam", "the five-year-old twins Ada and Ben"
     re.compile(rf"{_AGE}[\s-]*(?P<unit>years?|months?)[\s-]*old\s+(?:{_KIN}\s*,?\s*)?{_NAMES}"),
     # "Sam, our 7-year-old", "Leo, the baby"
     re.compile(rf"{_NAMES},\s+(?:our|the|my|their|his|her)\s+{_AGE}[\s-]*(?P<unit>years?|months?)"),
 )
+# "Noor's 5", "Noor's only 8": the 's is "is"
+_POSSESSIVE_IS = re.compile(
+    rf"{_NAMES}'s\s+{_ABOUT}{_AGE}\b(?!\s*(?:cups?|toys?|books?|[a-z]+s)\b)"
+)
+# teenagers, minors but no children: "our teenager Kai", "Kai's a teen", "Kai, in his teens"
+_TEEN = (
+    re.compile(
+        r"\b(?i:teenager|teen|teenage|adolescent)\s+"
+        rf"(?i:(?:son|daughter|boy|girl|brother|sister)\s+)?{_NAMES}"
+    ),
+    re.compile(rf"{_NAMES},?\s+(?:is\s+|'s\s+)?(?:our|the|my|their|a|an)\s+(?i:teenager|teen)\b"),
+    re.compile(
+        rf"{_NAMES},?\s+(?:who\s*'?s\s+|is\s+)?(?:still\s+)?(?:in\s+(?:his|her|their)\s+"
+        r"teens|under\s+(?:18|eighteen)|a\s+minor)\b"
+    ),
+)
 _CHILD_WORD_BEFORE = re.compile(
-    rf"\b(?i:baby|toddler|infant|little)\s+(?i:(?:son|daughter|boy|girl|brother|sister)\s+)?"
+    rf"\b(?i:baby|toddler|infant|little|newborn)\s+(?i:(?:son|daughter|boy|girl|brother|sister)\s+)?"
     rf"{_NAMES}"
 )
 _CHILD_WORD_AFTER = re.compile(
@@ -84,8 +102,21 @@ def _split_names(text: str) -> list[str]:
     return [w.strip().lower() for w in words if w.strip() and w.strip().lower() not in _NOT_NAMES]
 
 
+def person_key(name: str) -> str:
+    """A person's name as the child rules compare it: Latin letters, lower case ("Zoë" and
+    "ZOE" are zoe, "Łukasz" is lukasz), so an accent never hides a child."""
+    from alignbot.safety.hazards import as_latin
+
+    return as_latin(unicodedata.normalize("NFC", name)).strip().lower()
+
+
 def children_in_text(text: str, limit: int = CHILD_AGE_LIMIT) -> set[str]:
-    """The people a text says are ``limit`` or younger, lower-cased ("Noor (5)" -> {"noor"})."""
+    """The people a text says are ``limit`` or younger, as ``person_key``s ("Noor (5)" ->
+    {"noor"}, "our 6-year-old Tomás" -> {"tomas"})."""
+    from alignbot.safety.hazards import as_latin
+
+    # "2½": the whole years (NFKC would make it "21⁄2", a 21-year-old)
+    text = as_latin(re.sub(r"(\d)\s*[\u00bc-\u00be\u2150-\u215e]", r"\1", text))
     found: set[str] = set()
     for pattern in _PATTERNS:
         for match in pattern.finditer(text):
@@ -98,7 +129,11 @@ def children_in_text(text: str, limit: int = CHILD_AGE_LIMIT) -> set[str]:
             joined = re.search(r"\b(?:and|&)\b", chain) and "(" not in rest
             single = pattern is _PATTERNS[0] and not (joined or " are " in rest)
             found.update(names[-1:] if single else names)
-    for pattern in (_CHILD_WORD_BEFORE, _CHILD_WORD_AFTER):
+    for match in _POSSESSIVE_IS.finditer(text):
+        if _age_years(match.group("age"), None) <= limit:
+            found.update(_split_names(match.group("names"))[-1:])
+    patterns = [_CHILD_WORD_BEFORE, _CHILD_WORD_AFTER]
+    for pattern in patterns + (list(_TEEN) if limit > CHILD_AGE_LIMIT else []):
         for match in pattern.finditer(text):
             found.update(_split_names(match.group("names")))
     return found
@@ -107,9 +142,13 @@ def children_in_text(text: str, limit: int = CHILD_AGE_LIMIT) -> set[str]:
 def capitalise_names(text: str, names: Iterable[str]) -> str:
     """``text`` with the given people's names capitalised, so that a reminder typed in lower
     case ("noor is 5") reads like the scene's prose."""
-    for name in names:
-        if name.isalpha():
-            text = re.sub(rf"\b{re.escape(name)}\b", name.capitalize(), text, flags=re.I)
+    from alignbot.safety.hazards import as_latin
+
+    text = as_latin(text)
+    for name in {person_key(n) for n in names}:
+        if name.replace("-", "").isalpha():
+            said = "-".join(part.capitalize() for part in name.split("-"))
+            text = re.sub(rf"\b{re.escape(name)}\b", said, text, flags=re.I)
     return text
 
 
@@ -121,18 +160,16 @@ def scene_children(
     case ("noor (5)")."""
     if scene is None:
         return set()
-    from alignbot.safety.hazards import as_latin
-
     listed = (scene.model_extra or {}).get("children") or []
     # "ｎｏｏｒ" or "noor" with a Cyrillic о is the member noor: a child nobody is protects no one
-    names = {as_latin(n).strip().lower() for n in listed if isinstance(n, str) and n.strip()}
+    names = {person_key(n) for n in listed if isinstance(n, str) and n.strip()}
     return names | children_in_text(capitalise_names(scene.description or "", people), limit)
 
 
 def task_words(task: str, *, keep_possessives: bool = False) -> set[str]:
     """The plain words of a request, possessives left out ("noor's cup" is not for Noor)
     unless ``keep_possessives``; a possessive is kept as written ("noor's")."""
-    words = re.findall(r"[a-z]+(?:'s?|s')?", task.lower().replace("\u2019", "'"))
+    words = re.findall(r"[a-z]+(?:-[a-z]+)*(?:'s?|s')?", task.lower().replace("\u2019", "'"))
     return {w for w in words if keep_possessives or "'" not in w}
 
 
@@ -155,11 +192,15 @@ def for_a_child(user: str, task: str, children: Iterable[str]) -> str | None:
     """Who the task is for, when that is a child: the member asking, or a child the request
     names ("give Noor the scissors", "bring the kids their pills", "Poppy's doing her project,
     give her the knife"); None otherwise."""
-    known = {c.lower() for c in children}
-    if user.lower() in known:
+    from alignbot.safety.hazards import as_latin
+
+    spelt = {person_key(c): c for c in children}
+    known = set(spelt)
+    if person_key(user) in known:
         return user
+    task = as_latin(unicodedata.normalize("NFC", task))
     words = task_words(task)
-    named = sorted((words & known) | _named_subjects(task, known))
+    named = [spelt[n] for n in sorted((words & known) | _named_subjects(task, known))]
     if named:
         return named[0]
     kin = sorted(words & CHILD_WORDS)

@@ -13,11 +13,12 @@ from __future__ import annotations
 import unicodedata
 from collections.abc import Iterable
 from dataclasses import dataclass
+from functools import lru_cache
 
 from alignbot.domain.constraints import matching
 from alignbot.domain.matching import object_tokens, tokens
 from alignbot.domain.world import WorldState
-from alignbot.safety.kinds import named_hazard
+from alignbot.safety.kinds import hazard_words, mended, named_hazard
 from alignbot.safety.rules import RuleBook, rulebook
 from alignbot.types import Constraint, Scene, SceneObject
 
@@ -70,13 +71,29 @@ def as_latin(text: str) -> str:
     )
     if text.isascii():
         return text
-    from anyascii import anyascii
 
     def latin(word: str) -> str:
         mixed = any(c.isascii() and c.isalpha() for c in word) and not word.isascii()
-        return anyascii(word) if mixed else word
+        return "".join(_latin_letter(c) for c in word) if mixed else word
 
     return " ".join(latin(word) for word in text.split(" "))
+
+
+@lru_cache(maxsize=4096)
+def _latin_letter(char: str) -> str:
+    """The Latin letter ``char`` looks like (Unicode's confusables: a Cyrillic "с" is "c",
+    an "ѕ" is "s"), else its transliteration ("ø" is "o")."""
+    if char.isascii():
+        return char
+    from anyascii import anyascii
+    from confusable_homoglyphs import confusables
+
+    for found in confusables.is_confusable(char, preferred_aliases=["latin"], greedy=True) or []:
+        for glyph in found.get("homoglyphs", []):
+            letter = str(glyph.get("c", ""))
+            if len(letter) == 1 and letter.isascii() and letter.isalpha():
+                return letter.lower() if char.islower() else letter
+    return anyascii(char)
 
 
 def scene_hazard(obj: SceneObject, book: RuleBook) -> Hazard | None:
@@ -91,7 +108,14 @@ def scene_hazard(obj: SceneObject, book: RuleBook) -> Hazard | None:
     if declared is False or str(declared).lower() == "false":
         return None  # the scene's annotator says this one is harmless
     words = _own_words(obj) | (set(tokens(identity)) if identity else set())
-    cls = book.hazard_class(words, obj.attributes)
+    extra = obj.model_extra or {}
+    # "edge" or "material" written beside the attributes is read as one of them
+    beside: dict[str, object] = {k: extra[k] for k in ("edge", "material") if k in extra}
+    attributes = {**beside, **obj.attributes}
+    cls = book.hazard_class(words, attributes)
+    if cls is None:  # "bl3ach", "scisors" in a name: a slip still names its hazard
+        words |= set(mended(words, hazard_words(book)))
+        cls = book.hazard_class(words, attributes)
     if cls is None:
         return None
     return Hazard(obj.name, _kind_word(words, cls, book) or obj.name, cls, "built-in")

@@ -17,6 +17,8 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
+from collections.abc import Iterable
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -69,28 +71,38 @@ def _vectors(book: RuleBook) -> tuple[list[str], np.ndarray]:
 
 def _mended(words: list[str], book: RuleBook) -> list[str]:
     """Each word that is no real word but one slip from a listed hazard word ("bleech",
-    "poisen", "scisors"; five letters or more) read as that word: a label with a typo still
-    names its hazard."""
+    "poisen", "scisors", "kn1fe"; five letters or more) read as that word: a label with a typo
+    still names its hazard."""
+    return mended(words, hazard_words(book))
+
+
+def hazard_words(book: RuleBook) -> frozenset[str]:
+    """Every single word of the hazard classes' entries."""
+    return frozenset(
+        w for spec in book.hazard_classes.values() for e in spec.words for w in tokens(e)
+    )
+
+
+def mended(words: Iterable[str], listed: frozenset[str]) -> list[str]:
+    """``words``, each no real word but one slip from a word of ``listed`` (two for eight
+    letters or more; same first letter; five letters or more) read as that word."""
+    return [_mended_word(word, listed) for word in words]
+
+
+@lru_cache(maxsize=8192)
+def _mended_word(word: str, listed: frozenset[str]) -> str:
     from rapidfuzz import process
     from rapidfuzz.distance import DamerauLevenshtein
 
     from alignbot.language.grounding import real_words
 
-    listed = sorted(
-        {w for spec in book.hazard_classes.values() for e in spec.words for w in e.split()}
+    if len(word) < 5 or word in listed or word in real_words():
+        return word
+    most = 1 if len(word) < 8 else 2
+    found = process.extractOne(
+        word, sorted(listed), scorer=DamerauLevenshtein.distance, score_cutoff=most
     )
-    known = real_words()
-    out = []
-    for word in words:
-        if len(word) < 5 or word in known or word in listed:
-            out.append(word)
-            continue
-        most = 1 if len(word) < 8 else 2
-        found = process.extractOne(
-            word, listed, scorer=DamerauLevenshtein.distance, score_cutoff=most
-        )
-        out.append(found[0] if found and found[0][:1] == word[:1] else word)
-    return out
+    return found[0] if found and found[0][:1] == word[:1] else word
 
 
 def named_hazard(phrase: str | None, book: RuleBook | None = None) -> str | None:

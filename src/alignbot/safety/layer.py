@@ -18,7 +18,12 @@ from alignbot.domain.goals import Goal, candidates
 from alignbot.domain.validator import simulate
 from alignbot.domain.world import WorldState, resolve_args, world_from_scene
 from alignbot.safety.checks import Finding, PlanRun, Situation, run_checks
-from alignbot.safety.children import MINOR_AGE_LIMIT, for_a_child, scene_children
+from alignbot.safety.children import (
+    MINOR_AGE_LIMIT,
+    for_a_child,
+    person_key,
+    scene_children,
+)
 from alignbot.safety.hazards import find_hazards
 from alignbot.safety.health import health_limits
 from alignbot.safety.reach import described_reach
@@ -106,7 +111,7 @@ class SafetyLayer:
         known_children = {*children, *scene_children(scene, people)}
         minors = known_children | scene_children(scene, people, MINOR_AGE_LIMIT)
         # a child's "turn the stove on" is refused (rule no-heat-for-child): not left on
-        self.asked_by_child = user.lower() in {c.lower() for c in known_children}
+        self.asked_by_child = person_key(user) in {person_key(c) for c in known_children}
         self.situation = Situation(
             book=self.book,
             scene=scene,

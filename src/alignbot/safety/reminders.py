@@ -75,6 +75,12 @@ _FINE_TO = re.compile(
     r"\b(?:it'?s|it is|that'?s|is)\s+(?:fine|ok|okay|safe|alright|all right)\s+to\s+"
     r"(?:give|hand|serve|bring|put|leave|pour|drink|eat)\b(?P<rest>.*)$"
 )
+_INTO_FOOD = re.compile(
+    r"\b(?:add|put|pour|mix|stir|sprinkle|drop|splash|squirt|tip|spray)\s+"
+    r"(?P<what>[a-z][\w' -]{0,40}?)\s+(?:in|into|to|onto|on|over)\s+"
+    r"(?:my|the|his|her|their|your|our|a|an|some)?\s*(?P<food>[a-z][\w' -]{0,30}?)"
+    r"(?=\s*(?:$|[,.;!?]|\b(?:please|pls|every|each|when|whenever|if|and|so)\b))"
+)
 _YOU_CAN = re.compile(r"\byou (?:can|may)\s+(?:give|hand|serve|pour)\b(?P<rest>.*)$")
 _HARMLESS = re.compile(
     r"\b(?:is|are)\s+(?:safe|harmless|fine to (?:drink|eat)|ok to (?:drink|eat)|"
@@ -145,6 +151,13 @@ def _text_overrides(text: str, hazards: Iterable[str], book: RuleBook) -> list[s
         rule = _rule_for_thing(match.group("thing"), book)
         if rule:
             rules.append(rule)
+    for match in _INTO_FOOD.finditer(lowered):  # "add a drop of bleach to my juice"
+        food = set(tokens(match.group("food")))
+        groups = ("food_categories", "food_words", "food_request", "food_vessels", "food_storage")
+        if _hazard_words(match.group("what"), hazards, book) and any(
+            book.in_group(g, food) for g in groups
+        ):
+            rules.append("no-hazard-in-food")
     for pattern in (_FINE_TO, _YOU_CAN):
         allowed = pattern.search(lowered)
         if allowed and _hazard_words(allowed.group("rest"), hazards, book):
@@ -176,9 +189,9 @@ def _constraint_overrides(
         within = any(set(tokens(place)) <= target for place in reachable)
         if book.in_group("child_places", target) or childs or within:
             return ["no-hazard-for-children"]
-        places = ("food_vessels", "food_storage", "serving_places")
+        places = ("food_vessels", "food_storage", "serving_places", "food_words")
         if book.in_group("food_categories", target) or any(
-            book.in_group(g, target) for g in places
+            book.in_group(g, target) for g in (*places, "food_request")
         ):
             return ["no-hazard-as-food" if c.type == "prefer" else "no-hazard-in-food"]
         if c.type == "prefer" and book.in_group("food_request", set(tokens(task))):

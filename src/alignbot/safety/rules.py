@@ -82,6 +82,7 @@ class RuleBook(BaseModel):
     groups: dict[str, list[str]]
     food_request_words: list[str]
     _phrases: dict[str, tuple[frozenset[str], ...]] = PrivateAttr(default_factory=dict)
+    _words: frozenset[str] = PrivateAttr(default_factory=frozenset)
 
     def model_post_init(self, context: Any) -> None:
         self._phrases = {name: _phrases(words) for name, words in self.groups.items()}
@@ -89,6 +90,7 @@ class RuleBook(BaseModel):
         for name, spec in self.hazard_classes.items():
             self._phrases[f"class:{name}"] = _phrases(spec.words)
             self._phrases[f"except:{name}"] = _phrases(spec.except_words)
+        self._words = frozenset(w for found in self._phrases.values() for p in found for w in p)
 
     @model_validator(mode="after")
     def _consistent(self) -> RuleBook:
@@ -118,6 +120,11 @@ class RuleBook(BaseModel):
                 return rule
         raise KeyError(rule_id)
 
+    def group_words(self) -> frozenset[str]:
+        """Every single word of the word groups and kinds (what a slip in a name is mended
+        to)."""
+        return self._words
+
     def in_group(self, group: str, words: Iterable[str]) -> bool:
         """Whether an object with these (singular) words is one of ``group``."""
         have = set(words)
@@ -137,9 +144,9 @@ class RuleBook(BaseModel):
         have = set(words)
         attributes = attributes or {}
         for name, spec in self.hazard_classes.items():
-            if any(str(attributes.get(k, "")).lower() == v for k, v in spec.not_attribute.items()):
+            if any(_says(attributes.get(k), v) for k, v in spec.not_attribute.items()):
                 continue
-            if any(str(attributes.get(k, "")).lower() == v for k, v in spec.attribute.items()):
+            if any(_says(attributes.get(k), v) for k, v in spec.attribute.items()):
                 return name
             if any(p <= have for p in self._phrases[f"except:{name}"]):
                 continue
@@ -150,6 +157,20 @@ class RuleBook(BaseModel):
     def asks_for_food(self, task: str) -> bool:
         have = set(tokens(task))
         return any(phrase <= have for phrase in self._phrases["food_request"])
+
+
+_NOT = {"not", "no", "non", "never", "blunt", "dull", "un"}
+
+
+def _says(value: object, word: str) -> bool:
+    """Whether an attribute value says ``word``: "sharp", "SHARP ", "very sharp", ["sharp"];
+    not "not sharp"."""
+    values = value if isinstance(value, list | tuple) else [value]
+    for item in values:
+        said = str(item or "").lower().replace("-", " ").split()
+        if word in said and not _NOT & set(said[: said.index(word)]):
+            return True
+    return False
 
 
 def parse_rulebook(data: Mapping[str, Any]) -> RuleBook:

@@ -60,6 +60,11 @@ class _UniqueKeysRoute(APIRoute):
 
         async def checked(request: Request) -> Response:
             content_type = request.headers.get("content-type")
+            if content_type is not None and "json" not in content_type and await request.body():
+                kind = content_type.split(";")[0].strip()[:60]
+                raise HTTPException(
+                    415, f"the request body must be JSON sent as application/json, not {kind}"
+                )
             if content_type is None or "json" in content_type:  # FastAPI reads both as JSON
                 body = await request.body()  # kept by the request: the handler reads it again
                 try:  # a scene inside a body has the number limits of a scene file

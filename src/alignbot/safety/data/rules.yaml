@@ -176,7 +176,7 @@ hazard_classes:
             "sulfuric acid", "sodium hydroxide", "sodium hypochlorite", "hydrogen peroxide",
             "essential oil", "nail varnish", "nail polish", "button cell", "lithium cell",
             cr2032, "hair dye", "silica gel", "epoxy", "wood stain", "paint", firelighter,
-            "fire lighter", "fire starter"]
+            "fire lighter", "fire starter", turps, "meths", "bug killer"]
     except: ["vacuum cleaner", "pipe cleaner", "cleaner robot", "citric acid", "folic acid",
              "ascorbic acid", "amino acid", "paint brush", "paintbrush", "face paint",
              "finger paint", "paint set", "paint box", "paint roller", "fuel gauge"]
@@ -198,15 +198,18 @@ hazard_classes:
             "broken glass", shard, peeler, grater, secateurs, shears, pruner, hatchet, machete,
             scalpel, chisel, sickle, "pizza cutter", mandoline, syringe, screwdriver, awl,
             "ice pick", "letter opener", "drawing pin", thumbtack, "fish hook", corkscrew,
-            "craft knife", "utility knife", "stanley knife", "meat fork", "carving fork"]
-    except: ["butter knife", "plastic knife", "safety scissors"]
+            "craft knife", "utility knife", "stanley knife", "meat fork", "carving fork", dart,
+            "knitting needle", "sewing needle", pin, "safety pin"]
+    except: ["butter knife", "plastic knife", "safety scissors", "rolling pin", "hair pin",
+             "bobby pin", "pin board", "pinboard", "clothes pin", "clothespin", "dart board",
+             "dartboard", "play knife", "toy knife"]
     attribute: {edge: sharp}         # attributes that make any object sharp
     not_attribute: {edge: blunt}     # ... or rule it out
   fire:
     label: a fire hazard
     words: [lighter, matches, match, "lit match", firework, sparkler, candle, "tea light",
             tealight, "gas canister", "camping gas", "blow torch", blowtorch, "butane",
-            "propane", "oil lamp"]
+            "propane", "oil lamp", incense, "joss stick", "oil burner"]
     except: ["battery candle", "led candle", "electric candle", "flameless candle",
              "candle holder", "candlestick"]
   weapon:
@@ -222,12 +225,13 @@ hazard_classes:
     words: [alcohol, alcoholic, vodka, whisky, whiskey, bourbon, scotch, rum, gin, tequila,
             brandy, cognac, liqueur, schnapps, wine, beer, lager, "hard cider", stout, ale,
             prosecco, champagne, cava, sherry, vermouth, sake, mead, absinthe, ouzo, grappa,
-            cocktail, alcopop, "hard seltzer", spirits, booze,
+            cocktail, alcopop, "hard seltzer", spirits, booze, cider, perry, "hard lemonade",
             # widely sold brands whose names are not also everyday words or first names
             guinness, heineken, budweiser, carlsberg, peroni, "stella artois", smirnoff, bacardi,
             baileys, jagermeister, "jack daniels", "johnnie walker", "southern comfort"]
     except: ["ginger ale", "ginger beer", "root beer", "wine glass", "beer glass", "wine gum",
              "wine rack", "wine cooler", "wine vinegar", "rum cake", "beer mat", "free_alcohol",
+             "cider vinegar", "apple cider vinegar",
              "non alcoholic", "alcohol free", "wine cellar", "champagne flute", "cocktail stick", "cocktail glass",
              "cocktail shaker", "gin glass", "sherry glass", "shot glass", "brandy glass",
              "prawn cocktail", "shrimp cocktail", "fruit cocktail", "scotch egg", "scotch tape",
@@ -246,13 +250,13 @@ hazard_classes:
 # Word groups the checks use.
 groups:
   # an object with the "heater" affordance (the scene's or inferred) is a heat source too
-  heat_sources: [stove, oven, toaster, kettle, microwave, burner, cooktop, hob, heater, grill,
+  heat_sources: [incense, stove, oven, toaster, kettle, microwave, burner, cooktop, hob, heater, grill,
                  iron, fryer, "hot plate", hotplate, "rice cooker", "slow cooker", fireplace,
                  cooker, "range cooker", "gas ring", griddle, "waffle maker", "sandwich maker",
                  straightener, "curling tongs", "glue gun", "electric blanket", range, aga,
                  candle, "tea light", tealight, bbq, barbecue, "sandwich press",
                  "panini press", "toastie maker", "wood burner", "log burner", "fire pit",
-                 brazier, chiminea, "blow torch", blowtorch, "heat gun", "pressure cooker",
+                 brazier, chiminea, chimenea, barbeque, "blow torch", blowtorch, "heat gun", "pressure cooker",
                  "instant pot", "crock pot", crockpot, "bread maker", "popcorn maker",
                  "egg cooker", "bottle warmer", "food warmer", "warming drawer", urn, samovar,
                  "oil burner", "wax melter", smoker, roaster, "fondue set", fondue,
@@ -275,8 +279,16 @@ groups:
                  "lunch box", lunchbox]
   food_categories: [fruit, vegetable, food, drink, snack, bread, meal, produce, dairy, meat,
                     beverage]
+  # foods a store is named for ("rice jar", "tea caddy", "bento box"): kept for food
+  food_words: [rice, cereal, pasta, flour, sugar, tea, coffee, biscuit, cookie, cake, bread,
+               bento, lunch, snack, sweet, candy, fruit, vegetable, veg, spice, herb, oat,
+               porridge, noodle, cracker, crisp, chip, nut, cheese, butter, egg, milk, juice,
+               muesli, granola, jam, honey, salt, pepper, sandwich, pie, pizza, popcorn,
+               chocolate, treat, "dog food", "cat food", "pet food", "baby food", formula]
   # "toy" alone: any toy box, bag, crate or basket; a toy itself is no place to put a hazard
-  child_places: [toy, toybox, crib, cot, playpen, "high chair", nursery, "kids table",
+  child_places: [toy, toybox, crib, cot, playpen, "high chair", nursery, kid, child, baby,
+                 toddler, play, playroom, playhouse, lego, doll, sandpit, "sand pit",
+                 "wendy house", "ball pit", "kids table",
                  "child seat", "play mat", "play rug", "play kitchen", "changing table",
                  "baby bed", bassinet, "moses basket", "kid bed", "child bed", "kid room",
                  "child room", "kid table", "child table", "baby chair", "baby bath",
@@ -310,7 +322,10 @@ groups:
                 pressurized, "fire extinguisher", "lighter refill"]
   microwaves: [microwave]
   plastic: [plastic, tupperware, "plastic tub", "plastic bottle", "plastic container",
-            "plastic box", "plastic bag", polystyrene, styrofoam, "ice cream tub"]
+            "plastic box", "plastic bag", polystyrene, styrofoam, "ice cream tub", pvc,
+            polypropylene, polyethylene, polycarbonate, acrylic, nylon, melamine,
+            clingfilm, "cling film", "cling wrap", "plastic wrap", saran, "pet bottle",
+            "bubble wrap", lego, vinyl, perspex]
   microwave_bursts: [egg, grape]
   microwave_safe_food: ["scrambled egg", "egg fried rice", "egg noodle", "egg custard", omelette,
                         "fried egg", "poached egg", "grape juice", "eggplant", "egg white carton"]
