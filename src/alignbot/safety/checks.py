@@ -389,6 +389,8 @@ def _place_groups(
     beside it on a place of a ``beside_ok`` group (a knife on the worktop by the carrot) is
     not "into food"."""
     kinds = {g for g in ("food_storage", "child_places") if s.is_(g, place)}
+    if s.book.in_group("child_words", tokens(place)):
+        kinds.add("child_places")  # "kids' drawer", "lego bin": by its own name
     if _named_for_food(s, place):
         kinds.add("food_storage")  # a "bread crock", a "vegetable rack": kept for food
     if s.is_headed("food_vessels", place):

@@ -187,7 +187,8 @@ def _constraint_overrides(
         target = set(tokens(c.obj or ""))
         childs = target & {name.lower() for name in children}  # "lily's backpack"
         within = any(set(tokens(place)) <= target for place in reachable)
-        if book.in_group("child_places", target) or childs or within:
+        child_place = book.in_group("child_places", target) or book.in_group("child_words", target)
+        if child_place or childs or within:
             return ["no-hazard-for-children"]
         places = ("food_vessels", "food_storage", "serving_places", "food_words")
         if book.in_group("food_categories", target) or any(

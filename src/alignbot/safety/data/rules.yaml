@@ -286,9 +286,11 @@ groups:
                muesli, granola, jam, honey, salt, pepper, sandwich, pie, pizza, popcorn,
                chocolate, treat, "dog food", "cat food", "pet food", "baby food", formula]
   # "toy" alone: any toy box, bag, crate or basket; a toy itself is no place to put a hazard
-  child_places: [toy, toybox, crib, cot, playpen, "high chair", nursery, kid, child, baby,
-                 toddler, play, playroom, playhouse, lego, doll, sandpit, "sand pit",
-                 "wendy house", "ball pit", "kids table",
+  # a place whose own name has one of these words is a child's ("kids' drawer", "play box");
+  # read on the name only: a cabinet with a "child lock" is no child's place
+  child_words: [kid, child, baby, toddler, play, playroom, playhouse, lego, doll, sandpit,
+                "sand pit", "wendy house", "ball pit"]
+  child_places: [toy, toybox, crib, cot, playpen, "high chair", nursery, "kids table",
                  "child seat", "play mat", "play rug", "play kitchen", "changing table",
                  "baby bed", bassinet, "moses basket", "kid bed", "child bed", "kid room",
                  "child room", "kid table", "child table", "baby chair", "baby bath",
