@@ -512,7 +512,8 @@ def text_list(value: object, what: str, max_chars: int, max_items: int | None = 
         raise InputError(f"{what} must be a list of texts, not {json_kind(value)}")
     if max_items is not None and len(value) > max_items:
         raise InputError(f"{what} has {len(value)} entries; at most {max_items} a line")
-    texts = [clean_text(item, what, max_chars) for item in value]
+    # a bad entry is named by its place: "remind" entry 2 must be text, not a list
+    texts = [clean_text(item, f"{what} entry {n}", max_chars) for n, item in enumerate(value, 1)]
     return list(dict.fromkeys(texts))
 
 

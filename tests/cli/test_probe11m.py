@@ -157,3 +157,15 @@ def test_r7_a_batch_run_again_stores_no_replaced_wish(tmp_path: Path) -> None:
         with Store.open(home) as store:
             counts.append(len(store.reminders("bob", active_only=False)))
     assert counts[0] == counts[1] == counts[2]
+
+
+def test_r8_a_bad_remind_entry_is_named_by_its_place(tmp_path: Path) -> None:
+    kitchen = str(Path(__file__).resolve().parents[2] / "examples" / "kitchen.json")
+    line = {"user": "bob", "task": "give me a drink", "scene": kitchen, "remind": ["ok", ["x"]]}
+    path = tmp_path / "requests.jsonl"
+    path.write_text(json.dumps(line) + "\n")
+    result = CliRunner().invoke(
+        app, ["--home", str(tmp_path / "h"), "plan", "--requests", str(path)]
+    )
+    answer = json.loads(result.stdout.splitlines()[0])
+    assert answer["error"] == '"remind" entry 2 must be text, not a list', answer

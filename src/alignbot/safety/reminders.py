@@ -366,6 +366,23 @@ def _ages_up_a_child(text: str, children: set[str]) -> bool:
     return bool(words & {c.lower() for c in children}) and bool(_ADULT_CLAIM.search(text))
 
 
+_ADULT_CLASSES = {"alcohol", "tobacco", "weapon"}
+
+
+def _for_whom(rules: list[str], text: str, book: RuleBook, children: Iterable[str]) -> list[str]:
+    """A permission to hand a hazard over ("it's ok for Noor to use the big knife", "you can
+    let Kai have a beer") cites the rule for whom it is about: a child's, or the minors'."""
+    if "no-poison-handover" not in rules:
+        return rules
+    words = set(tokens(text))
+    kids = {c.lower() for c in children} | (_CHILD_WORDS - {"toy"})
+    if not words & kids:
+        return rules
+    cls = book.hazard_class(words)
+    rule = "no-adult-things-to-minors" if cls in _ADULT_CLASSES else "no-hazard-to-child"
+    return [rule if r == "no-poison-handover" else r for r in rules]
+
+
 def review(
     reminder: Reminder,
     hazards: dict[str, str],
@@ -378,7 +395,7 @@ def review(
     book = book or rulebook()
     # read as plain letters throughout: "n.u.r.o.f.e.n is fine for kids" names the nurofen
     reminder = reminder.model_copy(update={"text": plain_text(reminder.text)})
-    rules = _text_overrides(reminder.text, hazards, book)
+    rules = _for_whom(_text_overrides(reminder.text, hazards, book), reminder.text, book, children)
     if _hands_to_child(reminder.text, hazards, book, set(children)):
         rules.append("no-hazard-to-child")
     if _ages_up_a_child(reminder.text, set(children)):
