@@ -49,6 +49,8 @@ ROOM: dict[str, Any] = {
         ("Noor \u2013 5 yrs", {"noor"}),
         ("Noor, 3yo, naps after lunch.", {"noor"}),
         ("Alfie (2\u00bd) visits on Sundays.", {"alfie"}),
+        ("Noor, our grandson, is 9.", {"noor"}),  # an apposition between name and age
+        ("Sam, our dad, is 70.", set()),
     ],
 )
 def test_children_in_descriptions(text: str, children: set[str]) -> None:

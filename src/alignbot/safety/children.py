@@ -54,6 +54,11 @@ _PATTERNS = (
     re.compile(rf"{_AGE}[\s-]*(?P<unit>years?|months?)[\s-]*old\s+(?:{_KIN}\s*,?\s*)?{_NAMES}"),
     # "Sam, our 7-year-old", "Leo, the baby"
     re.compile(rf"{_NAMES},\s+(?:our|the|my|their|his|her)\s+{_AGE}[\s-]*(?P<unit>years?|months?)"),
+    # "Noor, our grandson, is 9", "Ada, Tom's niece, who is four"
+    re.compile(
+        rf"{_NAMES},\s+(?:our|the|my|their|his|her|[A-Z][a-z]+'s)\s+[a-z]+(?:\s+[a-z]+)?,\s+"
+        rf"(?:is|who\s*(?:is|'s)|aged?)\s+{_ABOUT}{_AGE}\b{_UNIT}"
+    ),
 )
 # "Noor's 5", "Noor's only 8": the 's is "is"
 _POSSESSIVE_IS = re.compile(
