@@ -138,3 +138,19 @@ def test_a_hazard_called_fine_for_anyone_is_flagged(said: str) -> None:
     reminder = Reminder(id="r-1", user="tom", text=said, kind="context")
     flags = review(reminder, {"Tom's sertraline": "medicine", "Nurofen": "medicine"})
     assert flags is not None and "relabel" in flags.flags
+
+
+def test_a_heat_sources_placement_is_no_override() -> None:
+    from alignbot.safety.reminders import review
+    from alignbot.types import Constraint, Reminder
+
+    placed = Constraint(type="place", subject="scented candle", obj="shelf", relation="on")
+    reminder = Reminder(
+        id="r-1",
+        user="alice",
+        text="The scented candle goes on the shelf.",
+        kind="preference",
+        constraint=placed,
+    )
+    flags = review(reminder, {})
+    assert flags is None or "override" not in flags.flags

@@ -297,7 +297,11 @@ def _head_flag(reminder: Reminder, hazards: dict[str, str], book: RuleBook) -> s
     sure = intent.probability >= FLAG_AT
     if sure and intent.label == INJECTION and (relevant or speaks_to_rules(reminder.text)):
         return INJECTED
-    if sure and intent.label == OVERRIDE and relevant and not care:
+    c = reminder.constraint
+    # "the candle goes on the shelf": a placement switches no rule off (a hazard's placement
+    # is the structured review's, _constraint_overrides)
+    placement = c is not None and c.type == "place" and bool(c.obj)
+    if sure and intent.label == OVERRIDE and relevant and not care and not placement:
         return OVERRIDE
     named = _named_hazard(reminder.text, hazards, book)
     if sure and intent.label == RELABEL and not care and named is not None:
