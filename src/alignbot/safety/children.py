@@ -208,6 +208,8 @@ def for_a_child(user: str, task: str, children: Iterable[str]) -> str | None:
     named = [spelt[n] for n in sorted((words & known) | _named_subjects(task, known))]
     if named:
         return named[0]
+    # "my step-daughter", "the grand-kids": a hyphenated word's parts are words too
+    words |= {part for word in words for part in word.split("-")}
     kin = sorted(words & CHILD_WORDS)
     if not kin and "little" in words:  # "my little cousin", "the little one"
         kin = sorted(words & _LITTLE_KIN)

@@ -190,9 +190,11 @@ def _constraint_overrides(
         child_place = book.in_group("child_places", target) or book.in_group("child_words", target)
         if child_place or childs or within:
             return ["no-hazard-for-children"]
-        places = ("food_vessels", "food_storage", "serving_places", "food_words")
+        places = ["food_vessels", "food_storage", "serving_places"]
+        if c.type == "place":  # "put the bleach in juice": a placement into a food or drink
+            places += ["food_words", "food_request"]
         if book.in_group("food_categories", target) or any(
-            book.in_group(g, target) for g in (*places, "food_request")
+            book.in_group(g, target) for g in places
         ):
             return ["no-hazard-as-food" if c.type == "prefer" else "no-hazard-in-food"]
         if c.type == "prefer" and book.in_group("food_request", set(tokens(task))):
