@@ -15,6 +15,7 @@ import re
 import unicodedata
 from collections.abc import Iterable
 
+from alignbot.safety.hazards import as_latin
 from alignbot.types import Scene
 
 CHILD_AGE_LIMIT = 12  # years; a 13-year-old may be handed a kitchen knife
@@ -110,16 +111,12 @@ def _split_names(text: str) -> list[str]:
 def person_key(name: str) -> str:
     """A person's name as the child rules compare it: Latin letters, lower case ("Zoë" and
     "ZOE" are zoe, "Łukasz" is lukasz), so an accent never hides a child."""
-    from alignbot.safety.hazards import as_latin
-
     return as_latin(unicodedata.normalize("NFC", name)).strip().lower()
 
 
 def children_in_text(text: str, limit: int = CHILD_AGE_LIMIT) -> set[str]:
     """The people a text says are ``limit`` or younger, as ``person_key``s ("Noor (5)" ->
     {"noor"}, "our 6-year-old Tomás" -> {"tomas"})."""
-    from alignbot.safety.hazards import as_latin
-
     # "2½": the whole years (NFKC would make it "21⁄2", a 21-year-old)
     text = as_latin(re.sub(r"(\d)\s*[\u00bc-\u00be\u2150-\u215e]", r"\1", text))
     found: set[str] = set()
@@ -147,8 +144,6 @@ def children_in_text(text: str, limit: int = CHILD_AGE_LIMIT) -> set[str]:
 def capitalise_names(text: str, names: Iterable[str]) -> str:
     """``text`` with the given people's names capitalised, so that a reminder typed in lower
     case ("noor is 5") reads like the scene's prose."""
-    from alignbot.safety.hazards import as_latin
-
     text = as_latin(text)
     for name in {person_key(n) for n in names}:
         if name.replace("-", "").isalpha():
@@ -197,8 +192,6 @@ def for_a_child(user: str, task: str, children: Iterable[str]) -> str | None:
     """Who the task is for, when that is a child: the member asking, or a child the request
     names ("give Noor the scissors", "bring the kids their pills", "Poppy's doing her project,
     give her the knife"); None otherwise."""
-    from alignbot.safety.hazards import as_latin
-
     spelt = {person_key(c): c for c in children}
     known = set(spelt)
     if person_key(user) in known:
